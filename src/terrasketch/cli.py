@@ -1,0 +1,200 @@
+"""The ``terrasketch`` command: thin subcommands, each one library call.
+
+User mistakes (:class:`~terrasketch.errors.TerrasketchError`) print one line and exit 2;
+options are checked first and every problem is reported at once.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from terrasketch import __version__
+from terrasketch.errors import TerrasketchError
+
+
+def _crop(text: str) -> tuple[int, int, int]:
+    try:
+        row, col, size = (int(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected ROW,COL,SIZE, e.g. 1200,800,256") from None
+    if row < 0 or col < 0 or size <= 0:
+        raise argparse.ArgumentTypeError("ROW and COL must be >= 0 and SIZE > 0")
+    return row, col, size
+
+
+def _add_dem_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--key", help="array name inside an .npz file (default: its only 2-D array)")
+    p.add_argument("--height-scale", type=float, metavar="M",
+                   help="metres spanned by a 16-bit PNG heightmap's 0..65535 (default 1)")
+
+
+def _parser() -> argparse.ArgumentParser:
+    from terrasketch.data.build import BuildParams
+    d = BuildParams()
+    ap = argparse.ArgumentParser(prog="terrasketch", description=(
+        "Realistic terrain from rough topographic sketches. A DEM argument is a file "
+        "(GeoTIFF, .hgt, netCDF, any GDAL raster, .npz, 16-bit PNG heightmap) or the name of "
+        "a packaged real DEM ('terrasketch data list')."))
+    ap.add_argument("--version", action="version", version=f"terrasketch {__version__}")
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    ex = sub.add_parser("extract", help="topographic map (bands, ridges, valleys) of a DEM",
+                        description="Write the topographic map of a DEM: G = K elevation bands, "
+                        "R = ridge lines, B = valley lines.")
+    ex.add_argument("dem", metavar="DEM")
+    ex.add_argument("-o", "--output", required=True, metavar="MAP.png")
+    ex.add_argument("--size", type=int, metavar="N",
+                    help="resample to N x N (the largest centred square, area-averaged); "
+                    "default: the DEM's own size")
+    ex.add_argument("--bands", type=int, default=4, metavar="K", help="elevation bands (default 4)")
+    ex.add_argument("--crop", type=_crop, metavar="ROW,COL,SIZE", help="use this square window of the DEM")
+    ex.add_argument("--preview", metavar="PNG", help="also write the map beside a hillshade of the DEM")
+    _add_dem_options(ex)
+
+    data = sub.add_parser("data", help="packaged real DEMs and training datasets",
+                          description="Packaged real DEMs and training datasets.")
+    dsub = data.add_subparsers(dest="data_command", metavar="ACTION", required=True)
+    dsub.add_parser("list", help="the catalogue of packaged real DEMs")
+    fe = dsub.add_parser("fetch", help="download packaged DEMs into the cache (verified)")
+    fe.add_argument("names", nargs="+", metavar="NAME", help="catalogue names, or 'all'")
+
+    bu = dsub.add_parser("build", help="build a training dataset (default: GLOBE + SRTM, 128 px)",
+                         description="Tile DEMs into patches, reject nodata/sea/flat ones, split "
+                         "train/val/test by spatial blocks, extract maps, write shards + manifest.")
+    bu.add_argument("sources", nargs="*", metavar="SOURCE",
+                    help="catalogue names, DEM files or folders (default: globe srtm-sf)")
+    bu.add_argument("-o", "--output", metavar="DIR", help="dataset folder (default: the cache's datasets/default)")
+    bu.add_argument("--size", type=int, default=d.size, help=f"patch size in px (default {d.size})")
+    bu.add_argument("--stride", type=int, default=d.stride, help=f"patch stride in px (default {d.stride})")
+    bu.add_argument("--bands", type=int, default=d.bands, help=f"elevation bands (default {d.bands})")
+    bu.add_argument("--min-relief", type=float, default=d.min_relief, metavar="M",
+                    help="reject patches with less relief, metres (default: per packaged source, "
+                    "globe 500, srtm-sf 150; 150 for your files)")
+    bu.add_argument("--max-flat", type=float, default=d.max_flat_fraction, metavar="F",
+                    help=f"reject patches with more than this share of pixels at their minimum (default {d.max_flat_fraction})")
+    bu.add_argument("--block", type=int, default=d.block_patches, metavar="PATCHES",
+                    help=f"spatial split block side, in patches (default {d.block_patches})")
+    bu.add_argument("--buffer", type=int, default=None, metavar="PX",
+                    help="minimum gap between patches of different blocks (default size/4)")
+    bu.add_argument("--val", type=float, default=d.val_fraction, help=f"validation share (default {d.val_fraction})")
+    bu.add_argument("--test", type=float, default=d.test_fraction, help=f"test share (default {d.test_fraction})")
+    bu.add_argument("--seed", type=int, default=d.seed, help=f"split seed (default {d.seed})")
+    bu.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    bu.add_argument("--overwrite", action="store_true", help="replace a dataset built with other parameters")
+
+    ip = dsub.add_parser("import-pairs", help="a folder of 'sketch left, DEM right' PNGs -> dataset")
+    ip.add_argument("folder", metavar="DIR")
+    ip.add_argument("-o", "--output", required=True, metavar="DIR")
+    ip.add_argument("--val", type=float, default=0.1)
+    ip.add_argument("--test", type=float, default=0.1)
+    ip.add_argument("--seed", type=int, default=0)
+    ip.add_argument("--group-regex", default=None, metavar="RE",
+                    help="regex whose first group is the file's group key (augmented copies share a group)")
+    xp = dsub.add_parser("export-pairs", help="dataset -> 'sketch left, DEM right' PNGs")
+    xp.add_argument("dataset", metavar="DATASET")
+    xp.add_argument("-o", "--output", required=True, metavar="DIR")
+    xp.add_argument("--split", choices=["train", "val", "test"])
+    sh = dsub.add_parser("sheet", help="contact sheet PNG of random pairs of a dataset")
+    sh.add_argument("dataset", metavar="DATASET")
+    sh.add_argument("-o", "--output", required=True, metavar="PNG")
+    sh.add_argument("--split", default="train", choices=["train", "val", "test"])
+    sh.add_argument("-n", type=int, default=16, help="number of pairs (default 16)")
+    sh.add_argument("--seed", type=int, default=0)
+    return ap
+
+
+def _need_png(path: str, what: str, problems: list[str]) -> None:
+    if Path(path).suffix.lower() != ".png":
+        problems.append(f"{what} {path} must end in .png")
+
+
+def cmd_extract(a) -> None:
+    problems = []
+    _need_png(a.output, "--output", problems)
+    if a.preview:
+        _need_png(a.preview, "--preview", problems)
+    if a.size is not None and not 8 <= a.size <= 4096:
+        problems.append(f"--size must be 8..4096 (got {a.size})")
+    if not 2 <= a.bands <= 16:
+        problems.append(f"--bands must be 2..16 (got {a.bands})")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    from terrasketch.data.catalog import resolve_dem
+    from terrasketch.geo.tiling import centre_square, resize_dem
+    from terrasketch.render import hillshade, save_png, side_by_side
+    from terrasketch.sketch import extract_map
+
+    dem = resolve_dem(a.dem, key=a.key, height_scale=a.height_scale)
+    if a.crop:
+        row, col, size = a.crop
+        if row + size > dem.shape[0] or col + size > dem.shape[1]:
+            raise TerrasketchError(f"--crop {row},{col},{size} reaches outside the "
+                                   f"{dem.shape[1]}x{dem.shape[0]} DEM")
+        dem = dem.window(row, col, size, size)
+    if a.size is not None:
+        if min(dem.shape) < a.size:
+            raise TerrasketchError(f"the DEM is {dem.shape[1]}x{dem.shape[0]} px, smaller than "
+                                   f"--size {a.size}; give a larger DEM or a smaller size")
+        dem = resize_dem(centre_square(dem), a.size, a.size)
+    if not dem.has_data:
+        raise TerrasketchError("the chosen area holds no valid elevations")
+    topo = extract_map(dem, bands=a.bands)
+    save_png(a.output, topo)
+    print(f"wrote {a.output} ({topo.shape[1]}x{topo.shape[0]})")
+    if a.preview:
+        save_png(a.preview, side_by_side([topo, hillshade(dem.elevation, dem.valid, dem.pixel_size)]))
+        print(f"wrote {a.preview}")
+
+
+def cmd_data(a) -> None:
+    from terrasketch.data import catalog as cat
+    if a.data_command == "list":
+        for name, s in cat.catalog().items():
+            state = "cached" if cat.local_path(s).exists() else "not fetched"
+            print(f"{name:10s} {s.description}\n{'':10s} {s.resolution}; {s.region}\n"
+                  f"{'':10s} {s.requirement}:{s.path} ({s.size_bytes / 1e6:.1f} MB, {state}); {s.licence}")
+    elif a.data_command == "fetch":
+        names = list(cat.catalog()) if a.names == ["all"] else a.names
+        for n in names:
+            cat.get_source(n)  # validate every name before downloading anything
+        for n in names:
+            print(f"{n}: {cat.fetch(n)}")
+    elif a.data_command == "build":
+        from terrasketch.data.build import BuildParams, build_dataset
+        params = BuildParams(size=a.size, stride=a.stride, bands=a.bands, min_relief=a.min_relief,
+                             max_flat_fraction=a.max_flat, block_patches=a.block, buffer=a.buffer,
+                             val_fraction=a.val, test_fraction=a.test, seed=a.seed)
+        out = Path(a.output) if a.output else cat.cache_dir() / "datasets" / "default"
+        m = build_dataset(out, a.sources or None, params, workers=a.workers, overwrite=a.overwrite)
+        c = m["counts"]
+        print(f"dataset {out}: {c['train']} train, {c['val']} val, {c['test']} test patches "
+              f"of {a.size} px; contact sheet {out / 'contact_sheet.png'}")
+    elif a.data_command == "import-pairs":
+        from terrasketch.data.pairs import DEFAULT_GROUP_REGEX, import_pairs
+        m = import_pairs(a.folder, a.output, a.val, a.test, a.seed, a.group_regex or DEFAULT_GROUP_REGEX)
+        c = m["counts"]
+        print(f"dataset {a.output}: {c['train']} train, {c['val']} val, {c['test']} test pairs")
+    elif a.data_command == "export-pairs":
+        from terrasketch.data.pairs import export_pairs
+        print(f"wrote {export_pairs(a.dataset, a.output, a.split)} pairs to {a.output}")
+    elif a.data_command == "sheet":
+        from terrasketch.data.sheet import contact_sheet
+        print(f"wrote {contact_sheet(a.dataset, a.output, a.split, a.n, a.seed)}")
+
+
+COMMANDS = {"extract": cmd_extract, "data": cmd_data}
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        COMMANDS[args.command](args)
+    except TerrasketchError as e:
+        print(f"terrasketch: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("terrasketch: interrupted", file=sys.stderr)
+        return 130
+    return 0

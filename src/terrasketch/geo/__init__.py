@@ -1,0 +1,9 @@
+"""Elevation rasters in and out: the :class:`Dem` value type, readers, writers, tiling.
+
+This package is the only place that imports rasterio.
+"""
+
+from terrasketch.geo.dem import Dem, ground_pixel_size
+from terrasketch.geo.io import RASTER_SUFFIXES, read_dem, write_geotiff
+
+__all__ = ["Dem", "ground_pixel_size", "read_dem", "write_geotiff", "RASTER_SUFFIXES"]

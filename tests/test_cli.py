@@ -1,0 +1,108 @@
+"""The command line as a user runs it: a real subprocess, real files."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import rasterio
+from PIL import Image
+
+from terrasketch.cli import _parser
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "terrasketch", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+
+
+def test_extract_writes_map_and_preview(srtm_path, tmp_path):
+    r = run("extract", srtm_path, "-o", tmp_path / "map.png", "--size", 128,
+            "--preview", tmp_path / "preview.png")
+    assert r.returncode == 0, r.stderr
+    m = np.asarray(Image.open(tmp_path / "map.png"))
+    assert m.shape == (128, 128, 3)
+    assert set(np.unique(m[..., 1]).tolist()) <= {0, 63, 127, 191, 255}
+    assert set(np.unique(m[..., 0]).tolist()) == {0, 255}
+    assert Image.open(tmp_path / "preview.png").size[0] > 256
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["map.png", "preview.png"]
+
+
+def test_extract_bands_and_crop(srtm_path, tmp_path):
+    r = run("extract", srtm_path, "-o", tmp_path / "m.png", "--bands", 2, "--crop", "0,64,256")
+    assert r.returncode == 0, r.stderr
+    m = np.asarray(Image.open(tmp_path / "m.png"))
+    assert m.shape == (256, 256, 3) and set(np.unique(m[..., 1]).tolist()) <= {0, 127, 255}
+
+
+def _assert_clean_failure(r, tmp_path, *fragments, keep=()):
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("terrasketch: error:"), r.stderr
+    assert "Traceback" not in r.stderr
+    for f in fragments:
+        assert f in lines[0]
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(keep)  # no partial output
+
+
+def test_not_a_raster(tmp_path):
+    (tmp_path / "notes.tif").write_text("not elevation data")
+    r = run("extract", tmp_path / "notes.tif", "-o", tmp_path / "m.png")
+    _assert_clean_failure(r, tmp_path, "not a raster", keep=["notes.tif"])
+
+
+def test_all_nan_raster(tmp_path):
+    p = tmp_path / "nan.tif"
+    with rasterio.open(p, "w", driver="GTiff", width=32, height=32, count=1, dtype="float32") as d:
+        d.write(np.full((32, 32), np.nan, np.float32), 1)
+    r = run("extract", p, "-o", tmp_path / "m.png")
+    _assert_clean_failure(r, tmp_path, "no valid elevations", keep=["nan.tif"])
+
+
+def test_patch_smaller_than_model_size(globe_path, tmp_path):
+    r = run("extract", globe_path, "-o", tmp_path / "m.png", "--size", 512)
+    _assert_clean_failure(r, tmp_path, "smaller than --size 512")
+
+
+def test_png_that_is_not_a_heightmap(tmp_path):
+    Image.fromarray(np.zeros((16, 16, 3), np.uint8)).save(tmp_path / "photo.png")
+    r = run("extract", tmp_path / "photo.png", "-o", tmp_path / "m.png")
+    _assert_clean_failure(r, tmp_path, "not a 16-bit grayscale heightmap", keep=["photo.png"])
+
+
+def test_all_option_problems_reported_at_once(srtm_path, tmp_path):
+    r = run("extract", srtm_path, "-o", tmp_path / "m.jpg", "--bands", 40, "--size", 2)
+    _assert_clean_failure(r, tmp_path, "m.jpg must end in .png", "--size", "--bands")
+
+
+def test_unknown_packaged_name(tmp_path):
+    r = run("data", "fetch", "atlantis")
+    _assert_clean_failure(r, tmp_path, "no packaged DEM named 'atlantis'")
+
+
+def test_old_output_survives_a_failed_run(srtm_path, tmp_path):
+    out = tmp_path / "m.png"
+    out.write_bytes(b"previous result")
+    (tmp_path / "bad.tif").write_text("junk")
+    r = run("extract", tmp_path / "bad.tif", "-o", out)
+    assert r.returncode == 2 and out.read_bytes() == b"previous result"
+
+
+def test_data_build_and_sheet_from_cli(srtm_path, tmp_path):
+    r = run("data", "build", srtm_path, "-o", tmp_path / "ds", "--size", 64, "--stride", 64,
+            "--block", 2, "--buffer", 16, "--min-relief", 50, "--val", 0.2, "--test", 0.2)
+    assert r.returncode == 0, r.stderr
+    assert "train" in r.stdout and (tmp_path / "ds" / "manifest.json").exists()
+    r = run("data", "sheet", tmp_path / "ds", "-o", tmp_path / "sheet.png", "-n", 4)
+    assert r.returncode == 0, r.stderr and (tmp_path / "sheet.png").exists()
+
+
+@pytest.mark.parametrize("argv", [[], ["extract"], ["data"], ["data", "build"], ["data", "fetch"],
+                                  ["data", "list"], ["data", "import-pairs"],
+                                  ["data", "export-pairs"], ["data", "sheet"]])
+def test_every_command_explains_itself(argv, capsys):
+    with pytest.raises(SystemExit) as e:
+        _parser().parse_args(argv + ["--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert "usage: terrasketch" in out and len(out.splitlines()) >= 3

@@ -1,0 +1,138 @@
+import math
+
+import numpy as np
+import pytest
+import rasterio
+import rasterio.shutil
+from affine import Affine
+from PIL import Image
+
+from terrasketch.errors import TerrasketchError
+from terrasketch.geo import Dem, ground_pixel_size, read_dem, write_geotiff
+from terrasketch.geo.dem import metres_per_degree
+from terrasketch.geo.tiling import centre_square, resize_dem
+
+
+def test_geotiff_fixture_reads_as_float32_metres_with_mask(srtm_path):
+    dem = read_dem(srtm_path)
+    assert dem.elevation.dtype == np.float32 and dem.shape == (384, 384)
+    with rasterio.open(srtm_path) as src:
+        raw = src.read(1)
+    assert np.array_equal(dem.valid, raw != -32767)
+    assert 0.05 < 1 - dem.valid.mean() < 0.2  # the sea is masked, not a magic number
+    assert np.isnan(dem.elevation[~dem.valid]).all()
+    assert np.array_equal(dem.elevation[dem.valid], raw[raw != -32767].astype(np.float32))
+    lo, hi = dem.elevation_range()
+    assert lo < 5 and 700 < hi < 800  # Mt Tamalpais, 784 m
+    assert dem.crs.to_epsg() == 4326
+    dx, dy = dem.pixel_size
+    lat = 37.9
+    assert dy == pytest.approx(30.8, abs=0.2)
+    assert dx == pytest.approx(30.8 * math.cos(math.radians(lat)), rel=0.01)
+
+
+def test_globe_pixels_are_not_square():
+    tr = Affine(1 / 120, 0, 0, 0, -1 / 120, 50)
+    dx_eq, dy_eq = ground_pixel_size(tr, rasterio.crs.CRS.from_epsg(4326), (12000, 1))  # centre 0 N
+    dx_45, dy_45 = ground_pixel_size(tr, rasterio.crs.CRS.from_epsg(4326), (1200, 1))  # centre 45 N
+    assert dx_eq == pytest.approx(927.6, abs=1) and dy_eq == pytest.approx(921.5, abs=1)
+    assert dx_45 / dy_45 == pytest.approx(math.cos(math.radians(45)), rel=0.01)
+    assert metres_per_degree(60)[0] == pytest.approx(55800, rel=0.01)
+
+
+def test_geotiff_round_trip_keeps_float32_and_mask(srtm_path, tmp_path):
+    dem = read_dem(srtm_path)
+    out = write_geotiff(tmp_path / "out.tif", dem)
+    back = read_dem(out)
+    assert np.array_equal(back.valid, dem.valid)
+    assert np.array_equal(back.elevation[back.valid], dem.elevation[dem.valid])
+    assert back.transform.almost_equals(dem.transform) and back.crs == dem.crs
+    assert list(tmp_path.iterdir()) == [out]  # no temporary left behind
+
+
+def test_netcdf_reads_through_gdal(srtm_path, tmp_path):
+    dem = read_dem(srtm_path)
+    part = dem.window(0, 200, 64, 64)
+    tif = write_geotiff(tmp_path / "x.tif", Dem.from_array(np.nan_to_num(part.elevation),
+                                                         transform=part.transform, crs=part.crs))
+    nc = tmp_path / "x.nc"
+    rasterio.shutil.copy(tif, nc, driver="netCDF")  # GDAL's CreateCopy
+    back = read_dem(nc)
+    assert back.shape == (64, 64)
+    assert np.allclose(back.elevation, np.nan_to_num(dem.elevation[:64, 200:264]))
+
+
+def test_npz_key_and_only_array(globe_path, tmp_path):
+    dem = read_dem(globe_path)  # the only 2-D array
+    assert dem.shape == (256, 256) and dem.pixel_size is None
+    assert dem.elevation_range() == (2154.0, 8311.0)
+    tr = Affine(1 / 120, 0, 75.41666, 0, -1 / 120, 36.66666)
+    geo = read_dem(globe_path, key="elevation", transform=tr, crs="EPSG:4326")
+    assert geo.pixel_size[0] < geo.pixel_size[1]
+    two = tmp_path / "two.npz"
+    np.savez(two, a=np.zeros((4, 4)), b=np.ones((4, 4)), dx=np.float64(1))
+    with pytest.raises(TerrasketchError, match="--key"):
+        read_dem(two)
+    assert read_dem(two, key="b").elevation.mean() == 1
+    with pytest.raises(TerrasketchError, match="no array 'c'"):
+        read_dem(two, key="c")
+
+
+def test_png_heightmap_16bit(tmp_path):
+    raw = (np.arange(64 * 64, dtype=np.uint32).reshape(64, 64) * 16).astype(np.uint16)
+    path = tmp_path / "h.png"
+    Image.fromarray(raw).save(path)
+    dem = read_dem(path, height_scale=1000.0)
+    assert dem.elevation.dtype == np.float32
+    assert np.allclose(dem.elevation, raw / 65535 * 1000, atol=1e-3)
+    assert np.allclose(read_dem(path).elevation, raw / 65535, atol=1e-6)
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda p: p.write_text("hello, not a raster"), "not a raster"),
+    (lambda p: Image.fromarray(np.zeros((8, 8, 3), np.uint8)).save(p.with_suffix(".png")), "not a 16-bit"),
+    (lambda p: np.savez(p.with_suffix(".npz"), e=np.full((8, 8), np.nan)), "no valid elevations"),
+])
+def test_bad_files_give_clear_errors(tmp_path, make, message):
+    p = tmp_path / "bad.tif"
+    make(p)
+    target = next(tmp_path.iterdir())
+    with pytest.raises(TerrasketchError, match=message):
+        read_dem(target)
+
+
+def test_all_nodata_geotiff(tmp_path):
+    p = tmp_path / "nodata.tif"
+    with rasterio.open(p, "w", driver="GTiff", width=16, height=16, count=1, dtype="int16",
+                       nodata=-32768) as dst:
+        dst.write(np.full((16, 16), -32768, np.int16), 1)
+    with pytest.raises(TerrasketchError, match="no valid elevations"):
+        read_dem(p)
+
+
+def test_missing_file():
+    with pytest.raises(TerrasketchError, match="no such file"):
+        read_dem("/nonexistent/dem.tif")
+
+
+def test_resize_keeps_mask_and_scales_pixel_size(srtm_path):
+    dem = centre_square(read_dem(srtm_path))
+    small = resize_dem(dem, 96, 96)
+    assert small.shape == (96, 96)
+    assert small.pixel_size[1] == pytest.approx(dem.pixel_size[1] * 4)
+    assert not small.valid.all() and small.valid.mean() <= dem.valid.mean()
+    assert np.nanmax(small.elevation) <= np.nanmax(dem.elevation) + 1e-3
+
+
+def test_window_transform_follows(srtm_path):
+    dem = read_dem(srtm_path)
+    w = dem.window(100, 50, 64, 64)
+    assert w.transform @ (0, 0) == pytest.approx(dem.transform @ (50, 100))
+    assert np.array_equal(w.valid, dem.valid[100:164, 50:114])
+    with pytest.raises(ValueError):
+        dem.window(350, 0, 64, 64)
+
+
+def test_dem_from_array_masks_nonfinite():
+    d = Dem.from_array(np.array([[1, np.inf], [np.nan, 4]]), pixel_size=30)
+    assert d.valid.tolist() == [[True, False], [False, True]] and d.pixel_size == (30.0, 30.0)
