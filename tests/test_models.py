@@ -1,0 +1,394 @@
+"""Tests of terrasketch.models on tiny CPU configs: shapes, losses, the GAN step, model folders."""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import pytest
+import torch
+from safetensors.torch import load_file
+from torch import nn
+
+from terrasketch.errors import TerrasketchError
+from terrasketch.models import (ConfigError, PatchConfig, PatchDiscriminator, TopoVAE, UNetConfig,
+                                UNetGenerator, VAEConfig, adversarial_loss, gan_step, load_model,
+                                dem_to_signed, read_model_info, save_model, signed_to_dem,
+                                vae_dem_loss, vae_loss)
+from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY
+
+W = 0.125  # toy width: 4..128 VAE channels, ngf 8
+
+
+def tiny_vae(size=64, **kw):
+    return TopoVAE(VAEConfig(image_size=size, width=W, latent_dim=16, **kw))
+
+
+def tiny_unet(size=64, **kw):
+    return UNetGenerator(UNetConfig(image_size=size, width=W, **kw))
+
+
+def tiny_patch(size=64, **kw):
+    return PatchDiscriminator(PatchConfig(image_size=size, width=W, **kw))
+
+
+def maps(n=4, size=64, seed=0):
+    """Map-like batch: binary ridge/valley strokes, 4-level bands."""
+    g = torch.Generator().manual_seed(seed)
+    x = torch.zeros(n, 3, size, size)
+    x[:, RIDGE] = (torch.rand(n, size, size, generator=g) < 0.05).float()
+    x[:, VALLEY] = (torch.rand(n, size, size, generator=g) < 0.05).float()
+    ramp = torch.linspace(0, 1, size).view(1, 1, size).expand(n, size, size)
+    x[:, BAND] = (torch.clamp((ramp * 4).floor(), max=3) + 1) * 64 / 255
+    return x
+
+
+# ---------------------------------------------------------------- shapes and architecture
+
+@pytest.mark.parametrize("size", [64, 128])
+def test_output_shapes(size):
+    torch.manual_seed(0)
+    x = torch.rand(2, 3, size, size)
+    vae = tiny_vae(size)
+    recon, mu, logvar = vae(x)
+    assert recon.shape == x.shape and mu.shape == logvar.shape == (2, 16)
+    assert vae.decode(mu).shape == x.shape
+
+    only_vae = tiny_vae(size, out_channels=1)  # "Only VAE": map in, DEM out
+    assert only_vae(x)[0].shape == (2, 1, size, size)
+
+    dem = tiny_unet(size)(x)
+    assert dem.shape == (2, 1, size, size)
+    assert dem.min() >= -1 and dem.max() <= 1
+
+    patches = tiny_patch(size)(x, dem)
+    side = size // 8 - 2  # 70x70 PatchGAN: three stride-2 convs, two stride-1 4x4 convs
+    assert patches.shape == (2, 1, side, side)
+
+
+def test_vae_decode_is_a_probability_and_reparameterisation_uses_the_generator():
+    vae = tiny_vae().eval()
+    z = torch.randn(3, 16) * 100  # saturating latents still decode inside 0..1
+    out = vae.decode(z)
+    assert out.min() >= 0 and out.max() <= 1
+    assert torch.allclose(out, torch.sigmoid(vae.decode_logits(z)))
+
+    x = maps(2)
+    with torch.no_grad():
+        a = vae(x, torch.Generator().manual_seed(7))[0]
+        b = vae(x, torch.Generator().manual_seed(7))[0]
+        c = vae(x, torch.Generator().manual_seed(8))[0]
+        logits = vae(x, torch.Generator().manual_seed(7), return_logits=True)[0]
+    assert torch.equal(a, b) and not torch.equal(a, c)
+    assert torch.allclose(torch.sigmoid(logits), a)
+
+
+def test_vae_width_and_bottleneck():
+    cfg = VAEConfig(image_size=256)
+    assert cfg.channels == [32, 64, 128, 256, 512, 1024] and cfg.bottleneck_size == 4
+    assert VAEConfig(image_size=128, width=0.1).channels[0] == 4  # never narrower than 4
+    vae = TopoVAE(cfg)
+    assert vae.to_mu.in_features == 1024 * 4 * 4 and vae.to_mu.out_features == 128
+    with pytest.raises(ConfigError):
+        VAEConfig(image_size=100)
+    with pytest.raises(ValueError, match="expects"):
+        tiny_vae(64).encode(torch.rand(1, 3, 128, 128))
+
+
+def test_unet_levels_dropout_and_norms():
+    assert [UNetConfig(image_size=s).levels for s in (64, 128, 256)] == [6, 7, 8]
+    assert UNetConfig(image_size=256).widths == [64, 128, 256, 512, 512, 512, 512, 512]
+    for size, n_dropout in [(64, 1), (128, 2)]:
+        g = tiny_unet(size)
+        assert sum(isinstance(m, nn.Dropout) for m in g.modules()) == n_dropout
+        bn_in = [any(isinstance(m, nn.BatchNorm2d) for m in d) for d in g.downs]
+        assert bn_in[0] is False and bn_in[-1] is False and all(bn_in[1:-1])
+    assert not any(isinstance(m, nn.Dropout) for m in tiny_unet(64, dropout=0.0).modules())
+    with pytest.raises(ConfigError):
+        UNetConfig(image_size=64, levels=7)
+
+
+def test_patch_discriminator_layout():
+    d = PatchDiscriminator(PatchConfig())
+    convs = [m for m in d.modules() if isinstance(m, nn.Conv2d)]
+    assert [c.out_channels for c in convs] == [64, 128, 256, 512, 1]
+    assert [c.stride[0] for c in convs] == [2, 2, 2, 1, 1]
+    assert convs[0].in_channels == 4  # map (3) + DEM (1)
+    assert sum(isinstance(m, nn.BatchNorm2d) for m in d.modules()) == 3
+
+
+def test_dem_range_mapping_round_trips():
+    d = torch.rand(2, 1, 8, 8)
+    assert torch.allclose(signed_to_dem(dem_to_signed(d)), d)
+    assert dem_to_signed(torch.tensor([0.0, 1.0])).tolist() == [-1.0, 1.0]
+
+
+# ---------------------------------------------------------------- VAE losses
+
+def test_vae_loss_perfect_reconstruction_is_near_zero():
+    target = (torch.rand(2, 3, 16, 16) < 0.3).float()
+    mu, logvar = torch.zeros(2, 8), torch.zeros(2, 8)
+    parts = vae_loss((2 * target - 1) * 40, target, mu, logvar)  # saturated logits
+    for name in ("bce_g", "bce_r", "bce_b", "kl", "total"):
+        assert parts[name].item() < 1e-6, name
+    probs = vae_loss(target, target, mu, logvar, from_logits=False)
+    assert probs["total"].item() < 1e-6
+
+
+def test_vae_loss_channels_weighting_and_reductions():
+    torch.manual_seed(0)
+    target = maps(2, 16)
+    logits = torch.randn(2, 3, 16, 16)
+    mu, logvar = torch.randn(2, 8), torch.randn(2, 8) * 0.1
+    a1 = vae_loss(logits, target, mu, logvar, alpha=1.0)
+    a5 = vae_loss(logits, target, mu, logvar, alpha=5.0)
+    for k in ("bce_g", "bce_r", "bce_b", "kl"):
+        assert torch.equal(a1[k], a5[k])
+    expected = a5["bce_g"] + 5 * (a5["bce_r"] + a5["bce_b"]) + 0.65 * a5["kl"]
+    assert torch.allclose(a5["total"], expected)
+    assert torch.allclose(a5["total"] - a1["total"], 4 * (a1["bce_r"] + a1["bce_b"]))
+
+    # Sum over the pixels of each channel, mean over the batch; "mean" is that / (H*W).
+    per_pixel = vae_loss(logits, target, mu, logvar, reduction="mean")
+    for k in a5:
+        assert torch.allclose(per_pixel[k] * 256, a5[k], rtol=1e-5)
+    by_hand = nn.functional.binary_cross_entropy_with_logits(
+        logits[:, BAND], target[:, BAND], reduction="sum") / 2
+    assert torch.allclose(a5["bce_g"], by_hand)
+
+
+def test_vae_loss_uses_the_encoding_channel_order():
+    target = maps(1, 16)
+    logits = (2 * target - 1) * 40
+    logits[:, RIDGE] = -logits[:, RIDGE]  # get only the ridges wrong
+    parts = vae_loss(logits, target, torch.zeros(1, 4), torch.zeros(1, 4))
+    assert parts["bce_r"] > 100 and parts["bce_b"] < 1e-6
+    right = vae_loss((2 * target - 1) * 40, target, torch.zeros(1, 4), torch.zeros(1, 4))
+    assert torch.allclose(parts["bce_g"], right["bce_g"])  # bands untouched
+
+
+def test_kl_term_and_one_channel_loss():
+    mu, logvar = torch.ones(3, 10), torch.zeros(3, 10)  # KL = 0.5 * sum(mu^2) = 5 per image
+    target = torch.rand(3, 1, 8, 8)
+    out = vae_dem_loss(torch.zeros(3, 1, 8, 8), target, mu, logvar, gamma=0.5)
+    assert out["kl"].item() == pytest.approx(5.0)
+    assert out["bce"].item() == pytest.approx(64 * torch.log(torch.tensor(2.0)).item(), rel=1e-5)
+    assert out["total"].item() == pytest.approx(out["bce"].item() + 2.5)
+    with pytest.raises(ValueError):
+        vae_loss(torch.zeros(1, 1, 8, 8), torch.zeros(1, 1, 8, 8), mu, logvar)
+
+
+def test_vae_training_steps_lower_the_loss():
+    torch.manual_seed(0)
+    vae = tiny_vae().train()
+    opt = torch.optim.Adam(vae.parameters(), lr=3e-3)
+    x, gen = maps(4), torch.Generator().manual_seed(0)
+    losses = []
+    for _ in range(20):
+        logits, mu, logvar = vae(x, gen, return_logits=True)
+        loss = vae_loss(logits, x, mu, logvar)["total"]
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.85 * losses[0]
+
+
+# ---------------------------------------------------------------- the GAN step
+
+def gan_batch(n=4, size=64):
+    cond = maps(n, size, seed=3)
+    target = dem_to_signed(cond[:, BAND:BAND + 1])  # a learnable map -> DEM relation
+    return cond, target
+
+
+def adam(module):
+    return torch.optim.Adam(module.parameters(), lr=2e-4, betas=(0.5, 0.999))
+
+
+def run_step(g0, d0, adv_weight, seed=123):
+    """gan_step on fresh copies; returns (G, D, the losses)."""
+    g, d = copy.deepcopy(g0), copy.deepcopy(d0)
+    cond, target = gan_batch()
+    torch.manual_seed(seed)  # the same dropout masks in every run
+    out = gan_step(g, d, adam(g), adam(d), cond, target, adv_weight=adv_weight)
+    return g, d, out
+
+
+def d_step_by_hand(g0, d0, seed=123):
+    """The discriminator update alone, as gan_step should do it: (fake, D after, D's grads)."""
+    g, d = copy.deepcopy(g0), copy.deepcopy(d0)
+    cond, target = gan_batch()
+    torch.manual_seed(seed)
+    fake = g(cond)
+    opt = adam(d)
+    loss = 0.5 * (adversarial_loss(d(cond, target), True)
+                  + adversarial_loss(d(cond, fake.detach()), False))
+    loss.backward()
+    grads = [p.grad.clone() for p in d.parameters()]
+    opt.step()
+    return g, fake, d, grads
+
+
+def test_adversarial_term_carries_gradient_into_the_generator():
+    torch.manual_seed(0)
+    g0, d0 = tiny_unet().train(), tiny_patch().train()
+    grads = {}
+    for key, w in [("l1_only", 0.0), ("l1_only_again", 0.0), ("with_adv", 1.0)]:
+        g, _, _ = run_step(g0, d0, w)
+        grads[key] = [p.grad.clone() for p in g.parameters()]
+    assert all(torch.equal(a, b) for a, b in zip(grads["l1_only"], grads["l1_only_again"]))
+    diff = torch.cat([(a - b).flatten() for a, b in zip(grads["with_adv"], grads["l1_only"])])
+    assert diff.norm() > 1e-4
+
+    # The difference is exactly the gradient of the adversarial term through the updated D.
+    g, fake, d, _ = d_step_by_hand(g0, d0)
+    cond, _ = gan_batch()
+    adv = adversarial_loss(d(cond, fake), True)
+    expected = torch.cat([e.flatten() for e in torch.autograd.grad(adv, list(g.parameters()))])
+    scale = max(x.abs().max() for x in grads["l1_only"])
+    assert torch.allclose(diff, expected, atol=1e-5 * scale + 1e-7, rtol=1e-3)
+
+
+def test_discriminator_is_updated_by_its_step_and_frozen_in_the_generator_step():
+    torch.manual_seed(1)
+    g0, d0 = tiny_unet().train(), tiny_patch().train()
+    _, _, d_expected, d_grads = d_step_by_hand(g0, d0)
+    _, d, out = run_step(g0, d0, adv_weight=1.0)
+    before, after = list(d0.parameters()), list(d.parameters())
+    # Changed by the D step...
+    assert any(not torch.equal(a, b) for a, b in zip(before, after))
+    # ...and by nothing else: parameters as after the D update alone, and no G-step gradient
+    # accumulated in D (its .grad is the D step's own).
+    for p, q in zip(after, d_expected.parameters()):
+        assert torch.allclose(p, q, atol=1e-7)
+    for p, gd in zip(after, d_grads):
+        assert torch.allclose(p.grad, gd, atol=1e-7)
+    assert all(p.requires_grad for p in after)
+    assert set(out) == {"d_real", "d_fake", "d_loss", "g_adv", "g_l1", "g_loss"}
+    assert out["g_loss"] == pytest.approx(out["g_adv"] + 100 * out["g_l1"], rel=1e-5)
+
+
+def test_gan_step_restores_requires_grad_flags():
+    g, d = tiny_unet().train(), tiny_patch().train()
+    frozen = next(d.parameters())
+    frozen.requires_grad_(False)
+    cond, target = gan_batch()
+    gan_step(g, d, adam(g), torch.optim.Adam([p for p in d.parameters() if p.requires_grad]),
+             cond, target)
+    assert frozen.requires_grad is False
+    assert all(p.requires_grad for p in list(d.parameters())[1:])
+
+
+def test_gan_steps_lower_the_l1_loss():
+    torch.manual_seed(0)
+    g, d = tiny_unet().train(), tiny_patch().train()
+    opt_g, opt_d = adam(g), adam(d)
+    for group in opt_g.param_groups:
+        group["lr"] = 2e-3
+    cond, target = gan_batch()
+    l1 = [gan_step(g, d, opt_g, opt_d, cond, target)["g_l1"] for _ in range(12)]
+    assert l1[-1] < 0.7 * l1[0]
+
+
+# ---------------------------------------------------------------- model folders
+
+def _warm_batchnorm(model, *inputs):
+    """A few train-mode passes so BatchNorm running stats differ from their defaults."""
+    model.train()
+    with torch.no_grad():
+        for _ in range(2):
+            model(*inputs)
+    return model.eval()
+
+
+FAMILIES = {
+    "vae": (tiny_vae, lambda m, x, y: m.decode(m.encode(x)[0])),
+    "unet": (tiny_unet, lambda m, x, y: m(x)),
+    "patch": (tiny_patch, lambda m, x, y: m(x, y)),
+}
+
+
+@pytest.mark.parametrize("family", FAMILIES)
+def test_save_load_gives_identical_outputs(family, tmp_path):
+    build, run = FAMILIES[family]
+    torch.manual_seed(0)
+    model = build()
+    x, y = maps(2), torch.rand(2, 1, 64, 64)
+    _warm_batchnorm(model, *((x, y) if family == "patch" else (x,)))
+    extra = {"sketch": {"channels": ["ridges", "bands", "valleys"], "bands": 4},
+             "dem_range": [0.0, 1.0]}
+    save_model(model, tmp_path / "m", extra=extra)
+    assert sorted(p.name for p in (tmp_path / "m").iterdir()) == ["config.json", "model.safetensors"]
+
+    loaded = load_model(tmp_path / "m")
+    assert type(loaded) is type(model) and not loaded.training
+    assert loaded.config == model.config
+    with torch.no_grad():
+        assert torch.equal(run(loaded, x, y), run(model, x, y))
+    info = read_model_info(tmp_path / "m")
+    assert info.class_name == type(model).__name__ and info.extra == extra
+    assert info.num_parameters == sum(p.numel() for p in model.parameters())
+
+
+@pytest.mark.filterwarnings("ignore::DeprecationWarning")  # raised inside torch.compile's imports
+def test_save_strips_wrapper_prefixes(tmp_path):
+    model = tiny_unet().eval()
+    inner = tiny_vae().eval()
+    inner.decoder = torch.compile(inner.decoder)  # a compiled submodule: "decoder._orig_mod.0..."
+    assert any("_orig_mod" in k for k in inner.state_dict())
+    save_model(inner, tmp_path / "inner")
+    assert isinstance(load_model(tmp_path / "inner"), TopoVAE)
+    for i, wrapped in enumerate([nn.DataParallel(model), torch.compile(model)]):
+        save_model(wrapped, tmp_path / str(i))
+        keys = load_file(str(tmp_path / str(i) / "model.safetensors")).keys()
+        assert not any(k.startswith(("module.", "_orig_mod.")) for k in keys)
+        assert set(keys) == set(model.state_dict())
+        assert isinstance(load_model(tmp_path / str(i)), UNetGenerator)
+
+
+def test_load_errors(tmp_path):
+    with pytest.raises(TerrasketchError, match="does not exist"):
+        load_model(tmp_path / "nowhere")
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(TerrasketchError, match="config.json"):
+        load_model(tmp_path / "empty")
+
+    folder = save_model(tiny_patch(), tmp_path / "m")
+    cfg_path = folder / "config.json"
+    original = json.loads(cfg_path.read_text())
+
+    cfg_path.write_text(json.dumps({**original, "class": "Transformer"}))
+    with pytest.raises(TerrasketchError, match="unknown model class 'Transformer'"):
+        load_model(folder)
+
+    # A config whose architecture differs from the stored weights.
+    cfg_path.write_text(json.dumps({**original, "config": {**original["config"], "width": 0.25}}))
+    with pytest.raises(TerrasketchError, match="weights do not match config"):
+        load_model(folder)
+
+    cfg_path.write_text(json.dumps({**original, "config": {**original["config"], "dpi": 3}}))
+    with pytest.raises(TerrasketchError, match="unknown fields"):
+        load_model(folder)
+
+    # Weights of another model of the same class under this config: caught by the checksum.
+    other = save_model(tiny_patch(), tmp_path / "other")
+    cfg_path.write_text(json.dumps(original))
+    (folder / "model.safetensors").write_bytes((other / "model.safetensors").read_bytes())
+    with pytest.raises(TerrasketchError, match="weights do not match config"):
+        load_model(folder)
+
+    (folder / "model.safetensors").unlink()
+    with pytest.raises(TerrasketchError, match="no model.safetensors"):
+        load_model(folder)
+
+    cfg_path.write_text("{not json")
+    with pytest.raises(TerrasketchError, match="cannot read"):
+        load_model(folder)
+
+
+def test_save_rejects_unknown_modules_and_bad_extra(tmp_path):
+    with pytest.raises(TerrasketchError, match="cannot save"):
+        save_model(nn.Linear(2, 2), tmp_path / "x")
+    with pytest.raises(TypeError, match="JSON"):
+        save_model(tiny_patch(), tmp_path / "y", extra={"bad": object()})
