@@ -102,7 +102,31 @@ def _parser() -> argparse.ArgumentParser:
     sh.add_argument("--split", default="train", choices=["train", "val", "test"])
     sh.add_argument("-n", type=int, default=16, help="number of pairs (default 16)")
     sh.add_argument("--seed", type=int, default=0)
+    tr = sub.add_parser("train", help="train the two-stage model from a config",
+                        description="Train stage 1 (VAE on maps) then stage 2 (pix2pix on the frozen "
+                        "VAE's reconstructions). Checkpoints every epoch; --resume goes on after a kill. "
+                        "Under torchrun, trains with DDP.")
+    tr.add_argument("config", metavar="CONFIG", help="a config JSON file, or a shipped one: tiny, cpu-128, paper-256")
+    tr.add_argument("-o", "--out", metavar="DIR", help="run folder (default: runs/<config name>)")
+    tr.add_argument("--resume", action="store_true", help="go on from the run folder's last checkpoint")
+    tr.add_argument("--dataset", metavar="DIR", help="override the config's dataset")
+    tr.add_argument("--bf16", action="store_true", help="bfloat16 autocast (faster on recent CPUs/GPUs)")
+    tr.add_argument("--quiet", action="store_true", help="no progress bars")
     return ap
+
+
+def cmd_train(a) -> None:
+    from terrasketch.train import load_config, run
+    cfg = load_config(a.config)
+    if a.dataset:
+        cfg.dataset = a.dataset
+    if a.bf16:
+        cfg.bf16 = True
+    out = Path(a.out) if a.out else Path("runs") / cfg.name
+    history = run(cfg, out, resume=a.resume, progress=not a.quiet)
+    last = {k: v[-1] for k, v in history.items() if v}
+    print(f"run {out}: " + "; ".join(f"{k} epoch {r['epoch']}" for k, r in last.items())
+          + f"; model folder {out / 'model'}")
 
 
 def _need_png(path: str, what: str, problems: list[str]) -> None:
@@ -184,7 +208,7 @@ def cmd_data(a) -> None:
         print(f"wrote {contact_sheet(a.dataset, a.output, a.split, a.n, a.seed)}")
 
 
-COMMANDS = {"extract": cmd_extract, "data": cmd_data}
+COMMANDS = {"extract": cmd_extract, "data": cmd_data, "train": cmd_train}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -44,6 +44,11 @@ class PairDataset(Dataset):
         self.augment = (split == "train") if augment is None else augment
         self._gen = torch.Generator().manual_seed(seed) if seed is not None else None
 
+    def reseed(self, seed: int) -> None:
+        """Draw augmentations from a generator seeded with ``seed`` (training reseeds it
+        every epoch, so a resumed run repeats the same flips and rotations)."""
+        self._gen = torch.Generator().manual_seed(seed)
+
     def __len__(self) -> int:
         return len(self.records)
 
