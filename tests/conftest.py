@@ -21,3 +21,20 @@ def globe_path() -> Path:
 def _private_cache(tmp_path_factory, monkeypatch):
     """Every test gets the same session-wide cache folder, never the user's."""
     monkeypatch.setenv("TERRASKETCH_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
+
+
+@pytest.fixture(scope="session")
+def tiny_dataset(tmp_path_factory):
+    """A real 64 px dataset from the SRTM fixture (seconds to build)."""
+    from terrasketch.data.build import BuildParams, build_dataset
+    out = tmp_path_factory.mktemp("tiny-ds") / "ds"
+    build_dataset(out, [str(SRTM)], BuildParams(size=64, stride=32, block_patches=2, buffer=16,
+                                                min_relief=50, val_fraction=0.2, test_fraction=0.2),
+                  workers=1, progress=False)
+    return out
+
+
+@pytest.fixture(scope="session")
+def shipped_pipeline():
+    from terrasketch import TerrainPipeline
+    return TerrainPipeline.from_pretrained()

@@ -7,4 +7,12 @@ Data flows one way: ``geo`` (raster files -> :class:`~terrasketch.geo.Dem`) ->
 from terrasketch.errors import TerrasketchError
 
 __version__ = "0.1.0"
-__all__ = ["TerrasketchError", "__version__"]
+__all__ = ["TerrasketchError", "TerrainPipeline", "__version__"]
+
+
+def __getattr__(name):
+    # torch is imported only when the pipeline is used, so light commands start fast
+    if name == "TerrainPipeline":
+        from terrasketch.pipeline import TerrainPipeline
+        return TerrainPipeline
+    raise AttributeError(f"module 'terrasketch' has no attribute {name!r}")

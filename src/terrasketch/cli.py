@@ -112,7 +112,122 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--dataset", metavar="DIR", help="override the config's dataset")
     tr.add_argument("--bf16", action="store_true", help="bfloat16 autocast (faster on recent CPUs/GPUs)")
     tr.add_argument("--quiet", action="store_true", help="no progress bars")
+    def model_options(p):
+        p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+        p.add_argument("--min-elevation", type=float, default=0.0, metavar="M",
+                       help="elevation of the lowest point, metres (default 0)")
+        p.add_argument("--max-elevation", type=float, default=None, metavar="M",
+                       help="elevation of the highest point, metres (default: min + the training "
+                       "data's typical relief)")
+        p.add_argument("--pixel-size", type=float, default=None, metavar="M",
+                       help="ground metres per pixel (default: the training data's)")
+
+    ge = sub.add_parser("generate", help="DEM (GeoTIFF + hillshade preview) from topographic maps",
+                        description="Generate terrain from maps. One map and a file name: OUT.tif "
+                        "and OUT.png (hillshade). Several maps and a folder: <stem>.tif/.png each.")
+    ge.add_argument("maps", nargs="+", metavar="MAP")
+    ge.add_argument("-o", "--output", required=True, metavar="OUT")
+    ge.add_argument("--seed", type=int, default=None, help="sample z = mu + sigma*eps (default: z = mu)")
+    model_options(ge)
+    va = sub.add_parser("variants", help="N terrain variants of one map, plus a contact sheet")
+    va.add_argument("map", metavar="MAP")
+    va.add_argument("-n", type=int, default=6, help="number of variants (default 6)")
+    va.add_argument("-o", "--output", required=True, metavar="DIR")
+    va.add_argument("--temperature", type=float, default=1.0, help="z = mu + T*sigma*eps (default 1)")
+    va.add_argument("--seed", type=int, default=0, help="seed for eps (default 0)")
+    model_options(va)
+    it = sub.add_parser("interpolate", help="terrains between two maps in latent space")
+    it.add_argument("map_a", metavar="A")
+    it.add_argument("map_b", metavar="B")
+    it.add_argument("--steps", type=int, default=6, help="frames from A to B inclusive (default 6)")
+    it.add_argument("-o", "--output", required=True, metavar="DIR")
+    model_options(it)
     return ap
+
+
+def _check_units(a, problems: list[str]) -> None:
+    if a.max_elevation is not None and a.max_elevation <= a.min_elevation:
+        problems.append(f"--max-elevation ({a.max_elevation:g}) must be above --min-elevation "
+                        f"({a.min_elevation:g})")
+    if a.pixel_size is not None and a.pixel_size <= 0:
+        problems.append("--pixel-size must be positive")
+
+
+def _write_terrain(result, base: Path, a, name: str) -> Path:
+    from terrasketch.geo import write_geotiff
+    from terrasketch.render import hillshade, save_png, side_by_side
+    dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name)
+    tif = write_geotiff(base.with_suffix(".tif"), dem)
+    save_png(base.with_suffix(".png"), hillshade(dem.elevation, dem.valid, dem.pixel_size))
+    return tif
+
+
+def _sheet(results, labels, path: Path, a) -> None:
+    from terrasketch.render import grid, hillshade, save_png
+    cells = []
+    for r in results:
+        dem = r.to_dem(a.min_elevation, a.max_elevation, a.pixel_size)
+        cells.append(hillshade(dem.elevation, dem.valid, dem.pixel_size))
+    save_png(path, grid(cells, min(len(cells), 6), labels))
+
+
+def cmd_generate(a) -> None:
+    problems = []
+    _check_units(a, problems)
+    for m in a.maps:
+        if not Path(m).is_file():
+            problems.append(f"{m}: no such map file")
+    out = Path(a.output)
+    if len(a.maps) == 1 and out.suffix.lower() not in (".tif", ".tiff"):
+        problems.append(f"-o {out}: with one map, give a .tif file name")
+    if len(a.maps) > 1 and out.suffix:
+        problems.append(f"-o {out}: with several maps, give a folder")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    from terrasketch.pipeline import TerrainPipeline
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    for m in a.maps:
+        result = pipe.generate(m, seed=a.seed)
+        base = out if len(a.maps) == 1 else out / Path(m).stem
+        print(f"wrote {_write_terrain(result, base, a, Path(m).stem)} and {base.with_suffix('.png')}")
+
+
+def cmd_variants(a) -> None:
+    problems = []
+    _check_units(a, problems)
+    if a.n < 1 or a.n > 64:
+        problems.append("-n must be 1..64")
+    if a.temperature < 0:
+        problems.append("--temperature must be >= 0")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    from terrasketch.pipeline import TerrainPipeline
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    results = pipe.variants(a.map, a.n, a.temperature, a.seed)
+    out = Path(a.output)
+    for i, r in enumerate(results):
+        _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}")
+    _sheet(results, [f"variant {i}" for i in range(len(results))], out / "variants.png", a)
+    print(f"wrote {len(results)} variants and {out / 'variants.png'}")
+
+
+def cmd_interpolate(a) -> None:
+    problems = []
+    _check_units(a, problems)
+    if not 2 <= a.steps <= 64:
+        problems.append("--steps must be 2..64")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    import numpy as np
+    from terrasketch.pipeline import TerrainPipeline
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    gammas = np.linspace(1.0, 0.0, a.steps)
+    results = pipe.interpolate(a.map_a, a.map_b, gammas)
+    out = Path(a.output)
+    for i, r in enumerate(results):
+        _write_terrain(r, out / f"step-{i:02d}", a, f"g={gammas[i]:.3f}")
+    _sheet(results, [f"g={g:.2f}" for g in gammas], out / "interpolation.png", a)
+    print(f"wrote {len(results)} steps and {out / 'interpolation.png'}")
 
 
 def cmd_train(a) -> None:
@@ -124,6 +239,9 @@ def cmd_train(a) -> None:
         cfg.bf16 = True
     out = Path(a.out) if a.out else Path("runs") / cfg.name
     history = run(cfg, out, resume=a.resume, progress=not a.quiet)
+    import os
+    if os.environ.get("RANK", "0") != "0":
+        return
     last = {k: v[-1] for k, v in history.items() if v}
     print(f"run {out}: " + "; ".join(f"{k} epoch {r['epoch']}" for k, r in last.items())
           + f"; model folder {out / 'model'}")
@@ -208,7 +326,8 @@ def cmd_data(a) -> None:
         print(f"wrote {contact_sheet(a.dataset, a.output, a.split, a.n, a.seed)}")
 
 
-COMMANDS = {"extract": cmd_extract, "data": cmd_data, "train": cmd_train}
+COMMANDS = {"extract": cmd_extract, "data": cmd_data, "train": cmd_train,
+            "generate": cmd_generate, "variants": cmd_variants, "interpolate": cmd_interpolate}
 
 
 def main(argv: list[str] | None = None) -> int:

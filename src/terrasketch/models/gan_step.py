@@ -39,9 +39,12 @@ def gan_step(generator: nn.Module, discriminator: nn.Module,
     fake = generator(cond)
 
     # (a) Discriminator: real vs. detached fake, so no gradient reaches G here.
+    # cond is detached too: when the conditioning path is trainable (the VAE decoder, in an
+    # ablation), D's own update must not push gradient into it.
     opt_d.zero_grad(set_to_none=True)
-    d_real = adversarial_loss(discriminator(cond, target), real=True)
-    d_fake = adversarial_loss(discriminator(cond, fake.detach()), real=False)
+    cond_d = cond.detach()
+    d_real = adversarial_loss(discriminator(cond_d, target), real=True)
+    d_fake = adversarial_loss(discriminator(cond_d, fake.detach()), real=False)
     d_loss = 0.5 * (d_real + d_fake)
     d_loss.backward()
     opt_d.step()

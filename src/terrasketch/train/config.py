@@ -25,6 +25,9 @@ class VAEStage:
     batch_size: int = 64
     epochs: int = 100
     max_steps_per_epoch: int | None = None
+    #: "map": reconstruct the topographic map (the method); "dem": decode the DEM directly
+    #: from the map's latent (the paper's "Only VAE" ablation; no stage 2)
+    target: str = "map"
 
 
 @dataclass
@@ -40,6 +43,14 @@ class GANStage:
     l1_weight: float = 100.0
     adv_weight: float = 1.0
     max_steps_per_epoch: int | None = None
+    #: "pix2pix": a U-Net generator + PatchGAN; "dem_decoder": a second VAE decoder emitting
+    #: DEMs from the frozen stage-1 encoder (the paper's "two VAEs" ablation)
+    kind: str = "pix2pix"
+    #: the generator's input: "vae" = the frozen VAE's decode(mu) (the method), "map" = the raw
+    #: map (TSynthNet, no VAE)
+    input: str = "vae"
+    #: let the cGAN's gradients train the VAE decoder too (encoder frozen; an ablation)
+    train_decoder: bool = False
 
 
 @dataclass
@@ -80,9 +91,36 @@ class TrainConfig:
                 problems.append(f"{stage}.batch_size must be at least 2 (BatchNorm)")
             if s.epochs < 0:
                 problems.append(f"{stage}.epochs must be >= 0")
+        if cfg.vae.target not in ("map", "dem"):
+            problems.append("vae.target must be 'map' or 'dem'")
+        if cfg.gan.kind not in ("pix2pix", "dem_decoder"):
+            problems.append("gan.kind must be 'pix2pix' or 'dem_decoder'")
+        if cfg.gan.input not in ("vae", "map"):
+            problems.append("gan.input must be 'vae' or 'map'")
+        if cfg.vae.target == "dem" and cfg.gan.epochs:
+            problems.append("a VAE that decodes DEMs (vae.target 'dem') has no stage 2: set gan.epochs 0")
+        if cfg.gan.input == "map" and cfg.vae.epochs:
+            problems.append("a generator fed the raw map (gan.input 'map') needs no VAE: set vae.epochs 0")
         if problems:
             raise TerrasketchError(f"{origin}: " + "; ".join(problems))
         return cfg
+
+    @property
+    def kind(self) -> str:
+        """Which row of the paper's comparison this config trains."""
+        if self.vae.target == "dem":
+            return "only_vae"
+        if self.gan.input == "map":
+            return "tsynthnet"
+        if self.gan.kind == "dem_decoder":
+            return "two_vaes"
+        return "vae_cgan"
+
+    @property
+    def parts(self) -> list[str]:
+        """The networks the exported model folder holds."""
+        return {"only_vae": ["vae"], "tsynthnet": ["generator"], "two_vaes": ["vae", "dem_decoder"],
+                "vae_cgan": ["vae", "generator"]}[self.kind]
 
 
 def shipped_configs() -> list[str]:

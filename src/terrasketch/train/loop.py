@@ -38,7 +38,7 @@ from terrasketch.data.dataset import PairDataset
 from terrasketch.errors import TerrasketchError
 from terrasketch.models import (PatchConfig, PatchDiscriminator, TopoVAE, UNetConfig,
                                 UNetGenerator, VAEConfig, dem_to_signed, gan_step, save_model,
-                                signed_to_dem, vae_loss)
+                                signed_to_dem, vae_dem_loss, vae_loss)
 from terrasketch.models.io import unwrap
 from terrasketch.render import grid, hillshade, save_png
 from terrasketch.train.checkpoint import load_state, save_state
@@ -53,23 +53,39 @@ def epoch_seed(seed: int, stage: str, epoch: int) -> int:
 
 # --------------------------------------------------------------------------- setup
 
-def build_models(cfg: TrainConfig):
-    vae = TopoVAE(VAEConfig(image_size=cfg.image_size, width=cfg.vae.width,
-                            latent_dim=cfg.vae.latent_dim))
-    g = UNetGenerator(UNetConfig(image_size=cfg.image_size, width=cfg.gan.width))
-    d = PatchDiscriminator(PatchConfig(image_size=cfg.image_size, width=cfg.gan.d_width))
-    return vae, g, d
+def build_models(cfg: TrainConfig) -> dict:
+    """The networks a config trains: ``vae``, ``g``, ``d`` always (in this order, so the
+    random initialisation is the same for every variant), ``dd`` (the second, DEM-emitting
+    VAE) for the two-VAEs ablation."""
+    vae_cfg = VAEConfig(image_size=cfg.image_size, width=cfg.vae.width, latent_dim=cfg.vae.latent_dim,
+                        out_channels=1 if cfg.vae.target == "dem" else 3)
+    nets = {"vae": TopoVAE(vae_cfg),
+            "g": UNetGenerator(UNetConfig(image_size=cfg.image_size, width=cfg.gan.width)),
+            "d": PatchDiscriminator(PatchConfig(image_size=cfg.image_size, width=cfg.gan.d_width))}
+    if cfg.gan.kind == "dem_decoder":
+        nets["dd"] = TopoVAE(VAEConfig(image_size=cfg.image_size, width=cfg.vae.width,
+                                       latent_dim=cfg.vae.latent_dim, out_channels=1))
+    return nets
 
 
-def build_optimisers(cfg: TrainConfig, vae, g, d):
-    opt_v = torch.optim.Adam(vae.parameters(), lr=cfg.vae.lr)
+def decoder_parameters(vae: TopoVAE) -> list:
+    return [*vae.from_latent.parameters(), *vae.decoder.parameters(), *vae.head.parameters()]
+
+
+def build_optimisers(cfg: TrainConfig, nets: dict):
     betas = (cfg.gan.beta1, cfg.gan.beta2)
-    opt_g = torch.optim.Adam(g.parameters(), lr=cfg.gan.lr, betas=betas)
-    opt_d = torch.optim.Adam(d.parameters(), lr=cfg.gan.lr, betas=betas)
-    scheds = {"vae": torch.optim.lr_scheduler.ExponentialLR(opt_v, cfg.vae.lr_decay),
-              "g": torch.optim.lr_scheduler.ExponentialLR(opt_g, cfg.gan.lr_decay),
-              "d": torch.optim.lr_scheduler.ExponentialLR(opt_d, cfg.gan.lr_decay)}
-    return {"vae": opt_v, "g": opt_g, "d": opt_d}, scheds
+    g_params = list(nets["g"].parameters())
+    if cfg.gan.train_decoder:
+        g_params += decoder_parameters(nets["vae"])
+    opts = {"vae": torch.optim.Adam(nets["vae"].parameters(), lr=cfg.vae.lr),
+            "g": torch.optim.Adam(g_params, lr=cfg.gan.lr, betas=betas),
+            "d": torch.optim.Adam(nets["d"].parameters(), lr=cfg.gan.lr, betas=betas)}
+    if "dd" in nets:
+        opts["dd"] = torch.optim.Adam(decoder_parameters(nets["dd"]), lr=cfg.vae.lr)
+    decay = {"vae": cfg.vae.lr_decay, "dd": cfg.vae.lr_decay}
+    scheds = {k: torch.optim.lr_scheduler.ExponentialLR(o, decay.get(k, cfg.gan.lr_decay))
+              for k, o in opts.items()}
+    return opts, scheds
 
 
 def _world() -> tuple[int, int]:
@@ -102,16 +118,23 @@ def _mean(rows: list[dict]) -> dict:
     return {k: float(np.mean([r[k] for r in rows])) for k in rows[0]} if rows else {}
 
 
+def _vae_losses(logits, maps, dems, mu, logvar, cfg: TrainConfig) -> dict:
+    if cfg.vae.target == "dem":
+        return vae_dem_loss(logits.float(), dems, mu.float(), logvar.float(), cfg.vae.gamma,
+                            reduction="mean")
+    return vae_loss(logits.float(), maps, mu.float(), logvar.float(), cfg.vae.alpha, cfg.vae.gamma,
+                    reduction="mean")
+
+
 def train_vae_epoch(vae, loader, opt, cfg: TrainConfig, bar=None) -> dict:
     vae.train()
     rows = []
-    for step, (maps, _) in enumerate(loader):
+    for step, (maps, dems) in enumerate(loader):
         if cfg.vae.max_steps_per_epoch is not None and step >= cfg.vae.max_steps_per_epoch:
             break
         with _autocast(cfg):
             logits, mu, logvar = vae(maps, return_logits=True)
-        losses = vae_loss(logits.float(), maps, mu.float(), logvar.float(), cfg.vae.alpha,
-                          cfg.vae.gamma, reduction="mean")
+        losses = _vae_losses(logits, maps, dems, mu, logvar, cfg)
         opt.zero_grad(set_to_none=True)
         losses["total"].backward()
         opt.step()
@@ -129,6 +152,17 @@ def vae_condition(vae, maps: torch.Tensor) -> torch.Tensor:
     return unwrap(vae).decode(mu)
 
 
+def condition(vae, maps: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    """What the generator sees: decode(mu) (frozen, or with the decoder trainable), or the map."""
+    if cfg.gan.input == "map":
+        return maps
+    if cfg.gan.train_decoder:
+        with torch.no_grad():
+            mu, _ = unwrap(vae).encode(maps)
+        return unwrap(vae).decode(mu)
+    return vae_condition(vae, maps)
+
+
 def train_gan_epoch(vae, g, d, loader, opt_g, opt_d, cfg: TrainConfig, bar=None) -> dict:
     vae.eval()
     g.train()
@@ -137,7 +171,7 @@ def train_gan_epoch(vae, g, d, loader, opt_g, opt_d, cfg: TrainConfig, bar=None)
     for step, (maps, dems) in enumerate(loader):
         if cfg.gan.max_steps_per_epoch is not None and step >= cfg.gan.max_steps_per_epoch:
             break
-        cond = vae_condition(vae, maps)
+        cond = condition(vae, maps, cfg)
         with _autocast(cfg):
             losses = gan_step(g, d, opt_g, opt_d, cond, dem_to_signed(dems),
                               l1_weight=cfg.gan.l1_weight, adv_weight=cfg.gan.adv_weight)
@@ -149,25 +183,72 @@ def train_gan_epoch(vae, g, d, loader, opt_g, opt_d, cfg: TrainConfig, bar=None)
     return _mean(rows)
 
 
+def freeze_encoder(dd: TopoVAE, vae: TopoVAE) -> None:
+    """The two-VAEs ablation: the second VAE borrows the stage-1 encoder, frozen."""
+    for name in ("encoder", "to_mu", "to_logvar"):
+        getattr(dd, name).load_state_dict(getattr(vae, name).state_dict())
+        for p in getattr(dd, name).parameters():
+            p.requires_grad_(False)
+
+
+def train_dem_decoder_epoch(dd, loader, opt, cfg: TrainConfig, bar=None) -> dict:
+    dd.train()
+    for name in ("encoder", "to_mu", "to_logvar"):
+        getattr(dd, name).eval()  # frozen: no BatchNorm statistics updates either
+    rows = []
+    for step, (maps, dems) in enumerate(loader):
+        if cfg.gan.max_steps_per_epoch is not None and step >= cfg.gan.max_steps_per_epoch:
+            break
+        with _autocast(cfg):
+            logits, mu, logvar = dd(maps, return_logits=True)
+        losses = vae_dem_loss(logits.float(), dems, mu.float(), logvar.float(), cfg.vae.gamma,
+                              reduction="mean")
+        opt.zero_grad(set_to_none=True)
+        losses["bce"].backward()  # the KL term is constant: the encoder is frozen
+        opt.step()
+        rows.append({"dd_" + k: v.item() for k, v in losses.items()})
+        if bar is not None:
+            bar.update(1)
+            bar.set_postfix(bce=f"{rows[-1]['dd_bce']:.4f}")
+    return _mean(rows)
+
+
 @torch.no_grad()
-def validate(vae, g, loader, cfg: TrainConfig, with_gan: bool) -> tuple[dict, tuple | None]:
-    """Validation losses (VAE on mu, no sampling; generator in eval mode) and one batch of
+def predict_heights(nets: dict, maps: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    """DEMs in 0..1 (``B x 1 x S x S``) from maps, by the config's variant (z = mu)."""
+    vae = unwrap(nets["vae"])
+    kind = cfg.kind
+    if kind == "tsynthnet":
+        return signed_to_dem(unwrap(nets["g"])(maps)).clamp(0, 1)
+    mu, _ = vae.encode(maps)
+    if kind == "only_vae":
+        return vae.decode(mu)
+    if kind == "two_vaes":
+        return unwrap(nets["dd"]).decode(mu)
+    return signed_to_dem(unwrap(nets["g"])(vae.decode(mu))).clamp(0, 1)
+
+
+@torch.no_grad()
+def validate(nets: dict, loader, cfg: TrainConfig, with_dem: bool) -> tuple[dict, tuple | None]:
+    """Validation losses (z = mu, no sampling; networks in eval mode) and one batch of
     pictures (maps, reconstructions, generated DEMs, true DEMs)."""
-    vae.eval()
-    g.eval()
+    for m in nets.values():
+        m.eval()
+    vae = unwrap(nets["vae"])
     rows, first = [], None
     for i, (maps, dems) in enumerate(loader):
         if i >= cfg.val_batches:
             break
-        mu, logvar = unwrap(vae).encode(maps)
-        logits = unwrap(vae).decode_logits(mu)
-        losses = {f"val_{k}": float(v) for k, v in
-                  vae_loss(logits, maps, mu, logvar, cfg.vae.alpha, cfg.vae.gamma,
-                           reduction="mean").items()}
-        recon = torch.sigmoid(logits)
+        losses, recon = {}, None
+        if cfg.kind != "tsynthnet":
+            mu, logvar = vae.encode(maps)
+            logits = vae.decode_logits(mu)
+            losses = {f"val_{k}": float(v) for k, v in
+                      _vae_losses(logits, maps, dems, mu, logvar, cfg).items()}
+            recon = torch.sigmoid(logits) if cfg.vae.target == "map" else None
         gen = None
-        if with_gan:
-            gen = signed_to_dem(unwrap(g)(recon))
+        if with_dem:
+            gen = predict_heights(nets, maps, cfg)
             err = gen - dems
             losses["val_l1"] = float(err.abs().mean())
             losses["val_rmse"] = float(err.pow(2).mean().sqrt())
@@ -182,11 +263,12 @@ def val_picture(batch, n: int = 4) -> np.ndarray:
     cells, labels = [], []
     to_img = lambda t: (t.permute(1, 2, 0).clamp(0, 1).numpy() * 255).astype(np.uint8)
     for i in range(min(n, maps.shape[0])):
-        row = [to_img(maps[i]), to_img(recon[i])]
+        row = [to_img(maps[i]), to_img(recon[i]) if recon is not None else np.zeros_like(to_img(maps[i]))]
         row.append(hillshade(gen[i, 0].numpy()) if gen is not None else np.zeros_like(row[0]))
         row.append(hillshade(dems[i, 0].numpy()))
         cells.extend(row)
-        labels.extend(["map", "VAE recon", "generated" if gen is not None else "(stage 2)", "truth"])
+        labels.extend(["map", "VAE recon" if recon is not None else "(no map recon)",
+                       "generated" if gen is not None else "(stage 2)", "truth"])
     return grid(cells, 4, labels)
 
 
@@ -220,18 +302,21 @@ def pipeline_extra(cfg: TrainConfig, ds: PairDataset) -> dict:
                                  "maps to (y + 1) / 2; metres = min + h * (max - min)",
                 "typical_relief_m": float(np.median(ranges)) if ranges else None,
                 "typical_pixel_size_m": float(np.median(px)) if px else None},
-        "training": {"config": cfg.name, "dataset": str(ds.store.root),
-                     "train_patches": len(recs)},
+        "training": {"config": cfg.name, "dataset": cfg.dataset, "train_patches": len(recs),
+                     "dataset_counts": ds.store.manifest.get("counts")},
     }
 
 
-def export_model(run_dir: Path, vae, g, extra: dict, history: dict) -> Path:
+def export_model(run_dir: Path, nets: dict, cfg: TrainConfig, extra: dict, history: dict) -> Path:
+    """The self-describing model folder: the parts trained so far, and ``pipeline.json``."""
     folder = run_dir / "model"
-    save_model(unwrap(vae), folder / "vae", extra=extra)
-    if history.get("gan"):
-        save_model(unwrap(g), folder / "generator", extra=extra)
-    write_json(folder / "pipeline.json", {"format": 1, "class": "TerrainPipeline",
-                                          "stages": ["vae", "generator"] if history.get("gan") else ["vae"],
+    names = {"vae": "vae", "generator": "g", "dem_decoder": "dd"}
+    done = [p for p in cfg.parts
+            if (p == "vae" and history["vae"]) or (p != "vae" and history["gan"])]
+    for part in done:
+        save_model(unwrap(nets[names[part]]), folder / part, extra=extra)
+    write_json(folder / "pipeline.json", {"format": 1, "class": "TerrainPipeline", "kind": cfg.kind,
+                                          "stages": done, "complete": done == cfg.parts,
                                           **extra, "epochs": {k: len(v) for k, v in history.items()}})
     return folder
 
@@ -268,16 +353,17 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
     run_dir = Path(run_dir)
     try:
         torch.manual_seed(cfg.seed)
-        vae, g, d = build_models(cfg)
-        opts, scheds = build_optimisers(cfg, vae, g, d)
+        nets = build_models(cfg)
+        opts, scheds = build_optimisers(cfg, nets)
         history = {"vae": [], "gan": []}
         if resume:
             state = load_state(run_dir)
             if state["config"] != cfg.to_dict():
                 raise TerrasketchError(f"{run_dir} was started with another config; resume with "
                                        "the same config or use another --out")
-            for name, mod in (("vae", vae), ("g", g), ("d", d)):
+            for name, mod in nets.items():
                 mod.load_state_dict(state["models"][name])
+            for name in opts:
                 opts[name].load_state_dict(state["optimisers"][name])
                 scheds[name].load_state_dict(state["schedulers"][name])
             history = state["history"]
@@ -294,14 +380,13 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
         if train_ds.store.size != cfg.image_size:
             raise TerrasketchError(f"{data_root} holds {train_ds.store.size} px patches, the config "
                                    f"wants {cfg.image_size}")
-        if len(train_ds) < cfg.vae.batch_size or len(val_ds) == 0:
+        if len(train_ds) < max(cfg.vae.batch_size, cfg.gan.batch_size) or len(val_ds) == 0:
             raise TerrasketchError(f"{data_root} has too few patches ({len(train_ds)} train, "
                                    f"{len(val_ds)} val) for this config")
         extra = pipeline_extra(cfg, train_ds)
         val_loader = DataLoader(val_ds, batch_size=16, shuffle=False)
-        tv, tg, td = vae, g, d
-        if world > 1:
-            tv, tg, td = DDP(vae), DDP(g), DDP(d)
+        vae = nets["vae"]
+        wrapped = {k: DDP(m) if world > 1 else m for k, m in nets.items()}
 
         for stage, total in (("vae", cfg.vae.epochs), ("gan", cfg.gan.epochs)):
             s_cfg = cfg.vae if stage == "vae" else cfg.gan
@@ -315,31 +400,37 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
                 with tqdm(total=steps, desc=f"{stage} {epoch + 1}/{total}", unit="batch",
                           disable=not progress or rank != 0, leave=False) as bar:
                     if stage == "vae":
-                        row = train_vae_epoch(tv, loader, opts["vae"], cfg, bar)
+                        row = train_vae_epoch(wrapped["vae"], loader, opts["vae"], cfg, bar)
                         scheds["vae"].step()
+                    elif cfg.gan.kind == "dem_decoder":
+                        if epoch == 0:
+                            freeze_encoder(nets["dd"], vae)
+                        row = train_dem_decoder_epoch(wrapped["dd"], loader, opts["dd"], cfg, bar)
+                        scheds["dd"].step()
                     else:
-                        row = train_gan_epoch(vae, tg, td, loader, opts["g"], opts["d"], cfg, bar)
+                        row = train_gan_epoch(vae, wrapped["g"], wrapped["d"], loader, opts["g"],
+                                              opts["d"], cfg, bar)
                         scheds["g"].step()
                         scheds["d"].step()
-                val, pics = validate(vae, g, val_loader, cfg, with_gan=stage == "gan")
+                dem_ready = stage == "gan" or cfg.kind == "only_vae"
+                val, pics = validate(nets, val_loader, cfg, with_dem=dem_ready)
                 row = {"epoch": epoch + 1, **row, **val,
-                       "lr": opts["vae" if stage == "vae" else "g"].param_groups[0]["lr"],
+                       "lr": opts["vae" if stage == "vae" else ("dd" if "dd" in opts else "g")].param_groups[0]["lr"],
                        "seconds": round(time.perf_counter() - t0, 2)}
                 history[stage].append(row)
                 if rank == 0:
                     save_state(run_dir, {
                         "config": cfg.to_dict(), "history": history,
-                        "models": {"vae": unwrap(vae).state_dict(), "g": unwrap(g).state_dict(),
-                                   "d": unwrap(d).state_dict()},
+                        "models": {k: unwrap(m).state_dict() for k, m in nets.items()},
                         "optimisers": {k: o.state_dict() for k, o in opts.items()},
                         "schedulers": {k: s.state_dict() for k, s in scheds.items()}})
                     _write_csv(run_dir / f"{stage}_log.csv", history[stage])
                     save_png(run_dir / "val" / f"{stage}-epoch-{epoch + 1:03d}.png", val_picture(pics))
-                    export_model(run_dir, vae, g, extra, history)
+                    export_model(run_dir, nets, cfg, extra, history)
                     if progress:
                         shown = ", ".join(f"{k} {v:.4g}" for k, v in row.items()
                                           if k in ("total", "kl", "val_total", "g_l1", "g_adv",
-                                                   "d_loss", "val_l1", "seconds"))
+                                                   "d_loss", "dd_bce", "val_l1", "seconds"))
                         print(f"{stage} epoch {epoch + 1}/{total}: {shown}", flush=True)
                 if stop_after == (stage, epoch + 1):
                     return history

@@ -1,0 +1,115 @@
+"""The inference API and commands on the shipped, trained model."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import rasterio
+import torch
+from PIL import Image
+
+from terrasketch.data.store import DatasetStore
+from terrasketch.errors import TerrasketchError
+from terrasketch.sketch import RIDGE, VALLEY
+from terrasketch.sketch.drawing import load_map, resize_map
+
+
+@pytest.fixture(scope="module")
+def val_maps(tiny_dataset):
+    store = DatasetStore(tiny_dataset)
+    return [store.pair(r)[0] for r in store.records("val")[:2]]
+
+
+def test_generate_is_deterministic_and_sized_like_the_input(shipped_pipeline, val_maps):
+    m = np.asarray(Image.fromarray(val_maps[0]).resize((200, 200), Image.NEAREST))
+    a = shipped_pipeline.generate(m)
+    b = shipped_pipeline.generate(Image.fromarray(m))
+    assert a.height.shape == (200, 200) and a.height.dtype == np.float32
+    assert np.array_equal(a.height, b.height)
+    assert 0 <= a.height.min() and a.height.max() <= 1 and a.height.std() > 0.01
+    metres = a.metres(500, 2500)
+    assert metres.dtype == np.float32 and metres.min() >= 500 - 1e-3 and metres.max() <= 2500 + 1e-3
+
+
+def test_seeds_repeat_and_differ(shipped_pipeline, val_maps):
+    p = shipped_pipeline
+    v1 = p.variants(val_maps[0], 3, seed=5)
+    v2 = p.variants(val_maps[0], 3, seed=5)
+    v3 = p.variants(val_maps[0], 3, seed=6)
+    for x, y in zip(v1, v2):
+        assert np.array_equal(x.height, y.height)
+    assert np.abs(v1[0].height - v3[0].height).mean() > 1e-4
+    assert np.abs(v1[0].height - v1[1].height).mean() > 1e-4
+    cold = p.variants(val_maps[0], 2, temperature=0.0, seed=1)
+    assert np.allclose(cold[0].height, p.generate(val_maps[0]).height, atol=1e-5)
+    assert np.array_equal(p.generate(val_maps[0], seed=3).height, p.variants(val_maps[0], 1, seed=3)[0].height)
+
+
+def test_interpolation_endpoints_are_the_decoded_means(shipped_pipeline, val_maps):
+    p = shipped_pipeline
+    a, b = val_maps
+    frames = p.interpolate(a, b, [1.0, 0.5, 0.0])
+    mu_a, _ = p.encode(a)
+    mu_b, _ = p.encode(b)
+    da, db = p.decode(mu_a, a.shape[:2])[0], p.decode(mu_b, b.shape[:2])[0]
+    assert np.allclose(frames[0].height, da.height, atol=1e-5)
+    assert np.allclose(frames[-1].height, db.height, atol=1e-5)
+    assert not np.allclose(frames[1].height, da.height, atol=1e-3)
+
+
+def test_resized_maps_keep_thin_unbroken_strokes(shipped_pipeline, val_maps):
+    from scipy import ndimage
+    big = np.asarray(Image.fromarray(val_maps[0]).resize((600, 600), Image.NEAREST))
+    small = resize_map(big, shipped_pipeline.size)
+    for ch in (RIDGE, VALLEY):
+        src = val_maps[0][..., ch] > 0
+        if not src.any():
+            continue
+        out = small[..., ch] > 0
+        _, n_src = ndimage.label(big[..., ch] > 0, np.ones((3, 3)))
+        _, n_out = ndimage.label(out, np.ones((3, 3)))
+        assert n_out <= n_src  # nothing broken into pieces
+        assert out.mean() < 0.08 and ndimage.binary_erosion(out, np.ones((5, 5))).sum() == 0
+
+
+def test_bad_maps_are_refused(shipped_pipeline, tmp_path):
+    with pytest.raises(TerrasketchError, match="HxWx3 uint8"):
+        shipped_pipeline.generate(np.zeros((64, 64), np.float32))
+    (tmp_path / "x.png").write_text("not an image")
+    with pytest.raises(TerrasketchError, match="not a readable image"):
+        load_map(tmp_path / "x.png")
+
+
+def _run(*args):
+    return subprocess.run([sys.executable, "-m", "terrasketch", *map(str, args)],
+                          capture_output=True, text=True)
+
+
+def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_path):
+    Image.fromarray(val_maps[0]).save(tmp_path / "a.png")
+    Image.fromarray(val_maps[1]).save(tmp_path / "b.png")
+    r = _run("generate", tmp_path / "a.png", "-o", tmp_path / "a.tif", "--min-elevation", 100,
+             "--max-elevation", 1900, "--pixel-size", 30)
+    assert r.returncode == 0, r.stderr
+    with rasterio.open(tmp_path / "a.tif") as src:
+        z = src.read(1)
+        assert src.dtypes[0] == "float32" and z.shape == val_maps[0].shape[:2]
+        assert src.transform.a == 30 and src.transform.e == -30
+    assert 100 - 1e-3 <= z.min() and z.max() <= 1900 + 1e-3 and z.max() - z.min() > 100
+    assert (tmp_path / "a.png").exists()
+    r = _run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
+    assert r.returncode == 0, r.stderr
+    assert sorted(p.name for p in (tmp_path / "many").glob("*.tif")) == ["a.tif", "b.tif"]
+    r = _run("variants", tmp_path / "a.png", "-n", 3, "-o", tmp_path / "var", "--seed", 2)
+    assert r.returncode == 0 and len(list((tmp_path / "var").glob("*.tif"))) == 3
+    assert (tmp_path / "var" / "variants.png").exists()
+    r = _run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "--steps", 4, "-o", tmp_path / "int")
+    assert r.returncode == 0 and len(list((tmp_path / "int").glob("step-*.tif"))) == 4
+
+
+def test_generate_cli_errors(tmp_path):
+    r = _run("generate", tmp_path / "missing.png", "-o", tmp_path / "x.tif", "--max-elevation", -5)
+    assert r.returncode == 2 and "no such map file" in r.stderr and "--max-elevation" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "x.tif").exists()

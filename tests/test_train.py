@@ -1,0 +1,133 @@
+"""Training on real patches: loss goes down, resume after kill -9 is exact, DDP matches."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import torch
+from safetensors.torch import load_file
+
+from terrasketch.data.dataset import PairDataset
+from terrasketch.errors import TerrasketchError
+from terrasketch.models import TopoVAE, VAEConfig, vae_loss
+from terrasketch.train import load_config, run
+from terrasketch.train.checkpoint import load_state
+
+
+def _cfg(dataset, **vae):
+    cfg = load_config("tiny")
+    cfg.dataset = str(dataset)
+    for k, v in vae.items():
+        setattr(cfg.vae, k, v)
+    return cfg
+
+
+def test_a_few_steps_on_real_patches_lower_the_loss(tiny_dataset):
+    torch.manual_seed(0)
+    ds = PairDataset(tiny_dataset, "train", augment=False)
+    maps = torch.stack([ds[i][0] for i in range(8)])
+    vae = TopoVAE(VAEConfig(image_size=64, width=0.125, latent_dim=16)).train()
+    opt = torch.optim.Adam(vae.parameters(), lr=1e-3)
+    losses = []
+    for _ in range(15):
+        logits, mu, logvar = vae(maps, return_logits=True)
+        loss = vae_loss(logits, maps, mu, logvar, reduction="mean")["total"]
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+        losses.append(loss.item())
+    assert losses[-1] < 0.9 * losses[0], losses
+
+
+def test_run_writes_logs_grids_checkpoint_and_model(tiny_dataset, tmp_path):
+    history = run(_cfg(tiny_dataset), tmp_path / "run", progress=False)
+    assert len(history["vae"]) == 2 and len(history["gan"]) == 2
+    rows = list(csv.DictReader(open(tmp_path / "run" / "gan_log.csv")))
+    assert [int(r["epoch"]) for r in rows] == [1, 2]
+    assert {"d_loss", "g_adv", "g_l1", "val_l1"} <= set(rows[0])
+    assert (tmp_path / "run" / "val" / "gan-epoch-002.png").exists()
+    for part in ("vae", "generator"):
+        assert (tmp_path / "run" / "model" / part / "model.safetensors").exists()
+    state = load_state(tmp_path / "run")
+    assert state["history"] == history
+    with pytest.raises(TerrasketchError, match="--resume"):
+        run(_cfg(tiny_dataset), tmp_path / "run", progress=False)
+
+
+def _train_cmd(config, out, *extra):
+    return [sys.executable, "-m", "terrasketch", "train", str(config), "-o", str(out), "--quiet", *extra]
+
+
+def _weights(run_dir):
+    return {part: load_file(run_dir / "model" / part / "model.safetensors")
+            for part in ("vae", "generator")}
+
+
+def test_resume_after_kill_9_ends_with_the_same_weights(tiny_dataset, tmp_path):
+    import json
+    cfg = _cfg(tiny_dataset)
+    cfg.vae.epochs, cfg.gan.epochs = 3, 3
+    path = tmp_path / "cfg.json"
+    path.write_text(json.dumps(cfg.to_dict()))
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(_train_cmd(path, tmp_path / "straight"), check=True, env=env, capture_output=True)
+
+    proc = subprocess.Popen(_train_cmd(path, tmp_path / "killed"), env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    ckpt = tmp_path / "killed" / "checkpoint.pt"
+    deadline = time.time() + 120
+    while time.time() < deadline and proc.poll() is None:
+        if ckpt.exists():
+            try:
+                if len(load_state(tmp_path / "killed")["history"]["vae"]) >= 2:
+                    break
+            except TerrasketchError:
+                pass
+        time.sleep(0.05)
+    assert proc.poll() is None, "training ended before it could be killed"
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = load_state(tmp_path / "killed")["history"]
+    assert len(done["gan"]) < 3  # really interrupted
+    r = subprocess.run(_train_cmd(path, tmp_path / "killed", "--resume"), env=env, capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
+    a, b = _weights(tmp_path / "straight"), _weights(tmp_path / "killed")
+    for part in a:
+        assert a[part].keys() == b[part].keys()
+        for k in a[part]:
+            assert torch.equal(a[part][k], b[part][k]), (part, k)
+
+
+def test_ddp_with_two_gloo_processes_matches_one_process(tiny_dataset, tmp_path):
+    import json
+    cfg = _cfg(tiny_dataset)
+    path = tmp_path / "cfg.json"
+    path.write_text(json.dumps(cfg.to_dict()))
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    subprocess.run(_train_cmd(path, tmp_path / "one"), check=True, env=env, capture_output=True)
+    torchrun = [sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2",
+                "--master_port", "29517", "-m", "terrasketch", "train", str(path),
+                "-o", str(tmp_path / "two"), "--quiet"]
+    r = subprocess.run(torchrun, env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    for log, keys in (("vae_log.csv", ("total", "val_total")), ("gan_log.csv", ("g_l1", "d_loss"))):
+        one = list(csv.DictReader(open(tmp_path / "one" / log)))
+        two = list(csv.DictReader(open(tmp_path / "two" / log)))
+        assert len(one) == len(two) == 2
+        for r1, r2 in zip(one, two):
+            for k in keys:
+                assert float(r2[k]) == pytest.approx(float(r1[k]), rel=0.05), (log, k)
+
+
+def test_config_errors_are_clear(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"vae": {"widht": 0.5}}')
+    with pytest.raises(TerrasketchError, match="unknown 'vae' key"):
+        load_config(str(bad))
+    with pytest.raises(TerrasketchError, match="no such config"):
+        load_config("nonexistent-config")
