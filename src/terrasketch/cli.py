@@ -142,7 +142,52 @@ def _parser() -> argparse.ArgumentParser:
     it.add_argument("--steps", type=int, default=6, help="frames from A to B inclusive (default 6)")
     it.add_argument("-o", "--output", required=True, metavar="DIR")
     model_options(it)
+    ev = sub.add_parser("evaluate", help="score a model on held-out real terrain, or run the comparison",
+                        description="Generate every test patch from its map and compare with the true DEM "
+                        "(MSE 0..255, paper-protocol MSE, RMSE/MAE in metres, slope error, SSIM, sketch F1, "
+                        "band agreement). --compare trains and evaluates every row of the paper's table.")
+    ev.add_argument("-o", "--output", required=True, metavar="DIR")
+    ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    ev.add_argument("--dataset", metavar="DIR", help="dataset (default: the model's training dataset)")
+    ev.add_argument("--split", default="test", choices=["train", "val", "test"])
+    ev.add_argument("--limit", type=int, default=None, help="evaluate only the first N patches")
+    ev.add_argument("--no-studies", action="store_true", help="skip the variant and interpolation studies")
+    ev.add_argument("--compare", action="store_true", help="train and evaluate every row of the comparison")
+    ev.add_argument("--config", default="cpu-128", help="--compare: the base config (default cpu-128)")
+    ev.add_argument("--budget", type=float, default=1.0,
+                    help="--compare: fraction of the base config's epochs each row trains (default 1)")
+    ev.add_argument("--rows", help="--compare: comma-separated subset of rows")
     return ap
+
+
+def cmd_evaluate(a) -> None:
+    problems = []
+    if a.budget <= 0:
+        problems.append("--budget must be positive")
+    if a.limit is not None and a.limit < 1:
+        problems.append("--limit must be at least 1")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    if a.compare:
+        from terrasketch.evaluate.compare import ROWS, compare
+        rows = a.rows.split(",") if a.rows else None
+        unknown = [r for r in rows or [] if r not in [x[0] for x in ROWS]]
+        if unknown:
+            raise TerrasketchError(f"unknown row(s) {', '.join(unknown)}; rows: {', '.join(x[0] for x in ROWS)}")
+        table = compare(a.output, a.config, a.budget, rows, a.dataset, limit=a.limit)
+        from terrasketch.evaluate.compare import markdown_table
+        print(markdown_table(table))
+        return
+    from terrasketch.evaluate.run import evaluate_to
+    from terrasketch.pipeline import TerrainPipeline
+    from terrasketch.train.loop import resolve_dataset
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    dataset = a.dataset or resolve_dataset(pipe.info.get("training", {}).get("dataset", "default"), pipe.size)
+    s = evaluate_to(a.output, pipe, dataset, a.split, studies=not a.no_studies, limit=a.limit)
+    for k in ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1", "band_agreement"):
+        m = s["metrics"][k]
+        print(f"{k:15s} mean {m['mean']:.4g}  median {m['median']:.4g}  95% CI [{m['ci_low']:.4g}, {m['ci_high']:.4g}]")
+    print(f"{s['patches']} patches; {Path(a.output) / 'patches.csv'}, {Path(a.output) / 'summary.json'}")
 
 
 def _check_units(a, problems: list[str]) -> None:
@@ -327,7 +372,7 @@ def cmd_data(a) -> None:
 
 
 COMMANDS = {"extract": cmd_extract, "data": cmd_data, "train": cmd_train,
-            "generate": cmd_generate, "variants": cmd_variants, "interpolate": cmd_interpolate}
+            "generate": cmd_generate, "evaluate": cmd_evaluate, "variants": cmd_variants, "interpolate": cmd_interpolate}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,51 @@
+"""Evaluation end to end: the comparison on the tiny config, and one model's evaluation."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+import torch
+from safetensors.torch import load_file
+
+from terrasketch.evaluate.compare import ROWS, compare, row_config
+from terrasketch.train import load_config, run
+
+
+@pytest.fixture(scope="module")
+def tiny_cfg(tiny_dataset, tmp_path_factory):
+    cfg = load_config("tiny").to_dict()
+    cfg["dataset"] = str(tiny_dataset)
+    cfg["vae"]["max_steps_per_epoch"] = cfg["gan"]["max_steps_per_epoch"] = 2
+    path = tmp_path_factory.mktemp("cfg") / "tiny.json"
+    path.write_text(json.dumps(cfg))
+    return path
+
+
+def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
+    table = compare(tmp_path / "cmp", str(tiny_cfg), budget=1.0, progress=False)
+    assert [r["row"] for r in table["rows"]] == [r[0] for r in ROWS]
+    for r in table["rows"]:
+        for m in ("mse_255", "rmse_m", "sketch_f1", "band_agreement"):
+            s = r[m]
+            assert s["n"] == table["test_patches"] and s["ci_low"] <= s["mean"] <= s["ci_high"]
+    for f in ("table.json", "table.md", "bars.png", "samples.png", "vae_cgan/patches.csv"):
+        assert (tmp_path / "cmp" / f).exists()
+    assert table["rows"][0]["mse_255"]["mean"] != table["rows"][2]["mse_255"]["mean"]
+
+    # a row seeded from the shared stage 1 ends exactly where training it alone ends
+    cfg = row_config(load_config(str(tiny_cfg)), ROWS[6][2], 1.0, "l1_only")
+    run(cfg, tmp_path / "alone", progress=False)
+    a = load_file(tmp_path / "alone" / "model" / "generator" / "model.safetensors")
+    b = load_file(tmp_path / "cmp" / "runs" / "l1_only" / "model" / "generator" / "model.safetensors")
+    assert all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_evaluate_command_on_the_shipped_model(tiny_dataset, tmp_path, shipped_pipeline):
+    r = subprocess.run([sys.executable, "-m", "terrasketch", "evaluate", "-o", tmp_path / "ev",
+                        "--limit", "4", "--no-studies"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    s = json.loads((tmp_path / "ev" / "summary.json").read_text())
+    assert s["patches"] == 4 and s["kind"] == "vae_cgan"
+    assert 0 <= s["metrics"]["band_agreement"]["mean"] <= 1
+    assert "rmse_m" in r.stdout
