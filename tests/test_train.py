@@ -131,3 +131,12 @@ def test_config_errors_are_clear(tmp_path):
         load_config(str(bad))
     with pytest.raises(TerrasketchError, match="no such config"):
         load_config("nonexistent-config")
+
+
+def test_bf16_autocast_trains(tiny_dataset, tmp_path):
+    cfg = _cfg(tiny_dataset)
+    cfg.bf16 = True
+    cfg.vae.epochs = cfg.gan.epochs = 1
+    history = run(cfg, tmp_path / "bf16", progress=False)
+    assert all(torch.isfinite(torch.tensor(v)) for v in history["gan"][0].values())
+    assert (tmp_path / "bf16" / "model" / "generator" / "model.safetensors").exists()

@@ -1,4 +1,5 @@
-"""Atomic file output: write to a temporary file beside the target, then rename.
+"""File helpers: atomic output (write to a temporary file beside the target, then rename),
+and file checksums.
 
 An interrupted or failed write leaves the old file (or no file) in place, never a
 half-written one.
@@ -7,6 +8,7 @@ half-written one.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import json
 import os
 import tempfile
@@ -49,3 +51,12 @@ def write_npy(target: str | os.PathLike, array: np.ndarray) -> None:
     with atomic_path(target) as tmp:
         with open(tmp, "wb") as f:
             np.save(f, array)
+
+
+def sha256_file(path: str | os.PathLike) -> str:
+    """Hex SHA-256 of a file's bytes, read in 1 MiB blocks."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()

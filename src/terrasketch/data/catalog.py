@@ -23,7 +23,7 @@ from pathlib import Path
 
 from affine import Affine
 
-from terrasketch.atomic import atomic_path
+from terrasketch.atomic import atomic_path, sha256_file
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import RASTER_SUFFIXES, Dem, read_dem
 
@@ -83,14 +83,6 @@ def get_source(name: str) -> Source:
 
 def local_path(source: Source) -> Path:
     return cache_dir() / "sources" / source.name / Path(source.path).name
-
-
-def sha256_file(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def fetch(name: str, quiet: bool = False) -> Path:

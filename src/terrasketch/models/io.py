@@ -18,7 +18,6 @@ load rather than silently mixing two models). Training resume state is not store
 from __future__ import annotations
 
 import dataclasses
-import hashlib
 import json
 import os
 from dataclasses import dataclass, field
@@ -30,7 +29,7 @@ from safetensors import SafetensorError
 from safetensors.torch import load_file, save_file
 from torch import nn
 
-from terrasketch.atomic import atomic_path, write_json
+from terrasketch.atomic import atomic_path, sha256_file, write_json
 from terrasketch.errors import TerrasketchError
 from terrasketch.models.pix2pix import PatchDiscriminator, UNetGenerator
 from terrasketch.models.vae import TopoVAE
@@ -73,14 +72,6 @@ def _clean_key(key: str) -> str:
     return ".".join(part for part in key.split(".") if part != "_orig_mod")
 
 
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def save_model(module: nn.Module, folder: str | os.PathLike, extra: dict | None = None) -> Path:
     """Write ``module`` (any registered class, possibly DDP/compile-wrapped) to ``folder``.
 
@@ -110,7 +101,7 @@ def save_model(module: nn.Module, folder: str | os.PathLike, extra: dict | None 
         "config": dataclasses.asdict(model.config),
         "extra": extra,
         "num_parameters": sum(p.numel() for p in model.parameters()),
-        "weights_sha256": _sha256(weights),
+        "weights_sha256": sha256_file(weights),
     })
     return folder
 
@@ -168,7 +159,7 @@ def load_model(folder: str | os.PathLike, device: str | torch.device = "cpu") ->
     weights = folder / WEIGHTS_FILE
     if not weights.is_file():
         raise TerrasketchError(f"model folder {folder} has no {WEIGHTS_FILE}")
-    if info.weights_sha256 is not None and _sha256(weights) != info.weights_sha256:
+    if info.weights_sha256 is not None and sha256_file(weights) != info.weights_sha256:
         raise TerrasketchError(f"{weights} is not the file {CONFIG_FILE} was written with "
                                f"(checksum differs): weights do not match config")
     model = build_model(info.class_name, info.config)
