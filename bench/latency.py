@@ -37,10 +37,13 @@ def median_ms(fn, repeats: int) -> float:
     return statistics.median(times)
 
 
-@torch.inference_mode()
 def networks(vae, g, size: int):
     x = torch.rand(1, 3, size, size)
-    return lambda: g(vae.decode(vae.encode(x)[0]))
+
+    @torch.inference_mode()
+    def fn():
+        return g(vae.decode(vae.encode(x)[0]))
+    return fn
 
 
 def main() -> None:

@@ -38,3 +38,14 @@ def tiny_dataset(tmp_path_factory):
 def shipped_pipeline():
     from terrasketch import TerrainPipeline
     return TerrainPipeline.from_pretrained()
+
+
+@pytest.fixture(scope="session")
+def dataset_128(tmp_path_factory):
+    """A real 128 px dataset (the shipped model's size) from the SRTM fixture: a few patches."""
+    from terrasketch.data.build import BuildParams, build_dataset
+    out = tmp_path_factory.mktemp("ds128") / "ds"
+    build_dataset(out, [str(SRTM)], BuildParams(size=128, stride=128, block_patches=1, buffer=0,
+                                                min_relief=50, val_fraction=0.25, test_fraction=0.25),
+                  workers=1, progress=False)
+    return out

@@ -41,11 +41,23 @@ def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
-def test_evaluate_command_on_the_shipped_model(tiny_dataset, tmp_path, shipped_pipeline):
+def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pipeline):
     r = subprocess.run([sys.executable, "-m", "terrasketch", "evaluate", "-o", tmp_path / "ev",
-                        "--limit", "4", "--no-studies"], capture_output=True, text=True)
+                        "--dataset", dataset_128, "--split", "train", "--no-studies"],
+                       capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     s = json.loads((tmp_path / "ev" / "summary.json").read_text())
-    assert s["patches"] == 4 and s["kind"] == "vae_cgan"
+    assert s["patches"] >= 2 and s["kind"] == "vae_cgan"
     assert 0 <= s["metrics"]["band_agreement"]["mean"] <= 1
-    assert "rmse_m" in r.stdout
+    assert s["metrics"]["rmse_m"]["mean"] > 0
+    assert "rmse_m" in r.stdout and (tmp_path / "ev" / "patches.csv").exists()
+
+
+def test_variant_and_interpolation_studies(dataset_128, shipped_pipeline):
+    from terrasketch.evaluate.run import interpolation_study, variant_study
+    rows = variant_study(shipped_pipeline, dataset_128, "train", temperatures=(0.0, 1.0), n=3, maps=2)
+    assert rows[0]["diversity_rmse01"]["mean"] < 1e-4  # temperature 0: every variant is mu
+    assert rows[1]["diversity_rmse01"]["mean"] > rows[0]["diversity_rmse01"]["mean"]
+    interp = interpolation_study(shipped_pipeline, dataset_128, "train", pairs=2, steps=5)
+    assert interp["endpoint_max_abs_error"] < 1e-4
+    assert interp["max_over_mean_step"]["mean"] >= 1.0
