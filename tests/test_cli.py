@@ -94,7 +94,8 @@ def test_data_build_and_sheet_from_cli(srtm_path, tmp_path):
     assert r.returncode == 0, r.stderr
     assert "train" in r.stdout and (tmp_path / "ds" / "manifest.json").exists()
     r = run("data", "sheet", tmp_path / "ds", "-o", tmp_path / "sheet.png", "-n", 4)
-    assert r.returncode == 0, r.stderr and (tmp_path / "sheet.png").exists()
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "sheet.png").exists()
 
 
 @pytest.mark.parametrize("argv", [[], ["extract"], ["data"], ["data", "build"], ["data", "fetch"],

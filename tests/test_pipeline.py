@@ -6,7 +6,6 @@ import sys
 import numpy as np
 import pytest
 import rasterio
-import torch
 from PIL import Image
 
 from terrasketch.data.store import DatasetStore

@@ -200,7 +200,7 @@ def _check_units(a, problems: list[str]) -> None:
 
 def _write_terrain(result, base: Path, a, name: str) -> Path:
     from terrasketch.geo import write_geotiff
-    from terrasketch.render import hillshade, save_png, side_by_side
+    from terrasketch.render import hillshade, save_png
     dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name)
     tif = write_geotiff(base.with_suffix(".tif"), dem)
     save_png(base.with_suffix(".png"), hillshade(dem.elevation, dem.valid, dem.pixel_size))

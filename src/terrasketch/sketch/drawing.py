@@ -12,7 +12,6 @@ Resizing keeps the map's meaning rather than its pixels:
 
 from __future__ import annotations
 
-import math
 import os
 from pathlib import Path
 

@@ -19,8 +19,6 @@ from __future__ import annotations
 import contextlib
 import csv
 import io
-import json
-import math
 import os
 import time
 from pathlib import Path
