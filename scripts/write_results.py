@@ -1,6 +1,6 @@
 """Assemble the figures of ``docs/results.md`` from the files in ``results/`` (never typed).
 
-    python scripts/write_results.py > /tmp/figures.md
+    python scripts/write_results.py > figures.md
 """
 
 import json

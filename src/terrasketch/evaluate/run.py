@@ -109,7 +109,7 @@ def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bo
     out = Path(out)
     rows = evaluate_model(pipe, dataset, split, limit=limit, progress=progress)
     write_rows(out / "patches.csv", rows)
-    summary = {"model": str(pipe.folder), "kind": pipe.kind, "split": split, "patches": len(rows),
+    summary = {"model": pipe.folder.name if pipe.folder else None, "kind": pipe.kind, "split": split, "patches": len(rows),
                "metrics": summarise_table(rows)}
     by_source = {}
     for src in sorted({r["source"] for r in rows}):
