@@ -23,29 +23,28 @@ def _private_cache(tmp_path_factory, monkeypatch):
     monkeypatch.setenv("TERRASKETCH_CACHE", str(tmp_path_factory.getbasetemp() / "cache"))
 
 
+def _srtm_dataset(tmp_path_factory, name: str, **params):
+    from terrasketch.data.build import BuildParams, build_dataset
+    out = tmp_path_factory.mktemp(name) / "ds"
+    build_dataset(out, [str(SRTM)], BuildParams(min_relief=50, **params), workers=1, progress=False)
+    return out
+
+
 @pytest.fixture(scope="session")
 def tiny_dataset(tmp_path_factory):
     """A real 64 px dataset from the SRTM fixture (seconds to build)."""
-    from terrasketch.data.build import BuildParams, build_dataset
-    out = tmp_path_factory.mktemp("tiny-ds") / "ds"
-    build_dataset(out, [str(SRTM)], BuildParams(size=64, stride=32, block_patches=2, buffer=16,
-                                                min_relief=50, val_fraction=0.2, test_fraction=0.2),
-                  workers=1, progress=False)
-    return out
+    return _srtm_dataset(tmp_path_factory, "tiny-ds", size=64, stride=32, block_patches=2, buffer=16,
+                         val_fraction=0.2, test_fraction=0.2)
+
+
+@pytest.fixture(scope="session")
+def dataset_128(tmp_path_factory):
+    """A real 128 px dataset (the shipped model's size) from the SRTM fixture: a few patches."""
+    return _srtm_dataset(tmp_path_factory, "ds128", size=128, stride=128, block_patches=1, buffer=0,
+                         val_fraction=0.25, test_fraction=0.25)
 
 
 @pytest.fixture(scope="session")
 def shipped_pipeline():
     from terrasketch import TerrainPipeline
     return TerrainPipeline.from_pretrained()
-
-
-@pytest.fixture(scope="session")
-def dataset_128(tmp_path_factory):
-    """A real 128 px dataset (the shipped model's size) from the SRTM fixture: a few patches."""
-    from terrasketch.data.build import BuildParams, build_dataset
-    out = tmp_path_factory.mktemp("ds128") / "ds"
-    build_dataset(out, [str(SRTM)], BuildParams(size=128, stride=128, block_patches=1, buffer=0,
-                                                min_relief=50, val_fraction=0.25, test_fraction=0.25),
-                  workers=1, progress=False)
-    return out

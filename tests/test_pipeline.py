@@ -61,15 +61,18 @@ def test_resized_maps_keep_thin_unbroken_strokes(shipped_pipeline, val_maps):
     from scipy import ndimage
     big = np.asarray(Image.fromarray(val_maps[0]).resize((600, 600), Image.NEAREST))
     small = resize_map(big, shipped_pipeline.size)
+    checked = 0
     for ch in (RIDGE, VALLEY):
         src = val_maps[0][..., ch] > 0
         if not src.any():
             continue
+        checked += 1
         out = small[..., ch] > 0
         _, n_src = ndimage.label(big[..., ch] > 0, np.ones((3, 3)))
         _, n_out = ndimage.label(out, np.ones((3, 3)))
         assert n_out <= n_src  # nothing broken into pieces
         assert out.mean() < 0.08 and ndimage.binary_erosion(out, np.ones((5, 5))).sum() == 0
+    assert checked > 0, "the test map has no strokes to check"
 
 
 def test_bad_maps_are_refused(shipped_pipeline, tmp_path):

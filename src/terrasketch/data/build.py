@@ -33,8 +33,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from terrasketch.atomic import write_json, write_npy
-from terrasketch.data.catalog import catalog, expand_specs, fetch, get_source, resolve_dem, sha256_file
+from terrasketch.atomic import sha256_file, write_json, write_npy
+from terrasketch.data.catalog import expand_specs, fetch, get_source, is_packaged, resolve_dem
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem
 from terrasketch.geo.tiling import PatchWindow, block_windows
@@ -118,7 +118,7 @@ def split_blocks(block_counts: dict[tuple[int, int], int], val: float, test: flo
 def source_min_relief(spec: str, params: BuildParams) -> float:
     if params.min_relief is not None:
         return params.min_relief
-    if spec in catalog() and not Path(spec).exists():
+    if is_packaged(spec):
         return get_source(spec).min_relief or DEFAULT_MIN_RELIEF
     return DEFAULT_MIN_RELIEF
 
@@ -151,7 +151,7 @@ class _Planned:
 
 
 def _source_record(spec: str, dem: Dem) -> dict:
-    if spec in catalog() and not Path(spec).exists():
+    if is_packaged(spec):
         s = get_source(spec)
         rec = dict(name=spec, package=s.requirement, path_in_package=s.path, sha256=s.sha256,
                    licence=s.licence, resolution=s.resolution, region=s.region)
@@ -173,7 +173,7 @@ def build_dataset(out: str | os.PathLike, sources: list[str] | None = None,
     out = Path(out)
     specs = expand_specs(list(sources or DEFAULT_SOURCES))
     for spec in specs:
-        if spec in catalog() and not Path(spec).exists():
+        if is_packaged(spec):
             fetch(spec)
     dems = [resolve_dem(s, quiet=True) for s in specs]
     for spec, dem in zip(specs, dems):

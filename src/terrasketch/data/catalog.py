@@ -10,6 +10,7 @@ The cache is ``$TERRASKETCH_CACHE``, else ``$XDG_CACHE_HOME/terrasketch``, else
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -59,7 +60,9 @@ def cache_dir() -> Path:
     return Path(base) / "terrasketch"
 
 
+@functools.cache
 def catalog() -> dict[str, Source]:
+    """The packaged sources by name (read once; treat as read-only)."""
     raw = json.loads(resources.files("terrasketch.data").joinpath("catalog.json").read_text())
     out = {}
     fields = set(Source.__dataclass_fields__)
@@ -71,6 +74,11 @@ def catalog() -> dict[str, Source]:
         known["invalid_values"] = tuple(known.get("invalid_values", ()))
         out[name] = Source(name=name, extra=extra, **known)
     return out
+
+
+def is_packaged(spec: str) -> bool:
+    """True if ``spec`` names a catalogue DEM (a file of that name takes precedence)."""
+    return spec in catalog() and not Path(spec).exists()
 
 
 def get_source(name: str) -> Source:
@@ -140,7 +148,7 @@ def load_source(name: str, quiet: bool = False) -> Dem:
 def resolve_dem(spec: str, *, key: str | None = None, height_scale: float | None = None,
                 quiet: bool = False) -> Dem:
     """A DEM from a catalogue name or a file path."""
-    if spec in catalog() and not Path(spec).exists():
+    if is_packaged(spec):
         return load_source(spec, quiet=quiet)
     return read_dem(spec, key=key, height_scale=height_scale)
 
