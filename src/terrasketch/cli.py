@@ -142,6 +142,14 @@ def _parser() -> argparse.ArgumentParser:
     it.add_argument("--steps", type=int, default=6, help="frames from A to B inclusive (default 6)")
     it.add_argument("-o", "--output", required=True, metavar="DIR")
     model_options(it)
+    se = sub.add_parser("serve", help="the authoring app in the browser (draw, live terrain, 3D, export)",
+                        description="Serve the interactive app: draw a topographic map, see its terrain "
+                        "regenerate live in 2D and 3D, explore variants and interpolation, export "
+                        "GeoTIFF/PNG/RAW/glb/OBJ. Binds to 127.0.0.1 unless --host says otherwise.")
+    se.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
+    se.add_argument("--port", type=int, default=8000, help="port (default 8000)")
+    se.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    se.add_argument("--open", action="store_true", help="open the app in the default web browser")
     ev = sub.add_parser("evaluate", help="score a model on held-out real terrain, or run the comparison",
                         description="Generate every test patch from its map and compare with the true DEM "
                         "(MSE 0..255, paper-protocol MSE, RMSE/MAE in metres, slope error, SSIM, sketch F1, "
@@ -371,7 +379,31 @@ def cmd_data(a) -> None:
         print(f"wrote {contact_sheet(a.dataset, a.output, a.split, a.n, a.seed)}")
 
 
-COMMANDS = {"extract": cmd_extract, "data": cmd_data, "train": cmd_train,
+def cmd_serve(a) -> None:
+    import socket
+    if not 0 < a.port < 65536:
+        raise TerrasketchError(f"--port {a.port}: give a port in 1..65535")
+    try:  # a clear message instead of uvicorn's traceback-like log when the port is taken
+        with socket.create_server((a.host, a.port)):
+            pass
+    except OSError as e:
+        raise TerrasketchError(f"cannot listen on {a.host}:{a.port} ({e.strerror or e}); "
+                               "pick another with --port") from None
+    import uvicorn
+    from terrasketch.app.server import create_app
+    from terrasketch.pipeline import TerrainPipeline
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    app = create_app(pipe)
+    url = f"http://{'127.0.0.1' if a.host in ('0.0.0.0', '::') else a.host}:{a.port}/"
+    print(f"terrasketch: serving model {pipe.folder.name} at {url} (Ctrl+C stops)", flush=True)
+    if a.open:
+        import threading
+        import webbrowser
+        threading.Timer(1.0, webbrowser.open, (url,)).start()
+    uvicorn.run(app, host=a.host, port=a.port, log_level="warning")
+
+
+COMMANDS = {"serve": cmd_serve, "extract": cmd_extract, "data": cmd_data, "train": cmd_train,
             "generate": cmd_generate, "evaluate": cmd_evaluate, "variants": cmd_variants, "interpolate": cmd_interpolate}
 
 

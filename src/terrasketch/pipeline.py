@@ -168,8 +168,9 @@ class TerrainPipeline:
     # ---------------------------------------------------------------- the API
 
     @torch.inference_mode()
-    def generate(self, topo, seed: int | None = None) -> TerrainResult:
-        """The terrain of a map: z = mu (``seed=None``), or one sample mu + sigma*eps."""
+    def generate(self, topo, seed: int | None = None, temperature: float = 1.0) -> TerrainResult:
+        """The terrain of a map: z = mu (``seed=None``), or the sample mu + temperature*sigma*eps
+        with eps drawn from ``seed`` (the same seed gives the same terrain)."""
         m = load_map(topo)
         if self.kind == "tsynthnet":
             if seed is not None:
@@ -179,7 +180,21 @@ class TerrainPipeline:
         if seed is None:
             mu, _ = self.encode(m)
             return self.decode(mu, m.shape[:2])[0]
-        return self.variants(m, 1, seed=seed)[0]
+        return self.samples(m, [seed], temperature)[0]
+
+    def samples(self, topo, seeds: Sequence[int], temperature: float = 1.0) -> list[TerrainResult]:
+        """One terrain per seed, each exactly ``generate(topo, seed, temperature)`` (the map is encoded once)."""
+        if temperature < 0:
+            raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
+        if len(seeds) == 0:
+            raise TerrasketchError("give at least one seed")
+        m = load_map(topo)
+        mu, sigma = self.encode(m)
+        out = []
+        for s in seeds:  # one at a time: a batch would differ from generate() in the last bits
+            eps = torch.randn((mu.shape[0],), generator=torch.Generator().manual_seed(int(s))).numpy()
+            out += self.decode(mu + temperature * sigma * eps, m.shape[:2])
+        return out
 
     def variants(self, topo, n: int, temperature: float = 1.0,
                  seed: int | None = None) -> list[TerrainResult]:

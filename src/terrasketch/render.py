@@ -21,20 +21,22 @@ _LIGHT = LightSource(azdeg=315, altdeg=45)
 
 def hillshade(elevation: np.ndarray, valid: np.ndarray | None = None,
               pixel_size: tuple[float, float] | None = None, colour: bool = True,
-              vert_exag: float | None = None) -> np.ndarray:
+              vert_exag: float | None = None,
+              limits: tuple[float, float] | None = None) -> np.ndarray:
     """HxWx3 uint8 shaded relief; elevation colours (land part of ``terrain``) when ``colour``.
 
     ``vert_exag`` None picks one that makes the relief readable: the height range exaggerated
     to at least a sixth of the patch's ground width (at most 10x), never flattened.
     Without a pixel size (relative heights) the height range is taken to span a third of
-    the patch's width.
+    the patch's width.  ``limits`` (low, high) fixes the colour scale, so that several
+    terrains (animation frames) share one.
     """
     elev = np.asarray(elevation, dtype=np.float64)
     if valid is None:
         valid = np.isfinite(elev)
     if not valid.any():
         return np.zeros(elev.shape + (3,), np.uint8)
-    lo, hi = elev[valid].min(), elev[valid].max()
+    lo, hi = (elev[valid].min(), elev[valid].max()) if limits is None else limits
     filled = np.where(valid, elev, lo)
     span = max(hi - lo, 1e-6)
     if pixel_size is None:
@@ -44,7 +46,7 @@ def hillshade(elevation: np.ndarray, valid: np.ndarray | None = None,
     if vert_exag is None:
         extent = max(elev.shape) * max(dx, dy)
         vert_exag = float(np.clip(extent / 6 / span, 1.0, 10.0))
-    norm = (filled - lo) / span
+    norm = np.clip((filled - lo) / span, 0, 1)
     if colour:
         rgb = colormaps["terrain"](0.25 + 0.75 * norm)[..., :3]
         shaded = _LIGHT.shade_rgb(rgb, filled, vert_exag=vert_exag, dx=dx, dy=dy, blend_mode="soft")

@@ -4,6 +4,6 @@ This package is the only place that imports rasterio.
 """
 
 from terrasketch.geo.dem import Dem, ground_pixel_size
-from terrasketch.geo.io import RASTER_SUFFIXES, read_dem, write_geotiff
+from terrasketch.geo.io import RASTER_SUFFIXES, read_dem, read_dem_bytes, write_geotiff
 
-__all__ = ["Dem", "ground_pixel_size", "read_dem", "write_geotiff", "RASTER_SUFFIXES"]
+__all__ = ["Dem", "ground_pixel_size", "read_dem", "read_dem_bytes", "write_geotiff", "RASTER_SUFFIXES"]

@@ -1,0 +1,282 @@
+"""The authoring app's HTTP layer: thin FastAPI endpoints over :class:`TerrainPipeline`.
+
+``create_app(pipeline)`` returns the app; ``terrasketch serve`` runs it with uvicorn.
+Requests carry maps as PNG data URLs and get heights back as base64 float32 (0..1, row
+major, little-endian), so the page can shade and mesh them itself.  Uploads are checked in
+memory (:mod:`terrasketch.app.uploads`); nothing a request sends is written to disk, and
+files leave only as explicit downloads.  ``docs/api.md`` documents every endpoint.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+import json
+import time
+import zipfile
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from fastapi import FastAPI, Query, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, JSONResponse, Response
+from fastapi.staticfiles import StaticFiles
+from PIL import Image
+from pydantic import BaseModel, Field
+
+from terrasketch import __version__
+from terrasketch.app.uploads import (MAX_BYTES, MAX_SIDE, UploadError, check_size, data_url_bytes,
+                                     map_array, open_png)
+from terrasketch.errors import TerrasketchError
+from terrasketch.pipeline import TerrainPipeline, TerrainResult
+from terrasketch.sketch.encoding import band_levels
+
+STATIC = Path(str(resources.files("terrasketch.app").joinpath("static")))
+SAMPLES = Path(str(resources.files("terrasketch.app").joinpath("samples.npz")))
+#: Export formats offered for download, with their file suffix and media type.
+DOWNLOADS = {"geotiff": (".tif", "image/tiff"), "png16": (".png", "image/png"),
+             "r16": (".r16", "application/octet-stream"), "glb": (".glb", "model/gltf-binary"),
+             "obj": (".obj", "model/obj")}
+MAX_VARIANTS = 12
+MAX_FRAMES = 60
+
+
+# ---------------------------------------------------------------------------- requests
+
+class Terrain(BaseModel):
+    """What to generate: a map (z = mu, or a seeded sample), or a blend of two maps."""
+
+    map: str = Field(description="the topographic map, a PNG data URL")
+    seed: int | None = Field(None, ge=0, lt=2**63, description="sample z = mu + T*sigma*eps from this seed; null: z = mu")
+    temperature: float = Field(1.0, ge=0, le=4, description="T, the spread of samples")
+    map_b: str | None = Field(None, description="slot B's map: with g, interpolate z = g*mu_A + (1-g)*mu_B")
+    g: float | None = Field(None, ge=0, le=1, description="the interpolation weight of map (A)")
+
+
+class Units(BaseModel):
+    min_elevation: float = Field(0.0, ge=-12000, le=9000, description="metres at height 0")
+    max_elevation: float | None = Field(None, ge=-12000, le=20000, description="metres at height 1 (default: min + the model's typical relief)")
+    pixel_size: float | None = Field(None, gt=0, le=1e5, description="ground metres per pixel (default: the model's)")
+
+
+class ExportRequest(Terrain, Units):
+    format: Literal["geotiff", "png16", "r16", "glb", "obj"] = "geotiff"
+    name: str = Field("terrain", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="download file stem")
+
+
+class VariantsRequest(BaseModel):
+    map: str
+    n: int = Field(6, ge=1, le=MAX_VARIANTS)
+    seed: int = Field(0, ge=0, lt=2**63, description="variant k uses seed + k")
+    temperature: float = Field(1.0, ge=0, le=4)
+
+
+class AnimationRequest(Units):
+    map: str = Field(description="slot A (g = 1)")
+    map_b: str = Field(description="slot B (g = 0)")
+    frames: int = Field(24, ge=2, le=MAX_FRAMES)
+    format: Literal["gif", "zip"] = "gif"
+    duration_ms: int = Field(80, ge=10, le=2000, description="per frame (GIF)")
+
+
+# ---------------------------------------------------------------------------- the app
+
+class Samples:
+    """Held-out real test patches shipped with the package (``scripts/make_samples.py``)."""
+
+    def __init__(self, path: Path = SAMPLES):
+        with np.load(path, allow_pickle=False) as f:
+            self.maps = f["maps"]
+            self.meta = json.loads(str(f["meta"]))
+
+    def __len__(self) -> int:
+        return len(self.maps)
+
+
+def _png_data_url(arr: np.ndarray) -> str:
+    buf = io.BytesIO()
+    Image.fromarray(arr).save(buf, format="PNG")
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
+
+
+def _heights(result: TerrainResult) -> dict:
+    h = np.ascontiguousarray(result.height, dtype="<f4")
+    return {"width": int(h.shape[1]), "height": int(h.shape[0]),
+            "data": base64.b64encode(h.tobytes()).decode()}
+
+
+def _one_line(e: RequestValidationError) -> str:
+    parts = []
+    for err in e.errors():
+        where = ".".join(str(p) for p in err.get("loc", ()) if p not in ("body", "query"))
+        parts.append(f"{where}: {err.get('msg', 'invalid')}" if where else err.get("msg", "invalid"))
+    return "; ".join(parts) or "invalid request"
+
+
+def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None = None) -> FastAPI:
+    pipe = pipeline or TerrainPipeline.from_pretrained()
+    real = samples or Samples()
+    app = FastAPI(title="terrasketch", version=__version__,
+                  description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "
+                              "Request and response formats: docs/api.md.")
+    model_name = pipe.folder.name if pipe.folder else "model"
+
+    @app.exception_handler(TerrasketchError)
+    async def _user_error(request: Request, e: TerrasketchError):
+        return JSONResponse({"detail": str(e)}, status_code=getattr(e, "status", 400))
+
+    @app.exception_handler(RequestValidationError)
+    async def _bad_request(request: Request, e: RequestValidationError):
+        return JSONResponse({"detail": _one_line(e)}, status_code=422)
+
+    @app.middleware("http")
+    async def _limit_body(request: Request, call_next):
+        if request.method == "POST":
+            length = request.headers.get("content-length")
+            if length is None:
+                return JSONResponse({"detail": "send a Content-Length header"}, status_code=411)
+            if not length.isdigit() or int(length) > MAX_BYTES * 4 // 3 + 65536:
+                return JSONResponse({"detail": f"the request is over {MAX_BYTES // 2**20} MB; "
+                                               f"the limit is {MAX_BYTES // 2**20} MB"}, status_code=413)
+        return await call_next(request)
+
+    def the_map(text: str, what: str = "map") -> np.ndarray:
+        return map_array(open_png(data_url_bytes(text, what), what), what)
+
+    def terrain(t: Terrain) -> TerrainResult:
+        a = the_map(t.map)
+        if t.map_b is not None or t.g is not None:
+            if t.map_b is None or t.g is None:
+                raise UploadError("interpolation needs both map_b and g", 422)
+            b = the_map(t.map_b, "map_b")
+            return pipe.interpolate(a, b, [t.g])[0]
+        return pipe.generate(a, seed=t.seed, temperature=t.temperature)
+
+    @app.get("/", include_in_schema=False)
+    def index():
+        return FileResponse(STATIC / "index.html", headers={"Cache-Control": "no-cache"})
+
+    app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    @app.get("/api/info")
+    def info():
+        """The model and the limits the page works with."""
+        return {"version": __version__, "model": model_name, "kind": pipe.kind, "size": pipe.size,
+                "bands": pipe.bands, "band_levels": [int(v) for v in band_levels(pipe.bands)],
+                "latent": pipe.vae is not None, "typical_relief_m": pipe.default_relief,
+                "typical_pixel_size_m": pipe.default_pixel_size, "formats": list(DOWNLOADS),
+                "samples": len(real), "max_upload_bytes": MAX_BYTES, "max_side": MAX_SIDE,
+                "max_variants": MAX_VARIANTS}
+
+    @app.post("/api/generate")
+    def generate(t: Terrain):
+        """Heights (0..1) of a map, a seeded sample of it, or an A/B blend."""
+        t0 = time.perf_counter()
+        out = _heights(terrain(t))
+        out["ms"] = round((time.perf_counter() - t0) * 1e3, 2)
+        return out
+
+    @app.post("/api/variants")
+    def variants(v: VariantsRequest):
+        """``n`` samples; variant k is exactly /api/generate with seed + k."""
+        seeds = [v.seed + k for k in range(v.n)]
+        results = pipe.samples(the_map(v.map), seeds, v.temperature)
+        return {"variants": [dict(_heights(r), seed=s) for r, s in zip(results, seeds)]}
+
+    @app.post("/api/export")
+    def export(x: ExportRequest):
+        """The terrain as a file in metres: GeoTIFF, 16-bit PNG, RAW 16-bit, .glb or OBJ."""
+        from terrasketch.export import encode
+        dem = terrain(x).to_dem(x.min_elevation, x.max_elevation, x.pixel_size, name=x.name)
+        suffix, media = DOWNLOADS[x.format]
+        files = encode(dem, x.format)
+        body = files[suffix]
+        headers = {"Content-Disposition": f'attachment; filename="{x.name}{suffix}"'}
+        if ".json" in files:  # the metre range of quantised formats travels in a header too
+            headers["X-Terrasketch-Sidecar"] = base64.b64encode(files[".json"]).decode()
+        return Response(body, media_type=media, headers=headers)
+
+    @app.post("/api/animation")
+    def animation(x: AnimationRequest):
+        """Hillshaded frames from A (g = 1) to B (g = 0): an animated GIF or a ZIP of PNGs."""
+        from terrasketch.render import hillshade
+        a, b = the_map(x.map), the_map(x.map_b, "map_b")
+        gammas = np.linspace(1.0, 0.0, x.frames)
+        results = pipe.interpolate(a, b, gammas)
+        dems = [r.to_dem(x.min_elevation, x.max_elevation, x.pixel_size) for r in results]
+        lo = min(float(np.nanmin(d.elevation)) for d in dems)
+        hi = max(float(np.nanmax(d.elevation)) for d in dems)
+        # one colour scale and one exaggeration for all frames, so heights compare across them
+        frames = [Image.fromarray(hillshade(d.elevation, d.valid, d.pixel_size, vert_exag=2.0,
+                                            limits=(lo, hi))) for d in dems]
+        scale = max(1, 256 // frames[0].width)
+        frames = [f.resize((f.width * scale, f.height * scale), Image.Resampling.NEAREST) for f in frames]
+        buf = io.BytesIO()
+        if x.format == "gif":
+            frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:],
+                           duration=x.duration_ms, loop=0)
+            return Response(buf.getvalue(), media_type="image/gif",
+                            headers={"Content-Disposition": 'attachment; filename="interpolation.gif"'})
+        with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+            for i, (f, g) in enumerate(zip(frames, gammas)):
+                png = io.BytesIO()
+                f.save(png, format="PNG")
+                z.writestr(f"frame-{i:03d}-g{g:.3f}.png", png.getvalue())
+        return Response(buf.getvalue(), media_type="application/zip",
+                        headers={"Content-Disposition": 'attachment; filename="interpolation-frames.zip"'})
+
+    async def body(request: Request, what: str) -> bytes:
+        """The raw request body, read in memory and cut off past the limit."""
+        chunks, n = [], 0
+        async for chunk in request.stream():
+            n += len(chunk)
+            if n > MAX_BYTES:
+                raise UploadError(f"the {what} is over {MAX_BYTES // 2**20} MB; the limit is "
+                                  f"{MAX_BYTES // 2**20} MB", 413)
+            chunks.append(chunk)
+        return b"".join(chunks)
+
+    raw_body = {"requestBody": {"required": True, "content": {"application/octet-stream": {
+        "schema": {"type": "string", "format": "binary"}}}}}
+
+    @app.post("/api/map", openapi_extra=raw_body)
+    async def load_map(request: Request):
+        """An uploaded map (the PNG file as the body; a 2:1 aligned pair gives its sketch
+        half), snapped to the model's bands and stroke width, at the model's size."""
+        data = await body(request, "uploaded map")
+        arr = map_array(open_png(data, "uploaded map"), "uploaded map")
+        return {"map": _png_data_url(pipe.prepare(arr))}
+
+    @app.post("/api/map/from-dem", openapi_extra=raw_body)
+    async def map_from_dem(request: Request,
+                           filename: str = Query("upload.tif", max_length=255,
+                                                 description="the file's name; its suffix picks the reader")):
+        """The topographic map of an uploaded DEM file (the body): GeoTIFF or another GDAL
+        raster, .npz, 16-bit PNG.  Its centre square is resampled to the model's size."""
+        from terrasketch.geo import read_dem_bytes
+        from terrasketch.geo.tiling import centre_square, resize_dem
+        from terrasketch.sketch import extract_map
+        data = await body(request, "DEM file")
+        check_size(data, "DEM file")
+        dem = read_dem_bytes(data, filename, max_side=MAX_SIDE)
+        square = centre_square(dem)
+        patch = resize_dem(square, pipe.size, pipe.size)
+        topo = extract_map(patch, pipe.bands)
+        e = patch.elevation[patch.valid]
+        px = patch.pixel_size
+        return {"map": _png_data_url(topo), "meta": {
+            "source": Path(filename).name, "elevation_min_m": float(e.min()),
+            "elevation_max_m": float(e.max()),
+            "pixel_size_m": None if px is None else [float(px[0]), float(px[1])],
+            "cropped": list(square.shape) != list(dem.shape)}}
+
+    @app.get("/api/samples/random")
+    def random_sample(seed: int | None = Query(None, ge=0, lt=2**63)):
+        """A random held-out real test patch's map (``seed`` picks it reproducibly)."""
+        rng = np.random.default_rng(seed)
+        i = int(rng.integers(len(real)))
+        return {"index": i, "map": _png_data_url(pipe.prepare(real.maps[i])), "meta": real.meta[i]}
+
+    return app

@@ -1,0 +1,336 @@
+// The terrasketch page: wires the drawing canvas, the API and the two terrain views.
+import { MapCanvas } from "./draw.js";
+import { decodeHeights, drawHillshade } from "./shade.js";
+import { TerrainView } from "./view3d.js";
+
+const $ = (id) => document.getElementById(id);
+const DEBOUNCE_MS = 40;
+
+// What the page knows, also readable by tests and from the console as window.terrasketch.
+const state = {
+  info: null,
+  mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
+  slots: { a: null, b: null },
+  terrain: null,          // {heights, w, h}
+  generation: 0,          // terrains shown so far
+  timings: [],            // round trips of /api/generate, ms (request sent -> terrain drawn)
+  lastError: null,
+};
+window.terrasketch = state;
+
+// ------------------------------------------------------------------ status line and API
+function status(text, error = false) {
+  const el = $("statusline");
+  el.textContent = text;
+  el.classList.toggle("error", error);
+  if (error) state.lastError = text;
+}
+
+async function call(path, body, { raw = false, file = null } = {}) {
+  const opts = file ? { method: "POST", headers: { "Content-Type": "application/octet-stream" }, body: file }
+    : body === undefined ? {} : { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) };
+  let res;
+  try {
+    res = await fetch(path, opts);
+  } catch (e) {
+    throw new Error("the terrasketch server is not answering; is `terrasketch serve` still running?");
+  }
+  if (!res.ok) {
+    let msg = `${res.status} ${res.statusText}`;
+    try { msg = (await res.json()).detail || msg; } catch (_) { /* not JSON */ }
+    throw new Error(msg);
+  }
+  return raw ? res : res.json();
+}
+
+function report(e) { status(e.message || String(e), true); }
+
+// ------------------------------------------------------------------ units
+function units() {
+  const min = parseFloat($("min-elev").value), max = parseFloat($("max-elev").value);
+  const px = parseFloat($("pixel-size").value);
+  if (!(max > min)) throw new Error("the maximum elevation must be above the minimum");
+  if (!(px > 0)) throw new Error("the pixel size must be positive");
+  return { min_elevation: min, max_elevation: max, pixel_size: px };
+}
+function setUnits(min, max, px) {
+  $("min-elev").value = Math.round(min);
+  $("max-elev").value = Math.round(max);
+  $("pixel-size").value = +px.toPrecision(4);
+  autoExaggeration();
+}
+// A readable vertical exaggeration for the units: relief shown as at least a sixth of the
+// terrain's width (never flattened), like the Python previews.
+function autoExaggeration() {
+  let u;
+  try { u = units(); } catch (_) { return; }
+  const extent = u.pixel_size * state.info.size, relief = u.max_elevation - u.min_elevation;
+  const x = Math.min(50, Math.max(1, extent / 6 / relief));
+  $("exaggeration").value = x.toFixed(1);
+  $("exaggeration-out").textContent = x.toFixed(1);
+  if (view) view.exaggeration = x;
+}
+
+// ------------------------------------------------------------------ the terrain
+let view = null;
+let inFlight = false, pending = false, timer = null;
+
+function spec() {   // what the current terrain is, as the API describes it
+  if (state.mode === "blend") {
+    return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value) };
+  }
+  const t = { map: canvas.dataURL(), temperature: parseFloat($("temperature").value) };
+  if ($("sample").checked) t.seed = parseInt($("seed").value || "0", 10);
+  return t;
+}
+
+function show(heights, w, h) {   // a new terrain
+  state.terrain = { heights, w, h };
+  paint();
+  state.generation++;
+}
+
+function paint() {                  // draw the current terrain in both views
+  if (!state.terrain) return;
+  const { heights, w, h } = state.terrain;
+  let u;
+  try { u = units(); } catch (e) { u = { min_elevation: 0, max_elevation: state.info.typical_relief_m, pixel_size: state.info.typical_pixel_size_m }; }
+  const opts = { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size };
+  drawHillshade($("shade"), heights, w, h, { ...opts, exaggeration: parseFloat($("exaggeration").value), sun: parseFloat($("sun").value) });
+  view.setTerrain(heights, w, h, opts);
+}
+
+function regenerate() {       // debounced; one request in flight, the latest edit wins
+  clearTimeout(timer);
+  timer = setTimeout(async () => {
+    if (inFlight) { pending = true; return; }
+    inFlight = true;
+    try {
+      const t0 = performance.now();
+      const r = await call("/api/generate", spec());
+      show(decodeHeights(r.data), r.width, r.height);
+      const ms = performance.now() - t0;
+      state.timings.push(ms);
+      const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
+      status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
+    } catch (e) { report(e); }
+    inFlight = false;
+    if (pending) { pending = false; regenerate(); }
+  }, DEBOUNCE_MS);
+}
+
+// ------------------------------------------------------------------ tools
+let canvas = null;
+const sizes = { band: 16, ridge: 2, valley: 2, eraser: 6 };
+
+function selectTool(tool) {
+  canvas.tool = tool;
+  document.querySelectorAll("#tool-buttons button").forEach((b) => {
+    const t = b.dataset.tool;
+    b.classList.toggle("active", t === tool.kind && (t !== "band" || +b.dataset.band === tool.band));
+  });
+  $("brush-size").value = sizes[tool.kind];
+  $("brush-size-out").textContent = sizes[tool.kind];
+}
+function toolFromButton(b) {
+  return b.dataset.tool === "band" ? { kind: "band", band: +b.dataset.band } : { kind: b.dataset.tool };
+}
+function nudgeSize(delta) {
+  const k = canvas.tool.kind;
+  sizes[k] = Math.min(48, Math.max(1, sizes[k] + delta));
+  selectTool(canvas.tool);
+}
+
+function download(blob, name) {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+}
+
+async function fileToMap(file) {   // an uploaded map PNG -> data URL at the model's size
+  return (await call("/api/map", undefined, { file })).map;
+}
+
+function leaveBlend() {
+  if (state.mode !== "blend") return;
+  state.mode = "map";
+  $("blend-to-canvas").disabled = true;
+}
+
+async function realPatch(seed) {
+  const r = await call(`/api/samples/random${seed === undefined ? "" : `?seed=${seed}`}`);
+  applyReal(r.map, r.meta, `held-out test patch #${r.index} (${r.meta.source})`);
+}
+function applyReal(map, meta, label) {
+  leaveBlend();
+  const px = meta.pixel_size_m ? (meta.pixel_size_m[0] + meta.pixel_size_m[1]) / 2 : parseFloat($("pixel-size").value);
+  setUnits(meta.elevation_min_m, meta.elevation_max_m, px);
+  $("real-info").textContent = `${label}: ${Math.round(meta.elevation_min_m)}–${Math.round(meta.elevation_max_m)} m, ${px.toFixed(0)} m pixels`;
+  return canvas.load(map);
+}
+
+// ------------------------------------------------------------------ variants
+async function showVariants() {
+  const n = parseInt($("variant-count").value, 10), seed = parseInt($("seed").value || "0", 10);
+  const body = { map: canvas.dataURL(), n, seed, temperature: parseFloat($("temperature").value) };
+  const box = $("variant-thumbs");
+  status(`making ${n} variants…`);
+  const t0 = performance.now();
+  const r = await call("/api/variants", body);
+  box.replaceChildren();
+  const u = units();
+  for (const v of r.variants) {
+    const c = document.createElement("canvas");
+    drawHillshade(c, decodeHeights(v.data), v.width, v.height,
+      { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size, exaggeration: parseFloat($("exaggeration").value) });
+    c.title = `seed ${v.seed}: click to adopt`;
+    c.dataset.seed = v.seed;
+    c.addEventListener("click", () => {
+      leaveBlend();
+      $("sample").checked = true;
+      $("seed").value = v.seed;
+      box.querySelectorAll("canvas").forEach((x) => x.classList.toggle("adopted", x === c));
+      regenerate();
+    });
+    box.appendChild(c);
+  }
+  status(`${n} variants (seeds ${seed}–${seed + n - 1}) in ${(performance.now() - t0).toFixed(0)} ms; click one to adopt it`);
+}
+
+// ------------------------------------------------------------------ interpolation
+function setSlot(which, url) {
+  state.slots[which] = url;
+  $(`slot-${which}`).src = url;
+  const ready = state.slots.a && state.slots.b;
+  $("gamma").disabled = $("anim-gif").disabled = $("anim-zip").disabled = !ready;
+}
+function blend() {
+  if (!(state.slots.a && state.slots.b)) return;
+  state.mode = "blend";
+  $("blend-to-canvas").disabled = false;
+  $("gamma-out").textContent = (+$("gamma").value).toFixed(2);
+  regenerate();
+}
+async function animation(format) {
+  const body = { map: state.slots.a, map_b: state.slots.b, frames: 24, format, ...units() };
+  status("rendering the animation…");
+  const res = await call("/api/animation", body, { raw: true });
+  download(await res.blob(), format === "gif" ? "interpolation.gif" : "interpolation-frames.zip");
+  status(`animation downloaded (${format === "gif" ? "GIF" : "ZIP of PNG frames"}, 24 frames A → B)`);
+}
+
+// ------------------------------------------------------------------ export
+async function exportTerrain() {
+  const format = $("format").value;
+  const body = { ...spec(), ...units(), format, name: "terrain" };
+  const res = await call("/api/export", body, { raw: true });
+  const name = (res.headers.get("Content-Disposition") || "").match(/filename="([^"]+)"/)?.[1] || "terrain";
+  download(await res.blob(), name);
+  status(`downloaded ${name} (${body.min_elevation}–${body.max_elevation} m, ${body.pixel_size} m pixels)`);
+}
+
+// ------------------------------------------------------------------ start
+async function main() {
+  state.info = await call("/api/info");
+  const info = state.info;
+  $("model").textContent = `model ${info.model} · ${info.size} px`;
+  $("pixel-size").value = +info.typical_pixel_size_m.toPrecision(4);
+  $("max-elev").value = Math.round(info.typical_relief_m);
+  autoExaggeration();
+  if (!info.latent) {
+    for (const id of ["sample", "seed", "temperature", "show-variants", "a-from-canvas", "b-from-canvas"]) $(id).disabled = true;
+  }
+
+  // one brush per elevation band, lowest first
+  const tools = $("tool-buttons");
+  info.band_levels.slice().reverse().forEach((level, r) => {
+    const k = info.band_levels.length - 1 - r;
+    const b = document.createElement("button");
+    b.dataset.tool = "band"; b.dataset.band = k;
+    b.title = `elevation band ${k + 1} of ${info.bands} (${k + 1})`;
+    b.innerHTML = `<i class="swatch" style="background:rgb(0,${level},0)"></i>Band ${k + 1}${k === 0 ? " (low)" : k === info.bands - 1 ? " (high)" : ""} <kbd>${k + 1}</kbd>`;
+    tools.prepend(b);
+  });
+
+  canvas = new MapCanvas($("map"), info.size, info.band_levels);
+  canvas.diameter = () => sizes[canvas.tool.kind];
+  canvas.onchange = () => { leaveBlend(); regenerate(); };
+  view = new TerrainView($("view3d"));
+  view.exaggeration = parseFloat($("exaggeration").value);
+
+  tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
+  $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
+  $("undo").onclick = () => canvas.undo();
+  $("redo").onclick = () => canvas.redo();
+  $("clear").onclick = () => canvas.clear();
+  $("save-map").onclick = () => $("map").toBlob((b) => download(b, "map.png"), "image/png");
+  $("load-map").onchange = async (e) => {
+    const f = e.target.files[0]; e.target.value = "";
+    if (!f) return;
+    try { leaveBlend(); await canvas.load(await fileToMap(f)); status(`loaded map ${f.name}`); } catch (err) { report(err); }
+  };
+  $("random-real").onclick = () => realPatch().catch(report);
+  $("load-dem").onchange = async (e) => {
+    const f = e.target.files[0]; e.target.value = "";
+    if (!f) return;
+    status(`reading ${f.name}…`);
+    try {
+      const r = await call(`/api/map/from-dem?filename=${encodeURIComponent(f.name)}`, undefined, { file: f });
+      await applyReal(r.map, r.meta, `${f.name}${r.meta.cropped ? " (centre square)" : ""}`);
+    } catch (err) { report(err); }
+  };
+
+  $("sample").onchange = () => { leaveBlend(); regenerate(); };
+  $("seed").onchange = () => { if ($("sample").checked) { leaveBlend(); regenerate(); } };
+  $("temperature").oninput = (e) => { $("temperature-out").textContent = (+e.target.value).toFixed(2); if ($("sample").checked && state.mode === "map") regenerate(); };
+  $("show-variants").onclick = () => showVariants().catch(report);
+
+  $("exaggeration").oninput = (e) => { $("exaggeration-out").textContent = (+e.target.value).toFixed(1); view.exaggeration = +e.target.value; paint(); };
+  $("sun").oninput = (e) => { $("sun-out").textContent = `${e.target.value}°`; view.setSun(+e.target.value); paint(); };
+  $("reset-view").onclick = () => view.resetCamera();
+  for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status("units updated"); } catch (e) { report(e); } };
+
+  $("a-from-canvas").onclick = () => { setSlot("a", canvas.dataURL()); blend(); };
+  $("b-from-canvas").onclick = () => { setSlot("b", canvas.dataURL()); blend(); };
+  for (const w of ["a", "b"]) {
+    $(`${w}-file`).onchange = async (e) => {
+      const f = e.target.files[0]; e.target.value = "";
+      if (!f) return;
+      try { setSlot(w, await fileToMap(f)); blend(); } catch (err) { report(err); }
+    };
+  }
+  $("gamma").oninput = blend;
+  $("anim-gif").onclick = () => animation("gif").catch(report);
+  $("anim-zip").onclick = () => animation("zip").catch(report);
+  $("blend-to-canvas").onclick = () => { leaveBlend(); regenerate(); };
+  $("download").onclick = () => exportTerrain().catch(report);
+  $("help-button").onclick = () => $("help").showModal();
+
+  document.addEventListener("keydown", (e) => {
+    if (e.target.matches("input[type=number], input[type=text], select")) return;
+    const k = e.key.toLowerCase();
+    if ((e.ctrlKey || e.metaKey) && k === "z") { e.preventDefault(); e.shiftKey ? canvas.redo() : canvas.undo(); return; }
+    if ((e.ctrlKey || e.metaKey) && k === "y") { e.preventDefault(); canvas.redo(); return; }
+    if (e.ctrlKey || e.metaKey || e.altKey) return;
+    const band = parseInt(e.key, 10);
+    if (band >= 1 && band <= info.bands) selectTool({ kind: "band", band: band - 1 });
+    else if (k === "r") selectTool({ kind: "ridge" });
+    else if (k === "v") selectTool({ kind: "valley" });
+    else if (k === "e") selectTool({ kind: "eraser" });
+    else if (e.key === "[") nudgeSize(-1);
+    else if (e.key === "]") nudgeSize(1);
+    else if (k === "t") realPatch().catch(report);
+    else if (k === "s" && info.latent) showVariants().catch(report);
+    else if (k === "d") exportTerrain().catch(report);
+    else if (e.key === "?") $("help").showModal();
+  });
+
+  selectTool({ kind: "band", band: 0 });
+  await realPatch(0);   // open on a real held-out patch, so there is terrain to look at at once
+}
+
+main().catch(report);

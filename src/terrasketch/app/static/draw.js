@@ -1,0 +1,156 @@
+// The map being drawn: three layers at the model's size, painted with brushes, with undo.
+//
+// bands: the elevation band index of every pixel (0 = lowest); ridges, valleys: 0/1 strokes.
+// The map image is the authors' encoding: R = ridges, G = the band's level, B = valleys.
+
+const UNDO_LIMIT = 100;
+
+export class MapCanvas {
+  constructor(canvas, size, levels) {
+    this.canvas = canvas;
+    this.levels = levels;            // G values of the bands, e.g. [63, 127, 191, 255]
+    this.undoStack = [];
+    this.redoStack = [];
+    this.onchange = () => {};        // called after every finished edit
+    this.resize(size);
+    this.#listen();
+  }
+
+  resize(size) {
+    this.size = size;
+    this.canvas.width = this.canvas.height = size;
+    this.ctx = this.canvas.getContext("2d");
+    this.image = this.ctx.createImageData(size, size);
+    this.bands = new Uint8Array(size * size);
+    this.ridges = new Uint8Array(size * size);
+    this.valleys = new Uint8Array(size * size);
+    this.render();
+  }
+
+  // ------------------------------------------------------------------ state and undo
+  snapshot() {
+    return { bands: this.bands.slice(), ridges: this.ridges.slice(), valleys: this.valleys.slice() };
+  }
+  restore(s) {
+    this.bands.set(s.bands); this.ridges.set(s.ridges); this.valleys.set(s.valleys);
+    this.render();
+  }
+  checkpoint() {                      // call before an edit, so it can be undone
+    this.undoStack.push(this.snapshot());
+    if (this.undoStack.length > UNDO_LIMIT) this.undoStack.shift();
+    this.redoStack.length = 0;
+  }
+  undo() {
+    if (!this.undoStack.length) return false;
+    this.redoStack.push(this.snapshot());
+    this.restore(this.undoStack.pop());
+    this.onchange("undo");
+    return true;
+  }
+  redo() {
+    if (!this.redoStack.length) return false;
+    this.undoStack.push(this.snapshot());
+    this.restore(this.redoStack.pop());
+    this.onchange("redo");
+    return true;
+  }
+  clear() {
+    this.checkpoint();
+    this.bands.fill(0); this.ridges.fill(0); this.valleys.fill(0);
+    this.render();
+    this.onchange("clear");
+  }
+
+  // ------------------------------------------------------------------ the map image
+  render() {
+    const d = this.image.data, n = this.size * this.size;
+    for (let i = 0; i < n; i++) {
+      d[4 * i] = this.ridges[i] ? 255 : 0;
+      d[4 * i + 1] = this.levels[this.bands[i]];
+      d[4 * i + 2] = this.valleys[i] ? 255 : 0;
+      d[4 * i + 3] = 255;
+    }
+    this.ctx.putImageData(this.image, 0, 0);
+  }
+  dataURL() { return this.canvas.toDataURL("image/png"); }
+
+  // Set the layers from an RGB(A) pixel array of this size (a decoded map image).
+  setPixels(rgba) {
+    const n = this.size * this.size, lv = this.levels;
+    for (let i = 0; i < n; i++) {
+      const g = rgba[4 * i + 1];
+      let best = 0;
+      for (let k = 1; k < lv.length; k++) if (Math.abs(lv[k] - g) < Math.abs(lv[best] - g)) best = k;
+      this.bands[i] = best;
+      this.ridges[i] = rgba[4 * i] > 127 ? 1 : 0;
+      this.valleys[i] = rgba[4 * i + 2] > 127 && !this.ridges[i] ? 1 : 0;
+    }
+    this.render();
+  }
+  async load(url) {                   // an image URL (data URL) at this size, undoable
+    const img = new Image();
+    img.src = url;
+    await img.decode();
+    const c = new OffscreenCanvas(this.size, this.size), cx = c.getContext("2d");
+    cx.imageSmoothingEnabled = false;
+    cx.drawImage(img, 0, 0, this.size, this.size);
+    this.checkpoint();
+    this.setPixels(cx.getImageData(0, 0, this.size, this.size).data);
+    this.onchange("load");
+  }
+
+  // ------------------------------------------------------------------ painting
+  // tool: {kind: "band", band: k} | {kind: "ridge"} | {kind: "valley"} | {kind: "eraser"}
+  stamp(x, y, diameter, tool) {
+    const r = diameter / 2, s = this.size;
+    const x0 = Math.max(0, Math.floor(x - r)), x1 = Math.min(s - 1, Math.ceil(x + r));
+    const y0 = Math.max(0, Math.floor(y - r)), y1 = Math.min(s - 1, Math.ceil(y + r));
+    const r2 = Math.max(r * r, 0.5);
+    for (let j = y0; j <= y1; j++) {
+      for (let i = x0; i <= x1; i++) {
+        const dx = i + 0.5 - x, dy = j + 0.5 - y;
+        if (dx * dx + dy * dy > r2) continue;
+        const p = j * s + i;
+        if (tool.kind === "band") this.bands[p] = tool.band;
+        else if (tool.kind === "ridge") { this.ridges[p] = 1; this.valleys[p] = 0; }
+        else if (tool.kind === "valley") { this.valleys[p] = 1; this.ridges[p] = 0; }
+        else { this.ridges[p] = 0; this.valleys[p] = 0; }
+      }
+    }
+  }
+  segment(a, b, diameter, tool) {
+    const len = Math.hypot(b.x - a.x, b.y - a.y), steps = Math.max(1, Math.ceil(len / 0.5));
+    for (let k = 0; k <= steps; k++) {
+      const t = k / steps;
+      this.stamp(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, diameter, tool);
+    }
+  }
+
+  #point(e) {
+    const r = this.canvas.getBoundingClientRect();
+    return { x: (e.clientX - r.left) / r.width * this.size, y: (e.clientY - r.top) / r.height * this.size };
+  }
+  #listen() {
+    let last = null;
+    this.tool = { kind: "band", band: 0 };
+    this.diameter = () => 12;
+    this.canvas.addEventListener("pointerdown", (e) => {
+      if (e.button !== 0) return;
+      this.canvas.setPointerCapture(e.pointerId);
+      this.checkpoint();
+      last = this.#point(e);
+      this.segment(last, last, this.diameter(), this.tool);
+      this.render();
+    });
+    this.canvas.addEventListener("pointermove", (e) => {
+      if (!last) return;
+      const p = this.#point(e);
+      this.segment(last, p, this.diameter(), this.tool);
+      last = p;
+      this.render();
+    });
+    const end = () => { if (last) { last = null; this.onchange("stroke"); } };
+    this.canvas.addEventListener("pointerup", end);
+    this.canvas.addEventListener("pointercancel", end);
+  }
+}

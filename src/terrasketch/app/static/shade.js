@@ -1,0 +1,48 @@
+// Elevation colours and hillshading in the page, so a new terrain shows without another request.
+// The colours are the land part of matplotlib's "terrain" map, as in the Python previews.
+
+const STOPS = [  // [position 0..1, r, g, b] of terrain(0.25 + 0.75 t)
+  [0.0, 0.0, 0.8, 0.4], [1 / 3, 1.0, 1.0, 0.6], [2 / 3, 0.5, 0.36, 0.33], [1.0, 1.0, 1.0, 1.0],
+];
+
+export function colour(t, out = [0, 0, 0]) {
+  t = Math.min(1, Math.max(0, t));
+  let k = 0;
+  while (k < STOPS.length - 2 && t > STOPS[k + 1][0]) k++;
+  const a = STOPS[k], b = STOPS[k + 1], f = (t - a[0]) / (b[0] - a[0]);
+  for (let c = 0; c < 3; c++) out[c] = a[c + 1] + (b[c + 1] - a[c + 1]) * f;
+  return out;
+}
+
+// heights: Float32Array (w*h, 0..1); relief and pixel in metres; sun azimuth in degrees
+// (clockwise from north), 45 degrees up.  Draws into the canvas at the terrain's size.
+export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30, exaggeration = 2, sun = 315 } = {}) {
+  canvas.width = w; canvas.height = h;
+  const ctx = canvas.getContext("2d"), img = ctx.createImageData(w, h), d = img.data;
+  const az = (sun * Math.PI) / 180, alt = Math.PI / 4;
+  const lx = Math.sin(az) * Math.cos(alt), ly = -Math.cos(az) * Math.cos(alt), lz = Math.sin(alt);
+  const z = (relief * exaggeration) / pixel;  // height units per pixel step
+  const rgb = [0, 0, 0];
+  for (let j = 0; j < h; j++) {
+    for (let i = 0; i < w; i++) {
+      const p = j * w + i;
+      const xl = heights[j * w + Math.max(0, i - 1)], xr = heights[j * w + Math.min(w - 1, i + 1)];
+      const yu = heights[Math.max(0, j - 1) * w + i], yd = heights[Math.min(h - 1, j + 1) * w + i];
+      const gx = ((xr - xl) / 2) * z, gy = ((yd - yu) / 2) * z;   // y grows southwards
+      const shade = Math.max(0, (-gx * lx - gy * ly + lz) / Math.hypot(gx, gy, 1));
+      colour(heights[p], rgb);
+      const s = 0.35 + 0.75 * shade;
+      d[4 * p] = Math.min(255, rgb[0] * s * 255);
+      d[4 * p + 1] = Math.min(255, rgb[1] * s * 255);
+      d[4 * p + 2] = Math.min(255, rgb[2] * s * 255);
+      d[4 * p + 3] = 255;
+    }
+  }
+  ctx.putImageData(img, 0, 0);
+}
+
+export function decodeHeights(b64) {
+  const bin = atob(b64), bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return new Float32Array(bytes.buffer);
+}

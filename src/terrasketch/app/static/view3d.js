@@ -1,0 +1,97 @@
+// The 3D view: one height-field mesh, updated in place, with orbit controls and a sun.
+import * as THREE from "./vendor/three.bundle.js";
+import { OrbitControls } from "./vendor/three.bundle.js";
+import { colour } from "./shade.js";
+
+export class TerrainView {
+  constructor(container) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(0x0d1014);
+    container.appendChild(this.renderer.domElement);
+    this.scene = new THREE.Scene();
+    this.camera = new THREE.PerspectiveCamera(40, 1, 0.01, 100);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.enableDamping = true;
+    this.controls.maxPolarAngle = Math.PI * 0.49;
+    this.controls.addEventListener("change", () => this.draw());
+    this.scene.add(new THREE.HemisphereLight(0xdde8ff, 0x2a2418, 0.9));
+    this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    this.scene.add(this.sun);
+    this.material = new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 0.95, metalness: 0 });
+    this.mesh = null;
+    this.exaggeration = 2;
+    this.relief = 1000;   // metres spanned by heights 0..1
+    this.extent = 3840;   // ground metres across the terrain
+    this.setSun(315);
+    this.resetCamera();
+    new ResizeObserver(() => this.#fit()).observe(container);
+    this.#fit();
+    const tick = () => { if (this.controls.update()) this.draw(); requestAnimationFrame(tick); };
+    requestAnimationFrame(tick);
+    this.frames = 0;      // rendered frames, for tests and the curious
+  }
+
+  #fit() {
+    const w = this.container.clientWidth, h = this.container.clientHeight;
+    if (!w || !h) return;
+    this.renderer.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    this.draw();
+  }
+
+  resetCamera() {
+    this.camera.position.set(0.0, 0.75, 1.05);
+    this.controls.target.set(0, 0.05, 0);
+    this.controls.update();
+    this.draw();
+  }
+
+  setSun(azimuth) {   // degrees clockwise from north (-z), 45 degrees up
+    const a = (azimuth * Math.PI) / 180;
+    this.sun.position.set(Math.sin(a), Math.SQRT2 / 1.4, -Math.cos(a));
+    this.draw();
+  }
+
+  // heights: Float32Array (w*h, 0..1); relief and pixel size in metres
+  setTerrain(heights, w, h, { relief, pixel } = {}) {
+    if (relief) this.relief = relief;
+    if (pixel) this.extent = pixel * Math.max(w, h);
+    if (!this.mesh || this.w !== w || this.h !== h) {
+      if (this.mesh) { this.scene.remove(this.mesh); this.mesh.geometry.dispose(); }
+      const g = new THREE.PlaneGeometry(w / Math.max(w, h), h / Math.max(w, h), w - 1, h - 1);
+      g.rotateX(-Math.PI / 2);   // lie flat, y up; row 0 (north) at -z
+      g.setAttribute("color", new THREE.BufferAttribute(new Float32Array(w * h * 3), 3));
+      this.mesh = new THREE.Mesh(g, this.material);
+      this.scene.add(this.mesh);
+      this.w = w; this.h = h;
+    }
+    this.heights = heights;
+    this.#apply();
+  }
+
+  setExaggeration(x) { this.exaggeration = x; if (this.heights) this.#apply(); }
+
+  #apply() {
+    const g = this.mesh.geometry, pos = g.attributes.position.array, col = g.attributes.color.array;
+    const scale = (this.relief / this.extent) * this.exaggeration, rgb = [0, 0, 0];
+    for (let i = 0; i < this.heights.length; i++) {
+      pos[3 * i + 1] = this.heights[i] * scale;
+      colour(this.heights[i], rgb);
+      // vertex colours are linear; the palette is sRGB
+      col[3 * i] = rgb[0] ** 2.2; col[3 * i + 1] = rgb[1] ** 2.2; col[3 * i + 2] = rgb[2] ** 2.2;
+    }
+    g.attributes.position.needsUpdate = true;
+    g.attributes.color.needsUpdate = true;
+    g.computeVertexNormals();
+    g.computeBoundingSphere();
+    this.draw();
+  }
+
+  draw() {
+    this.renderer.render(this.scene, this.camera);
+    this.frames++;
+  }
+}

@@ -1,0 +1,95 @@
+"""Checking what the browser sends before any of it is decoded: size, type, pixel count.
+
+Everything here works on bytes in memory: nothing from a request is written to disk.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import io
+import warnings
+
+import numpy as np
+from PIL import Image
+
+from terrasketch.errors import TerrasketchError
+
+#: Largest upload accepted, bytes.
+MAX_BYTES = 10 * 1024 * 1024
+#: Largest image or raster side accepted, pixels.
+MAX_SIDE = 4096
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+class UploadError(TerrasketchError):
+    """A rejected upload; ``status`` is the HTTP status to answer with."""
+
+    def __init__(self, message: str, status: int = 400):
+        super().__init__(message)
+        self.status = status
+
+
+def check_size(data: bytes, what: str) -> None:
+    if len(data) == 0:
+        raise UploadError(f"the {what} is empty", 400)
+    if len(data) > MAX_BYTES:
+        raise UploadError(f"the {what} is {len(data) / 2**20:.1f} MB; the limit is "
+                          f"{MAX_BYTES // 2**20} MB", 413)
+
+
+def data_url_bytes(text: str, what: str = "map") -> bytes:
+    """The bytes of a ``data:image/png;base64,...`` URL (or of bare base64)."""
+    if not isinstance(text, str) or not text:
+        raise UploadError(f"the {what} is missing", 422)
+    if text.startswith("data:"):
+        head, _, text = text.partition(",")
+        if not head.endswith(";base64"):
+            raise UploadError(f"the {what} must be a base64 data URL", 422)
+    if len(text) > MAX_BYTES * 4 // 3 + 4:
+        raise UploadError(f"the {what} is over {MAX_BYTES // 2**20} MB; the limit is "
+                          f"{MAX_BYTES // 2**20} MB", 413)
+    try:
+        data = base64.b64decode(text, validate=True)
+    except (binascii.Error, ValueError):
+        raise UploadError(f"the {what} is not valid base64", 422) from None
+    check_size(data, what)
+    return data
+
+
+def open_png(data: bytes, what: str = "map") -> Image.Image:
+    """A PNG image from bytes, checked for type and size before its pixels are decoded."""
+    check_size(data, what)
+    if not data.startswith(PNG_MAGIC):
+        raise UploadError(f"the {what} is not a PNG image; save it as PNG", 415)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            im = Image.open(io.BytesIO(data), formats=["PNG"])
+            w, h = im.size
+            if w > MAX_SIDE or h > MAX_SIDE:
+                raise UploadError(f"the {what} is {w}x{h} px; the limit is {MAX_SIDE} px a side", 413)
+            if w < 8 or h < 8:
+                raise UploadError(f"the {what} is {w}x{h} px; at least 8x8 is needed", 422)
+            im.load()
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning):
+        raise UploadError(f"the {what} claims more pixels than allowed", 413) from None
+    except (OSError, SyntaxError, ValueError) as e:
+        raise UploadError(f"the {what} is not a readable PNG ({str(e).splitlines()[0] if str(e) else type(e).__name__})",
+                          422) from None
+    return im
+
+
+def map_array(im: Image.Image, what: str = "map") -> np.ndarray:
+    """An uploaded map image as HxWx3 uint8; an aligned pair (sketch left, DEM right,
+    twice as wide as high) gives its left half."""
+    if im.mode not in ("RGB", "RGBA", "P", "L", "LA"):
+        raise UploadError(f"the {what} is a {im.mode} image; a topographic map is an RGB PNG", 422)
+    arr = np.asarray(im.convert("RGB"))
+    h, w = arr.shape[:2]
+    if w == 2 * h:
+        arr = arr[:, :h]
+    elif w != h:
+        raise UploadError(f"the {what} is {w}x{h} px; a map is square, or a pair twice as wide as high", 422)
+    return np.ascontiguousarray(arr)

@@ -1,0 +1,508 @@
+"""Terrain exporters: a :class:`~terrasketch.geo.Dem` as GeoTIFF, 16-bit heightmaps or meshes.
+
+:func:`encode` gives the file(s) as bytes keyed by suffix (what a web server sends);
+:func:`export_dem` writes the same bytes atomically and returns the paths written.
+
+Formats and their conventions:
+
+``geotiff`` (.tif .tiff)
+    float32 metres with an internal validity mask, CRS and transform when known, and the
+    ground pixel size as the tags ``TERRASKETCH_PIXEL_SIZE_X/Y`` (so a terrain without a CRS
+    keeps it when read back). Lossless.
+``png16`` (.png)
+    16-bit grayscale PNG, rows north first. Metres are quantised linearly, 0 -> the lowest
+    valid elevation and 65535 -> the highest (a flat terrain is all 0); the error is at most
+    half a step of (max - min) / 65535. Invalid cells are written as 0 and only counted
+    (``nodata_cells``). The range, size and pixel size go in a sidecar ``<stem>.json``::
+
+        {"format", "width", "height", "min_elevation_m", "max_elevation_m",
+         "pixel_size_m": [x, y] or null, "nodata_cells"}
+
+    and, as JSON values, in the PNG's text chunks ``terrasketch:<key>``.
+``r16`` (.r16 .raw)
+    The same quantisation as raw uint16, little-endian, row-major, north row first, no
+    header; the sidecar adds ``"byte_order": "little"``. Unity's *Import Raw* (Depth Bit 16,
+    Byte Order Windows) puts the file's first row at the terrain's z = 0 (south) edge, so
+    tick *Flip Vertically* to keep north towards +z. Unity needs a square of side 2^n+1:
+    use ``unity=True``.
+``obj``, ``glb``, ``stl``
+    Triangle meshes over the elevation grid, in metres (pixel size 1 when unknown). A vertex
+    is x = column * pixel_x (east), height = elevation * vertical_scale, and row * pixel_y
+    (south). OBJ (text, ``v``/``vt``/``vn``, 1-based shared indices) and glTF binary (GLB:
+    POSITION, NORMAL, TEXCOORD_0, uint32 indices, one mesh and node) are Y up: (x, height,
+    row * pixel_y). STL (binary, per-face normals) is Z up: (x, (rows - 1 - row) * pixel_y,
+    height), north towards +y. Both frames are right-handed, so the terrain is not mirrored.
+    A triangle exists only where its three corners are valid (nodata becomes a hole); every
+    triangle winds counter-clockwise seen from above, so normals point up. Each grid quad
+    is split along its north-east to south-west diagonal. UVs map the grid onto [0, 1]:
+    glTF's v runs down from the north edge, OBJ's v runs up (its origin is bottom-left).
+
+Options (:func:`encode` and :func:`export_dem`):
+
+``size``
+    ``N``, ``(height, width)`` or ``"HxW"``: resample (bilinear, corner to corner, so the
+    outer pixel centres stay in place and the pixel size grows accordingly) before
+    exporting; default keeps the input size. A cell is invalid if any input cell it
+    interpolates from is.
+``unity`` (png16, r16)
+    resample to the square Unity heightmap size 2^n+1 (33..4097) nearest the larger side
+    (ties to the larger), bilinearly as for ``size``.
+``mesh_step`` (meshes)
+    keep every k-th row and column, and always the last, so a mesh decimates regularly.
+``max_triangles`` (meshes)
+    use the smallest mesh step (at least ``mesh_step``) whose mesh has at most this many
+    triangles.
+``vertical_scale`` (meshes)
+    multiply heights (exaggeration); must be positive.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import math
+import os
+import struct
+from dataclasses import dataclass
+from pathlib import Path
+from typing import NamedTuple
+
+import numpy as np
+from affine import Affine
+
+from terrasketch.atomic import atomic_path
+from terrasketch.errors import TerrasketchError
+from terrasketch.geo.dem import Dem
+from terrasketch.geo.io import geotiff_bytes, write_geotiff
+
+#: Format name -> file suffixes (the first is the default one, and the key :func:`encode` uses).
+FORMATS: dict[str, tuple[str, ...]] = {
+    "geotiff": (".tif", ".tiff"),
+    "png16": (".png",),
+    "r16": (".r16", ".raw"),
+    "obj": (".obj",),
+    "glb": (".glb",),
+    "stl": (".stl",),
+}
+MESHES = ("obj", "glb", "stl")
+HEIGHTMAPS = ("png16", "r16")
+#: The square sizes Unity terrains accept: 2^n + 1.
+UNITY_SIZES = tuple(2 ** n + 1 for n in range(5, 13))
+#: Largest side ``size`` may ask for.
+MAX_SIZE = 16384
+
+
+def format_for(path: str | os.PathLike, fmt: str | None = None) -> str:
+    """The format for an output path: its suffix decides, unless ``fmt`` is given."""
+    suffix = Path(path).suffix.lower()
+    by_suffix = {s: name for name, sfx in FORMATS.items() for s in sfx}
+    if fmt is None:
+        if suffix not in by_suffix:
+            raise TerrasketchError(f"{path}: unknown export format {suffix or '(no suffix)'}; "
+                                   f"choose one of {_CHOICES}")
+        return by_suffix[suffix]
+    name = _format_name(fmt)
+    if suffix in by_suffix and by_suffix[suffix] != name:
+        raise TerrasketchError(f"{path} ends in {suffix} ({by_suffix[suffix]}), "
+                               f"not {name} ({' '.join(FORMATS[name])})")
+    if suffix == ".json":
+        raise TerrasketchError(f"{path}: .json is the sidecar's suffix; give the file another name")
+    return name
+
+
+_CHOICES = ", ".join(f"{n} ({' '.join(s)})" for n, s in FORMATS.items())
+
+
+def _format_name(fmt: str) -> str:
+    name = str(fmt).lower()
+    if name not in FORMATS:
+        raise TerrasketchError(f"unknown export format {fmt!r}; choose one of {_CHOICES}")
+    return name
+
+
+@dataclass(frozen=True)
+class ExportOptions:
+    """Validated export options (see the module docstring)."""
+
+    unity: bool = False
+    size: tuple[int, int] | None = None
+    mesh_step: int = 1
+    max_triangles: int | None = None
+    vertical_scale: float = 1.0
+
+
+_APPLIES = {"unity": HEIGHTMAPS, "mesh_step": MESHES, "max_triangles": MESHES,
+            "vertical_scale": MESHES}
+
+
+def check_options(fmt: str, **options) -> ExportOptions:
+    """Validate export options for a format; every problem is reported in one error."""
+    problems = []
+    unknown = sorted(set(options) - set(ExportOptions.__dataclass_fields__))
+    if unknown:
+        problems.append(f"unknown export option(s) {', '.join(unknown)}; options: "
+                        f"{', '.join(ExportOptions.__dataclass_fields__)}")
+    default = ExportOptions()
+    for key, formats in _APPLIES.items():
+        if key in options and options[key] != getattr(default, key) and options[key] is not None \
+                and fmt not in formats:
+            problems.append(f"{key.replace('_', ' ')} applies to {', '.join(formats)} only, not {fmt}")
+    size = options.get("size")
+    if size is not None:
+        try:
+            size = _parse_size(size)
+        except TerrasketchError as e:
+            problems.append(str(e))
+            size = None
+    unity = bool(options.get("unity", False))
+    if unity and size is not None:
+        problems.append("give either unity or size, not both")
+    step = options.get("mesh_step", 1)
+    if not _is_int(step) or step < 1:
+        problems.append(f"mesh step must be a whole number >= 1 (got {step!r})")
+    max_tri = options.get("max_triangles")
+    if max_tri is not None and (not _is_int(max_tri) or max_tri < 2):
+        problems.append(f"max triangles must be a whole number >= 2 (got {max_tri!r})")
+    vs = options.get("vertical_scale", 1.0)
+    try:
+        vs_ok = math.isfinite(float(vs)) and float(vs) > 0
+    except (TypeError, ValueError):
+        vs_ok = False
+    if not vs_ok:
+        problems.append(f"vertical scale must be a positive number (got {vs!r})")
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    return ExportOptions(unity, size, int(step), None if max_tri is None else int(max_tri), float(vs))
+
+
+def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
+    """The export of ``dem`` as bytes, keyed by suffix: the file under its format's first
+    suffix (``.png``, ``.r16``...) and, for png16 and r16, the sidecar under ``.json``."""
+    fmt = _format_name(fmt)
+    opt = check_options(fmt, **options)
+    dem = _prepare(dem, opt)
+    main = FORMATS[fmt][0]
+    if fmt == "geotiff":
+        return {main: geotiff_bytes(dem)}
+    if fmt in HEIGHTMAPS:
+        q, meta = _quantise(dem, fmt)
+        if fmt == "png16":
+            data = _png16(q, meta)
+        else:
+            data = q.astype("<u2").tobytes()
+        return {main: data, ".json": (json.dumps(meta, indent=1) + "\n").encode()}
+    mesh = _mesh(dem, _mesh_step(dem, opt), opt.vertical_scale)
+    return {main: {"obj": _obj, "glb": _glb, "stl": _stl}[fmt](mesh, dem)}
+
+
+def export_dem(dem: Dem, path: str | os.PathLike, fmt: str | None = None, **options) -> list[Path]:
+    """Write ``dem`` to ``path`` (and ``path.with_suffix('.json')`` for png16/r16), each file
+    atomically and renamed only once all are written. Returns the paths written."""
+    path = Path(path)
+    fmt = format_for(path, fmt)
+    if fmt == "geotiff":  # written straight to the file, no bytes in between
+        opt = check_options(fmt, **options)
+        return [write_geotiff(path, _prepare(dem, opt))]
+    files = encode(dem, fmt, **options)
+    targets = [(path if suffix != ".json" else path.with_suffix(".json"), data)
+               for suffix, data in files.items()]
+    with contextlib.ExitStack() as stack:
+        for target, data in targets:
+            stack.enter_context(atomic_path(target)).write_bytes(data)
+    return [t for t, _ in targets]
+
+
+# -- resampling ---------------------------------------------------------------------------
+
+def _is_int(v) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
+
+
+def _parse_size(size) -> tuple[int, int]:
+    """``N``, ``(h, w)``, ``"N"`` or ``"HxW"`` -> (h, w)."""
+    if isinstance(size, str):
+        parts = size.lower().split("x")
+        try:
+            size = tuple(int(p) for p in parts)
+        except ValueError:
+            raise TerrasketchError(f"size {size!r}: expected N or HxW, e.g. 513 or 512x1024") from None
+    if _is_int(size):
+        size = (size, size)
+    if not (isinstance(size, (tuple, list)) and len(size) in (1, 2) and all(_is_int(s) for s in size)):
+        raise TerrasketchError(f"size {size!r}: expected N or (height, width)")
+    h, w = (size[0], size[0]) if len(size) == 1 else size
+    if not (2 <= h <= MAX_SIZE and 2 <= w <= MAX_SIZE):
+        raise TerrasketchError(f"size {h}x{w}: each side must be 2..{MAX_SIZE}")
+    return int(h), int(w)
+
+
+def unity_size(shape: tuple[int, int]) -> int:
+    """The Unity heightmap size 2^n+1 (33..4097) nearest the larger side (ties: the larger)."""
+    side = max(shape)
+    return min(UNITY_SIZES, key=lambda s: (abs(s - side), -s))
+
+
+def _prepare(dem: Dem, opt: ExportOptions) -> Dem:
+    if not dem.has_data:
+        raise TerrasketchError(f"{dem.name or 'the DEM'} holds no valid elevations; nothing to export")
+    if opt.unity:
+        n = unity_size(dem.shape)
+        return resample(dem, n, n)
+    if opt.size is not None:
+        return resample(dem, *opt.size)
+    return dem
+
+
+def _axis(n_in: int, n_out: int):
+    x = np.linspace(0.0, n_in - 1, n_out)
+    i0 = np.minimum(np.floor(x).astype(np.intp), max(n_in - 2, 0))
+    i1 = np.minimum(i0 + 1, n_in - 1)
+    f = (x - i0).astype(np.float32)
+    return i0, i1, f
+
+
+def resample(dem: Dem, height: int, width: int) -> Dem:
+    """Bilinear resampling with corners aligned (the outer pixel centres stay in place).
+
+    An output cell is invalid when any input cell with a non-zero weight is invalid.
+    """
+    h0, w0 = dem.shape
+    if (h0, w0) == (height, width):
+        return dem
+    if min(h0, w0) < 2:
+        raise TerrasketchError(f"cannot resample a {w0}x{h0} DEM; it needs 2 px a side")
+    r0, r1, fr = _axis(h0, height)
+    c0, c1, fc = _axis(w0, width)
+
+    def interp(a):
+        a = a[r0] * (1 - fr)[:, None] + a[r1] * fr[:, None]
+        return a[:, c0] * (1 - fc) + a[:, c1] * fc
+
+    elev = interp(np.where(dem.valid, dem.elevation, np.float32(0)))
+    bad = interp((~dem.valid).astype(np.float32)) > 1e-6
+    sx, sy = (w0 - 1) / (width - 1), (h0 - 1) / (height - 1)
+    tr = None
+    if dem.transform is not None:
+        tr = (dem.transform @ Affine.translation(0.5, 0.5) @ Affine.scale(sx, sy)
+              @ Affine.translation(-0.5, -0.5))
+    px = None if dem.pixel_size is None else (dem.pixel_size[0] * sx, dem.pixel_size[1] * sy)
+    return Dem.from_array(elev, ~bad, tr, dem.crs, px, dem.name)
+
+
+# -- heightmaps ---------------------------------------------------------------------------
+
+def _quantise(dem: Dem, fmt: str) -> tuple[np.ndarray, dict]:
+    lo, hi = dem.elevation_range()
+    scale = 65535.0 / (hi - lo) if hi > lo else 0.0
+    with np.errstate(invalid="ignore"):
+        q = np.where(dem.valid, np.rint((dem.elevation.astype(np.float64) - lo) * scale), 0)
+    meta = {"format": fmt, "width": dem.shape[1], "height": dem.shape[0],
+            "min_elevation_m": lo, "max_elevation_m": hi,
+            "pixel_size_m": list(dem.pixel_size) if dem.pixel_size else None,
+            "nodata_cells": int(dem.valid.size - np.count_nonzero(dem.valid))}
+    if fmt == "r16":
+        meta["byte_order"] = "little"
+    return np.clip(q, 0, 65535).astype(np.uint16), meta
+
+
+def _png16(q: np.ndarray, meta: dict) -> bytes:
+    import io
+
+    from PIL import Image, PngImagePlugin
+    info = PngImagePlugin.PngInfo()
+    for key, value in meta.items():
+        info.add_text(f"terrasketch:{key}", json.dumps(value))
+    buf = io.BytesIO()
+    Image.fromarray(q).save(buf, format="PNG", pnginfo=info, compress_level=6)  # uint16: mode I;16
+    return buf.getvalue()
+
+
+# -- meshes -------------------------------------------------------------------------------
+
+class _Mesh(NamedTuple):
+    """A Y-up triangle mesh (see the module docstring); only vertices used by a face."""
+
+    positions: np.ndarray      # (n, 3) float32: x east, y height, z south, metres
+    normals: np.ndarray        # (n, 3) float32, unit, area-weighted from the faces
+    uv: np.ndarray             # (n, 2) float32: u east, v south, 0..1 over the grid
+    faces: np.ndarray          # (m, 3) uint32, counter-clockwise from above
+    face_normals: np.ndarray   # (m, 3) float32, unit
+    rows: int                  # grid rows and columns the mesh was built from
+    cols: int
+
+
+def _grid_indices(n: int, step: int) -> np.ndarray:
+    idx = np.arange(0, n, step)
+    return idx if idx[-1] == n - 1 else np.append(idx, n - 1)
+
+
+def _valid_triangles(valid: np.ndarray) -> np.ndarray:
+    """(rows-1, cols-1, 2) bool: which of each quad's two triangles has 3 valid corners."""
+    a, b, c, d = valid[:-1, :-1], valid[1:, :-1], valid[:-1, 1:], valid[1:, 1:]
+    return np.stack([a & b & c, c & b & d], axis=-1)
+
+
+def triangle_count(dem: Dem, mesh_step: int = 1) -> int:
+    """Triangles of the mesh at a mesh step (without building it)."""
+    rows, cols = _grid_indices(dem.shape[0], mesh_step), _grid_indices(dem.shape[1], mesh_step)
+    return int(np.count_nonzero(_valid_triangles(dem.valid[np.ix_(rows, cols)])))
+
+
+def _mesh_step(dem: Dem, opt: ExportOptions) -> int:
+    step = opt.mesh_step
+    if opt.max_triangles is None:
+        return step
+    while triangle_count(dem, step) > opt.max_triangles:
+        if step >= max(dem.shape) - 1:
+            raise TerrasketchError(f"no mesh step fits max triangles {opt.max_triangles}: even the "
+                                   f"coarsest grid has {triangle_count(dem, step)} triangles")
+        step += 1
+    return step
+
+
+def _mesh(dem: Dem, step: int, vertical_scale: float) -> _Mesh:
+    h, w = dem.shape
+    rows, cols = _grid_indices(h, step), _grid_indices(w, step)
+    nr, nc = len(rows), len(cols)
+    if nr < 2 or nc < 2:
+        raise TerrasketchError(f"a {w}x{h} DEM is too small for a mesh (2 px a side at least)")
+    px, py = dem.pixel_size or (1.0, 1.0)
+    valid = dem.valid[np.ix_(rows, cols)]
+    idx = np.arange(nr * nc, dtype=np.uint32).reshape(nr, nc)
+    a, b, c, d = idx[:-1, :-1], idx[1:, :-1], idx[:-1, 1:], idx[1:, 1:]
+    tris = np.stack([np.stack([a, b, c], -1), np.stack([c, b, d], -1)], axis=2)  # (nr-1, nc-1, 2, 3)
+    faces = tris[_valid_triangles(valid)]
+    if len(faces) == 0:
+        raise TerrasketchError(f"{dem.name or 'the DEM'} has no three adjacent valid cells at mesh "
+                               f"step {step}; no triangles to export")
+    used = np.zeros(nr * nc, bool)
+    used[faces] = True
+    remap = (np.cumsum(used, dtype=np.int64) - 1).astype(np.uint32)
+    faces = remap[faces]
+    keep = np.flatnonzero(used)
+    ri, ci = keep // nc, keep % nc
+    elev = dem.elevation[np.ix_(rows, cols)].ravel()[keep]
+    pos = np.empty((len(keep), 3), np.float32)
+    pos[:, 0] = cols[ci] * px
+    pos[:, 1] = elev * vertical_scale
+    pos[:, 2] = rows[ri] * py
+    uv = np.empty((len(keep), 2), np.float32)
+    uv[:, 0] = cols[ci] / (w - 1)
+    uv[:, 1] = rows[ri] / (h - 1)
+    p0 = pos[faces[:, 0]]
+    fn = np.cross(pos[faces[:, 1]] - p0, pos[faces[:, 2]] - p0)  # length = 2 * area
+    vn = np.empty_like(pos)
+    flat = faces.ravel()
+    for k in range(3):
+        vn[:, k] = np.bincount(flat, weights=np.repeat(fn[:, k], 3), minlength=len(pos))
+    vn /= np.linalg.norm(vn, axis=1, keepdims=True)
+    fn /= np.linalg.norm(fn, axis=1, keepdims=True)
+    return _Mesh(pos, vn, uv, faces, fn, nr, nc)
+
+
+def _obj(mesh: _Mesh, dem: Dem) -> bytes:
+    uv = mesh.uv.copy()
+    uv[:, 1] = 1 - uv[:, 1]  # OBJ's texture origin is bottom-left
+    header = (f"# terrasketch terrain {dem.name}: {mesh.cols}x{mesh.rows} grid, "
+              f"{len(mesh.positions)} vertices, {len(mesh.faces)} triangles\n"
+              "# metres; x east, y up, z south\no terrain\n").encode()
+    return b"".join([
+        header,
+        _text_rows(b"v ", mesh.positions, 3),
+        _text_rows(b"vt ", uv, 6),
+        _text_rows(b"vn ", mesh.normals, 4),
+        _text_rows(b"f ", mesh.faces.astype(np.int64) + 1, 0, repeat=3),
+    ])
+
+
+def _glb(mesh: _Mesh, dem: Dem) -> bytes:
+    import pygltflib as g
+    arrays = [(mesh.positions, g.VEC3, g.FLOAT, g.ARRAY_BUFFER),
+              (mesh.normals, g.VEC3, g.FLOAT, g.ARRAY_BUFFER),
+              (mesh.uv, g.VEC2, g.FLOAT, g.ARRAY_BUFFER),
+              (mesh.faces.ravel(), g.SCALAR, g.UNSIGNED_INT, g.ELEMENT_ARRAY_BUFFER)]
+    views, accessors, offset = [], [], 0
+    for i, (arr, kind, ctype, target) in enumerate(arrays):
+        n = arr.nbytes
+        views.append(g.BufferView(buffer=0, byteOffset=offset, byteLength=n, target=target))
+        lo = arr.min(axis=0) if arr.ndim == 2 else np.array([arr.min()])
+        hi = arr.max(axis=0) if arr.ndim == 2 else np.array([arr.max()])
+        accessors.append(g.Accessor(bufferView=i, componentType=ctype, count=len(arr), type=kind,
+                                    min=lo.tolist(), max=hi.tolist()))
+        offset += n  # every array is 4-byte aligned
+    prim = g.Primitive(attributes=g.Attributes(POSITION=0, NORMAL=1, TEXCOORD_0=2), indices=3,
+                       mode=g.TRIANGLES)
+    gltf = g.GLTF2(asset=g.Asset(generator="terrasketch"), scene=0, scenes=[g.Scene(nodes=[0])],
+                   nodes=[g.Node(mesh=0, name=dem.name or "terrain")],
+                   meshes=[g.Mesh(primitives=[prim], name=dem.name or "terrain")],
+                   accessors=accessors, bufferViews=views, buffers=[g.Buffer(byteLength=offset)])
+    gltf.set_binary_blob(b"".join(np.ascontiguousarray(a).tobytes() for a, *_ in arrays))
+    return b"".join(gltf.save_to_bytes())
+
+
+def _stl(mesh: _Mesh, dem: Dem) -> bytes:
+    # Y up (x, y, z) -> Z up (x, north, up): a rotation about x, so the winding stays up
+    north = (dem.shape[0] - 1) * (dem.pixel_size or (1.0, 1.0))[1]
+    pos = np.stack([mesh.positions[:, 0], north - mesh.positions[:, 2], mesh.positions[:, 1]], 1)
+    fn = mesh.face_normals
+    rec = np.zeros(len(mesh.faces), np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
+    rec["n"] = np.stack([fn[:, 0], -fn[:, 2], fn[:, 1]], 1)
+    rec["v"] = pos[mesh.faces]
+    header = f"terrasketch terrain {dem.name}, metres, z up".encode()[:80].ljust(80, b" ")
+    return header + struct.pack("<I", len(rec)) + rec.tobytes()
+
+
+# -- fast text ----------------------------------------------------------------------------
+
+_CHUNK = 1 << 16
+
+
+def _text_rows(prefix: bytes, table: np.ndarray, decimals: int, repeat: int = 1) -> bytes:
+    """Rows of numbers as text lines: ``prefix``, then the columns with ``decimals`` fixed
+    decimals, separated by spaces; with ``repeat`` > 1 each number is written that many
+    times joined by '/' (OBJ's ``f a/a/a``).
+
+    Vectorised, in chunks of rows: each line is laid out at a fixed width, numbers right
+    aligned with a 0 byte in place of leading zeros (and of '-' for positive numbers),
+    then the 0 bytes are dropped."""
+    return b"".join(_text_chunk(prefix, table[i:i + _CHUNK], decimals, repeat)
+                    for i in range(0, len(table), _CHUNK))
+
+
+def _digits(mag: np.ndarray, forced: int) -> np.ndarray:
+    """(n, width) ASCII digits of non-negative integers, 0 bytes for leading zeros beyond
+    the last ``forced`` digits."""
+    width = max(len(str(int(mag.max()))), forced)
+    out = np.empty((len(mag), width), np.uint8)
+    q = mag
+    for p in range(width):
+        q, r = np.divmod(q, 10)
+        col = r.astype(np.uint8) + 48
+        if p >= forced:  # a leading zero only where nothing is left above this digit
+            col[(q == 0) & (r == 0)] = 0
+        out[:, width - 1 - p] = col
+    return out
+
+
+def _text_chunk(prefix: bytes, table: np.ndarray, decimals: int, repeat: int) -> bytes:
+    n, k = table.shape
+    if decimals:
+        ints = np.rint(table.astype(np.float64) * 10.0 ** decimals).astype(np.int64)
+    else:
+        ints = table
+    neg = ints < 0
+    blocks = []  # the fixed-width byte blocks of one line, left to right
+    blocks.append(np.frombuffer(prefix, np.uint8)[None, :].repeat(n, 0))
+    for j in range(k):
+        digits = _digits(np.abs(ints[:, j]) if neg[:, j].any() else ints[:, j], decimals + 1)
+        if decimals:
+            digits = np.insert(digits, digits.shape[1] - decimals, ord("."), axis=1)
+        if neg[:, j].any():
+            digits = np.concatenate([np.where(neg[:, j], ord("-"), 0).astype(np.uint8)[:, None],
+                                     digits], axis=1)
+        for rep in range(repeat):
+            blocks.append(digits)
+            end = "/" if rep < repeat - 1 else (" " if j < k - 1 else "\n")
+            blocks.append(np.full((n, 1), ord(end), np.uint8))
+    lines = np.concatenate(blocks, axis=1)
+    return lines[lines != 0].tobytes()

@@ -1,0 +1,205 @@
+"""The app's HTTP API on the shipped model, through FastAPI's test client (real pipeline,
+real uploads, real exporters)."""
+
+import base64
+import io
+import json
+import zipfile
+
+import numpy as np
+import pytest
+from fastapi.testclient import TestClient
+from PIL import Image
+
+from terrasketch.app.server import Samples, create_app
+from terrasketch.geo import read_dem, read_dem_bytes
+
+
+@pytest.fixture(scope="module")
+def client(shipped_pipeline):
+    return TestClient(create_app(shipped_pipeline))
+
+
+@pytest.fixture(scope="module")
+def real_maps():
+    return Samples().maps
+
+
+def png_bytes(arr) -> bytes:
+    buf = io.BytesIO()
+    Image.fromarray(arr).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def data_url(arr) -> str:
+    return "data:image/png;base64," + base64.b64encode(png_bytes(arr)).decode()
+
+
+def heights(r: dict) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(r["data"]), "<f4").reshape(r["height"], r["width"])
+
+
+def detail(resp) -> str:
+    msg = resp.json()["detail"]
+    assert isinstance(msg, str) and "\n" not in msg and "Traceback" not in msg
+    return msg
+
+
+def test_info_and_page(client):
+    info = client.get("/api/info").json()
+    assert info["model"] == "cpu-128" and info["size"] == 128 and info["band_levels"] == [63, 127, 191, 255]
+    assert info["latent"] and info["samples"] == len(Samples())
+    page = client.get("/")
+    assert page.status_code == 200 and '<canvas id="map"' in page.text
+    assert client.get("/static/vendor/three.bundle.js").status_code == 200
+    assert "/api/generate" in client.get("/openapi.json").json()["paths"]
+
+
+def test_generate_is_the_pipeline(client, shipped_pipeline, real_maps):
+    m = real_maps[0]
+    r = client.post("/api/generate", json={"map": data_url(m)})
+    assert r.status_code == 200
+    h = heights(r.json())
+    assert h.shape == (128, 128) and 0 <= h.min() and h.max() <= 1
+    assert np.array_equal(h, shipped_pipeline.generate(m).height)
+    s = heights(client.post("/api/generate", json={"map": data_url(m), "seed": 7, "temperature": 0.5}).json())
+    assert np.array_equal(s, shipped_pipeline.generate(m, seed=7, temperature=0.5).height)
+    assert not np.array_equal(s, h)
+
+
+def test_variants_adopt_exactly(client, real_maps):
+    m = data_url(real_maps[1])
+    v = client.post("/api/variants", json={"map": m, "n": 4, "seed": 10, "temperature": 1.0}).json()["variants"]
+    assert [x["seed"] for x in v] == [10, 11, 12, 13]
+    adopted = heights(client.post("/api/generate", json={"map": m, "seed": 12}).json())
+    assert np.array_equal(heights(v[2]), adopted)
+    assert not np.array_equal(heights(v[0]), heights(v[1]))
+
+
+def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
+    a, b = data_url(real_maps[2]), data_url(real_maps[3])
+    h1 = heights(client.post("/api/generate", json={"map": a, "map_b": b, "g": 1.0}).json())
+    h0 = heights(client.post("/api/generate", json={"map": a, "map_b": b, "g": 0.0}).json())
+    hm = heights(client.post("/api/generate", json={"map": a, "map_b": b, "g": 0.5}).json())
+    np.testing.assert_allclose(h1, shipped_pipeline.generate(real_maps[2]).height, atol=1e-5)
+    np.testing.assert_allclose(h0, shipped_pipeline.generate(real_maps[3]).height, atol=1e-5)
+    assert 0 < np.abs(hm - h1).mean() and 0 < np.abs(hm - h0).mean()
+    assert client.post("/api/generate", json={"map": a, "g": 0.5}).status_code == 422
+
+    gif = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 5, "format": "gif"})
+    assert gif.headers["content-type"] == "image/gif"
+    im = Image.open(io.BytesIO(gif.content))
+    assert im.n_frames == 5 and im.size == (256, 256)
+    z = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 4, "format": "zip"})
+    names = zipfile.ZipFile(io.BytesIO(z.content)).namelist()
+    assert len(names) == 4 and names[0].startswith("frame-000-g1.000") and names[-1].endswith("g0.000.png")
+
+
+def test_export_geotiff_in_metres(client, shipped_pipeline, real_maps, tmp_path):
+    m = real_maps[4]
+    r = client.post("/api/export", json={"map": data_url(m), "format": "geotiff", "min_elevation": 200,
+                                         "max_elevation": 2200, "pixel_size": 30, "name": "peak"})
+    assert r.status_code == 200
+    assert r.headers["content-disposition"] == 'attachment; filename="peak.tif"'
+    path = tmp_path / "peak.tif"
+    path.write_bytes(r.content)
+    dem = read_dem(path)
+    assert dem.elevation.dtype == np.float32 and dem.shape == (128, 128)
+    expected = shipped_pipeline.generate(m).metres(200, 2200)
+    np.testing.assert_allclose(dem.elevation, expected, atol=1e-3)
+    assert dem.pixel_size == (30.0, 30.0)
+
+
+@pytest.mark.parametrize("fmt,suffix", [("png16", ".png"), ("r16", ".r16"), ("glb", ".glb"), ("obj", ".obj")])
+def test_export_other_formats(client, real_maps, fmt, suffix, tmp_path):
+    r = client.post("/api/export", json={"map": data_url(real_maps[5]), "format": fmt,
+                                         "min_elevation": 0, "max_elevation": 1000, "pixel_size": 10})
+    assert r.status_code == 200 and r.headers["content-disposition"].endswith(f'terrain{suffix}"')
+    path = tmp_path / f"terrain{suffix}"
+    path.write_bytes(r.content)
+    if fmt in ("png16", "r16"):
+        side = json.loads(base64.b64decode(r.headers["x-terrasketch-sidecar"]))
+        path.with_suffix(".json").write_text(json.dumps(side))
+        dem = read_dem(path)
+        assert dem.shape == (128, 128)
+        assert 0 <= np.nanmin(dem.elevation) and np.nanmax(dem.elevation) <= 1000 + 1e-3
+    else:
+        import trimesh
+        mesh = trimesh.load(path, force="mesh")
+        assert len(mesh.vertices) == 128 * 128
+        assert mesh.bounds[1][0] == pytest.approx(127 * 10)   # x spans the ground in metres
+
+
+def test_samples_are_held_out_and_reproducible(client):
+    a = client.get("/api/samples/random?seed=3").json()
+    assert a == client.get("/api/samples/random?seed=3").json()
+    assert a["meta"]["source"] in ("globe", "srtm-sf")
+    assert a["meta"]["elevation_max_m"] > a["meta"]["elevation_min_m"]
+    assert a["map"].startswith("data:image/png;base64,")
+
+
+def test_upload_map_and_pair_layout(client, real_maps):
+    r = client.post("/api/map", content=png_bytes(real_maps[6]))
+    assert r.status_code == 200
+    got = np.asarray(Image.open(io.BytesIO(base64.b64decode(r.json()["map"].split(",")[1]))).convert("RGB"))
+    assert got.shape == (128, 128, 3)
+    assert (got[..., 1] == real_maps[6][..., 1]).mean() > 0.99   # the bands survive
+    pair = np.concatenate([np.kron(real_maps[6], np.ones((2, 2, 1), np.uint8)),
+                           np.full((256, 256, 3), 90, np.uint8)], axis=1)   # 256 x 512 sketch|DEM
+    r2 = client.post("/api/map", content=png_bytes(pair))
+    got2 = np.asarray(Image.open(io.BytesIO(base64.b64decode(r2.json()["map"].split(",")[1]))).convert("RGB"))
+    assert (got2[..., 1] == real_maps[6][..., 1]).mean() > 0.97
+
+
+def test_map_from_uploaded_dem(client, srtm_path):
+    r = client.post("/api/map/from-dem?filename=tamalpais.tif", content=srtm_path.read_bytes())
+    assert r.status_code == 200
+    meta = r.json()["meta"]
+    dem = read_dem_bytes(srtm_path.read_bytes(), "t.tif")
+    assert meta["elevation_min_m"] >= float(np.nanmin(dem.elevation)) - 1
+    assert meta["elevation_max_m"] <= float(np.nanmax(dem.elevation)) + 1
+    assert meta["pixel_size_m"][0] > dem.pixel_size[0]   # 384 px resampled to 128
+
+
+@pytest.mark.parametrize("path,body,status,words", [
+    ("/api/map", b"just some text, not an image", 415, "not a PNG"),
+    ("/api/map", b"", 400, "empty"),
+    ("/api/map", b"\x89PNG\r\n\x1a\n" + b"\x00" * 40, 422, "not a readable PNG"),
+    ("/api/map/from-dem?filename=notes.tif", b"hello", 400, "GDAL"),
+    ("/api/map/from-dem?filename=a.npz", b"PK\x03\x04 broken", 400, "npz"),
+])
+def test_bad_uploads_get_one_line(client, path, body, status, words):
+    r = client.post(path, content=body)
+    assert r.status_code == status
+    assert words in detail(r)
+
+
+def test_upload_limits(client):
+    big = client.post("/api/map", content=b"\x89PNG\r\n\x1a\n" + bytes(10 * 2**20 + 1))
+    assert big.status_code == 413 and "limit is 10 MB" in detail(big)
+    wide = png_bytes(np.zeros((8, 5000, 3), np.uint8))   # small file, too many pixels a side
+    r = client.post("/api/map", content=wide)
+    assert r.status_code == 413 and "4096" in detail(r)
+    odd = client.post("/api/map", content=png_bytes(np.zeros((64, 100, 3), np.uint8)))
+    assert odd.status_code == 422 and "square" in detail(odd)
+    gray16 = png_bytes(np.zeros((64, 64), np.uint16))
+    assert client.post("/api/map", content=gray16).status_code == 422
+
+
+@pytest.mark.parametrize("body,words", [
+    ({}, "map"),
+    ({"map": "data:image/png;base64,@@@"}, "base64"),
+    ({"map": "AAAA", "temperature": -1}, "temperature"),
+    ({"map": "AAAA", "seed": -3}, "seed"),
+])
+def test_bad_json_gets_one_line(client, body, words):
+    r = client.post("/api/generate", json=body)
+    assert r.status_code == 422 and words in detail(r)
+
+
+def test_bad_units_and_formats(client, real_maps):
+    m = data_url(real_maps[0])
+    r = client.post("/api/export", json={"map": m, "min_elevation": 500, "max_elevation": 100})
+    assert r.status_code == 400 and "maximum elevation" in detail(r)
+    assert client.post("/api/export", json={"map": m, "format": "exe"}).status_code == 422
+    assert client.post("/api/export", json={"map": m, "name": "../../etc/passwd"}).status_code == 422

@@ -1,0 +1,230 @@
+"""The app in a real browser: Debian's chromium driven by Playwright against a real uvicorn
+server on the shipped model.  Screenshots of every step go to ``test-artifacts/``
+(``TERRASKETCH_ARTIFACTS`` overrides), for people to look at."""
+
+import base64
+import io
+import os
+import shutil
+import socket
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import uvicorn
+from PIL import Image
+
+from terrasketch.app.server import create_app
+from terrasketch.geo import read_dem
+
+CHROMIUM = "/usr/bin/chromium"
+ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--no-first-run"]
+ARTIFACTS = Path(os.environ.get("TERRASKETCH_ARTIFACTS", Path(__file__).parents[1] / "test-artifacts"))
+
+
+@pytest.fixture(scope="module")
+def server(shipped_pipeline):
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    srv = uvicorn.Server(uvicorn.Config(create_app(shipped_pipeline), host="127.0.0.1", port=port,
+                                        log_level="warning"))
+    t = threading.Thread(target=srv.run, daemon=True)
+    t.start()
+    deadline = time.time() + 30
+    while not srv.started:
+        assert time.time() < deadline, "the server did not start"
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}/"
+    srv.should_exit = True
+    t.join(10)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    if not shutil.which(CHROMIUM):
+        pytest.fail(f"{CHROMIUM} is missing: install Debian's chromium (apt-get install chromium), "
+                    "as the README's test command does")
+    from playwright.sync_api import sync_playwright
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+        yield b
+        b.close()
+
+
+@pytest.fixture
+def page(browser, server, request):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
+    pg = ctx.new_page()
+    errors = []
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    pg.goto(server)
+    wait_generation(pg, 1)
+    yield pg
+    ctx.close()
+    assert not errors, f"JavaScript errors: {errors}"
+
+
+def shot(page, name):
+    ARTIFACTS.mkdir(exist_ok=True)
+    page.screenshot(path=str(ARTIFACTS / f"{name}.png"))
+
+
+def generation(page) -> int:
+    return page.evaluate("window.terrasketch.generation")
+
+
+def wait_generation(page, n, timeout=20000):
+    page.wait_for_function(f"window.terrasketch && window.terrasketch.generation >= {n}", timeout=timeout)
+
+
+def terrain(page) -> np.ndarray:
+    t = page.evaluate("({h: Array.from(window.terrasketch.terrain.heights), "
+                      "w: window.terrasketch.terrain.w, n: window.terrasketch.terrain.h})")
+    return np.asarray(t["h"], np.float32).reshape(t["n"], t["w"])
+
+
+def map_pixels(page) -> np.ndarray:
+    url = page.evaluate("document.getElementById('map').toDataURL()")
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",")[1]))).convert("RGB"))
+
+
+def draw(page, points):
+    """A mouse stroke through ``points`` given in map pixels (0..128)."""
+    box = page.locator("#map").bounding_box()
+    scale = box["width"] / 128
+    xy = [(box["x"] + x * scale, box["y"] + y * scale) for x, y in points]
+    page.mouse.move(*xy[0])
+    page.mouse.down()
+    for (x0, y0), (x1, y1) in zip(xy, xy[1:]):
+        for t in np.linspace(0, 1, 8)[1:]:
+            page.mouse.move(x0 + (x1 - x0) * t, y0 + (y1 - y0) * t)
+    page.mouse.up()
+
+
+def stroke_and_wait(page, points):
+    n = generation(page)
+    draw(page, points)
+    wait_generation(page, n + 1)
+    page.wait_for_function("!document.getElementById('statusline').textContent.includes('…')")
+
+
+def test_draw_view_undo_interpolate_export(page, tmp_path):
+    shot(page, "01-opened")
+    n = generation(page)
+    page.click("#clear")   # from a blank map: every stroke below is ours
+    wait_generation(page, n + 1)
+    assert map_pixels(page)[..., [0, 2]].max() == 0 and (map_pixels(page)[..., 1] == 63).all()
+    start = terrain(page)
+    assert start.shape == (128, 128) and 0 <= start.min() and start.max() <= 1
+
+    # a broad band-4 (highest) stroke: the map's G channel is 255 there and the terrain rises
+    page.keyboard.press("4")
+    stroke_and_wait(page, [(20, 100), (60, 100), (100, 100)])
+    m = map_pixels(page)
+    assert (m[96:105, 30:90, 1] == 255).all()
+    raised = terrain(page)
+    assert raised[92:108, 30:90].mean() > start[92:108, 30:90].mean() + 0.02
+    shot(page, "02-band-drawn")
+
+    # a ridge across the canvas: red strokes on the map, a new terrain
+    page.keyboard.press("r")
+    stroke_and_wait(page, [(10, 30), (64, 40), (118, 30)])
+    assert map_pixels(page)[28:42, 20:110, 0].max() == 255
+    ridged = terrain(page)
+    assert np.abs(ridged - raised).max() > 0
+    shot(page, "03-ridge-drawn")
+
+    # the 3D view rendered a real picture (WebGL, not a blank canvas)
+    url = page.evaluate("document.querySelector('#view3d canvas').toDataURL()")
+    gl = np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",")[1]))).convert("RGB"), np.float32)
+    assert gl.shape[0] > 200 and gl.shape[1] > 400
+    assert gl.std() > 15, "the 3D view looks blank"
+    assert (np.abs(gl - np.array([13, 16, 20])).sum(-1) > 30).mean() > 0.2, "no terrain in the 3D view"
+
+    # undo (Ctrl+Z) removes the ridge and brings back exactly the band-stroke terrain; redo restores
+    n = generation(page)
+    page.keyboard.press("Control+z")
+    wait_generation(page, n + 1)
+    assert map_pixels(page)[28:42, 20:110, 0].max() == 0
+    np.testing.assert_array_equal(terrain(page), raised)
+    n = generation(page)
+    page.keyboard.press("Control+Shift+z")
+    wait_generation(page, n + 1)
+    np.testing.assert_array_equal(terrain(page), ridged)
+    shot(page, "04-undo-redo")
+
+    # interpolation: A = this map, B = a real patch; g follows live
+    a_terrain = terrain(page)
+    page.click("#a-from-canvas")
+    n = generation(page)
+    page.click("#random-real")
+    wait_generation(page, n + 1)
+    b_map_terrain = terrain(page)
+    page.click("#b-from-canvas")   # both slots full: the blend shows, at g = 1 (A)
+    page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 1.00')")
+    np.testing.assert_allclose(terrain(page), a_terrain, atol=1e-5)
+    page.locator("#gamma").fill("0")
+    page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 0.00')")
+    np.testing.assert_allclose(terrain(page), b_map_terrain, atol=1e-5)
+    page.locator("#gamma").fill("0.5")
+    page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 0.50')")
+    mid = terrain(page)
+    assert np.abs(mid - a_terrain).mean() > 0.005 and np.abs(mid - b_map_terrain).mean() > 0.005
+    shot(page, "05-interpolated")
+
+    # the animation downloads as a GIF of 24 frames
+    with page.expect_download() as dl:
+        page.click("#anim-gif")
+    gif = tmp_path / "anim.gif"
+    dl.value.save_as(gif)
+    assert Image.open(gif).n_frames == 24
+
+    # export the shown terrain as GeoTIFF in metres and read it back
+    page.fill("#min-elev", "100")
+    page.fill("#max-elev", "2100")
+    page.fill("#pixel-size", "25")
+    page.locator("#pixel-size").dispatch_event("change")
+    page.select_option("#format", "geotiff")
+    with page.expect_download() as dl:
+        page.click("#download")
+    assert dl.value.suggested_filename == "terrain.tif"
+    tif = tmp_path / "terrain.tif"
+    dl.value.save_as(tif)
+    dem = read_dem(tif)
+    assert dem.shape == (128, 128) and dem.pixel_size == (25.0, 25.0)
+    np.testing.assert_allclose(dem.elevation, 100 + terrain(page).astype(np.float64) * 2000, atol=0.01)
+    shot(page, "06-exported")
+
+
+def test_variants_and_adoption(page):
+    n_before = generation(page)
+    page.click("#show-variants")
+    page.wait_for_function("document.querySelectorAll('#variant-thumbs canvas').length === 6")
+    thumb = page.locator("#variant-thumbs canvas").nth(2)
+    seed = int(thumb.get_attribute("data-seed"))
+    thumb.click()
+    wait_generation(page, n_before + 1)
+    assert page.is_checked("#sample") and int(page.input_value("#seed")) == seed
+    page.wait_for_function(f"document.getElementById('statusline').textContent.includes('seed {seed}')")
+    shot(page, "07-variants")
+
+
+def test_load_map_and_errors_show_in_status_line(page, tmp_path, srtm_path):
+    bad = tmp_path / "notes.png"
+    bad.write_text("not an image")
+    page.set_input_files("#load-map", str(bad))
+    page.wait_for_function("document.getElementById('statusline').classList.contains('error')")
+    assert "not a PNG" in page.text_content("#statusline")
+    shot(page, "08-error")
+
+    n = generation(page)
+    page.set_input_files("#load-dem", str(srtm_path))
+    wait_generation(page, n + 1)
+    assert "srtm_tamalpais.tif" in page.text_content("#real-info")
+    assert float(page.input_value("#max-elev")) > float(page.input_value("#min-elev"))
+    assert map_pixels(page)[..., 1].max() == 255
+    shot(page, "09-from-dem")
