@@ -13,7 +13,9 @@ const state = {
   slots: { a: null, b: null },
   terrain: null,          // {heights, w, h}
   generation: 0,          // terrains shown so far
-  timings: [],            // round trips of /api/generate, ms (request sent -> terrain drawn)
+  timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
+  editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
+  editAt: null,
   lastError: null,
 };
 window.terrasketch = state;
@@ -88,6 +90,7 @@ function show(heights, w, h) {   // a new terrain
   state.terrain = { heights, w, h };
   paint();
   state.generation++;
+  if (state.editAt !== null) { state.editToTerrain.push(performance.now() - state.editAt); state.editAt = null; }
 }
 
 function paint() {                  // draw the current terrain in both views
@@ -258,7 +261,7 @@ async function main() {
 
   canvas = new MapCanvas($("map"), info.size, info.band_levels);
   canvas.diameter = () => sizes[canvas.tool.kind];
-  canvas.onchange = () => { leaveBlend(); regenerate(); };
+  canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); regenerate(); };
   view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
 
