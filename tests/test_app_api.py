@@ -203,3 +203,38 @@ def test_bad_units_and_formats(client, real_maps):
     assert r.status_code == 400 and "maximum elevation" in detail(r)
     assert client.post("/api/export", json={"map": m, "format": "exe"}).status_code == 422
     assert client.post("/api/export", json={"map": m, "name": "../../etc/passwd"}).status_code == 422
+
+
+def test_serve_command_starts_and_refuses_a_taken_port(capsys):
+    import socket
+    import subprocess
+    import sys
+    import time
+    import urllib.request
+
+    from terrasketch.cli import main
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        assert main(["serve", "--port", str(port)]) == 2   # taken: one line, no traceback
+        err = capsys.readouterr().err.strip()
+        assert err.startswith("terrasketch: error: cannot listen on 127.0.0.1:") and "\n" not in err
+    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        deadline = time.time() + 60
+        while True:
+            assert proc.poll() is None, proc.stderr.read().decode()
+            try:
+                info = json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/api/info", timeout=1))
+                break
+            except OSError:
+                assert time.time() < deadline, "serve did not come up"
+                time.sleep(0.2)
+        assert info["model"] == "cpu-128"
+    finally:
+        proc.terminate()
+        proc.wait(10)
+    assert b"serving model cpu-128 at http://127.0.0.1:" in proc.stdout.read()
