@@ -32,6 +32,7 @@ from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem
 from terrasketch.models import load_model, signed_to_dem
 from terrasketch.sketch.drawing import _resize_float, load_map, resize_map
+from terrasketch.tiles import TileParams, generate_tiled
 
 SHIPPED = "cpu-128"
 
@@ -168,10 +169,31 @@ class TerrainPipeline:
     # ---------------------------------------------------------------- the API
 
     @torch.inference_mode()
-    def generate(self, topo, seed: int | None = None, temperature: float = 1.0) -> TerrainResult:
+    def generate(self, topo, seed: int | None = None, temperature: float = 1.0, *,
+                 tiled: bool | None = None, tile_params: TileParams = TileParams(),
+                 progress=None) -> TerrainResult:
         """The terrain of a map: z = mu (``seed=None``), or the sample mu + temperature*sigma*eps
-        with eps drawn from ``seed`` (the same seed gives the same terrain)."""
+        with eps drawn from ``seed`` (the same seed gives the same terrain).
+
+        Maps larger than the model's patch (and at least a patch on each side) are made from
+        overlapping tiles at the map's own scale, aligned and blended into one seamless DEM
+        (:mod:`terrasketch.tiles`); ``tiled=False`` instead resizes the whole map to one
+        patch.  ``progress(done, total)`` is called as tiles finish.
+        """
         m = load_map(topo)
+        if tiled is None:
+            tiled = max(m.shape[:2]) > self.size and min(m.shape[:2]) >= self.size
+        if tiled:
+            if temperature < 0:
+                raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
+            if min(m.shape[:2]) < self.size:
+                raise TerrasketchError(f"a tiled map must be at least {self.size} px on each side, "
+                                       f"not {m.shape[1]}x{m.shape[0]}")
+            if seed is not None and self.kind == "tsynthnet":
+                raise TerrasketchError("this model (tsynthnet) has no latent space to sample: drop --seed")
+            h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
+                                  tile_params, progress)
+            return TerrainResult(h, None, None, self.default_relief, self.default_pixel_size)
         if self.kind == "tsynthnet":
             if seed is not None:
                 raise TerrasketchError("this model (tsynthnet) has no latent space to sample: drop --seed")
@@ -181,6 +203,19 @@ class TerrainPipeline:
             mu, _ = self.encode(m)
             return self.decode(mu, m.shape[:2])[0]
         return self.samples(m, [seed], temperature)[0]
+
+    def _tile_heights(self, seed: int | None, temperature: float):
+        """Batch function for tiling: model-sized map tiles -> heights 0..1.  A seed gives
+        every tile the same eps, so the sample's character is shared across the terrain."""
+        @torch.inference_mode()
+        def run(maps):
+            prepared = [self.prepare(t) for t in maps]
+            if seed is None:
+                return self.heights(prepared)
+            mu, logvar = self.vae.encode(self._tensor(prepared))
+            eps = torch.randn((mu.shape[1],), generator=torch.Generator().manual_seed(int(seed)))
+            return self._heights_from_z(mu + temperature * torch.exp(0.5 * logvar) * eps)[0].numpy()
+        return run
 
     def samples(self, topo, seeds: Sequence[int], temperature: float = 1.0) -> list[TerrainResult]:
         """One terrain per seed, each exactly ``generate(topo, seed, temperature)`` (the map is encoded once)."""

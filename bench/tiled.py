@@ -1,0 +1,75 @@
+"""Terrains larger than the model's patch: time, seams and memory of tiled generation.
+
+    python bench/tiled.py [--sizes 1024x1024 2048x2048 1024x2048] [--repeats 3]
+
+Maps are the topographic maps of real GLOBE terrain (Himalaya, 900 m pixels), extracted at
+each size. For each: the median time of ``TerrainPipeline.generate`` (shipped model), the
+process's peak resident memory after it, and the **seam ratio** (mean gradient on tile
+borders over the mean gradient elsewhere: 1.0 = borders look like any other pixel). The
+baseline is naive tiling (tiles side by side, no overlap or alignment, each tile's own
+0..1 heights), which shows what a seam scores.
+"""
+
+from __future__ import annotations
+
+import argparse
+import resource
+import time
+
+import numpy as np
+
+from terrasketch.data.catalog import resolve_dem
+from terrasketch.geo import Dem
+from terrasketch.pipeline import TerrainPipeline
+from terrasketch.sketch import extract_map
+from terrasketch.tiles import TileParams, seam_ratio
+
+
+def naive(pipe: TerrainPipeline, topo: np.ndarray) -> np.ndarray:
+    S = pipe.size
+    H, W = topo.shape[:2]
+    out = np.zeros((H // S * S, W // S * S), np.float32)
+    for y in range(0, out.shape[0], S):
+        row = [pipe.prepare(topo[y:y + S, x:x + S]) for x in range(0, out.shape[1], S)]
+        hs = pipe.heights(row)
+        for i, h in enumerate(hs):
+            out[y:y + S, i * S:(i + 1) * S] = h
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", nargs="+", default=["1024x1024", "2048x2048", "1024x2048"])
+    ap.add_argument("--repeats", type=int, default=3)
+    a = ap.parse_args()
+    globe = resolve_dem("globe")
+    pipe = TerrainPipeline.from_pretrained()
+    pipe.generate(np.zeros((256, 256, 3), np.uint8) + 63)   # warm-up
+    S = pipe.size
+    ov = int(round(TileParams().overlap_fraction * S))
+    print(f"model {pipe.folder.name}, {S} px tiles, overlap {ov} px; seam ratio 1.0 = no visible borders")
+    print(f"peak RSS before generating (GLOBE tile + model loaded): "
+          f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
+    print(f"{'map (HxW)':>11} {'tiles':>6} {'time median':>12} {'px/s':>10} {'seam ratio':>11} "
+          f"{'naive tiling':>13} {'peak RSS':>9}")
+    for spec in a.sizes:
+        h, w = (int(v) for v in spec.split("x"))
+        y0, x0 = 1100, 8600   # Himalaya / Karakoram in the GLOBE tile
+        e, v = globe.elevation[y0:y0 + h, x0:x0 + w], globe.valid[y0:y0 + h, x0:x0 + w]
+        topo = extract_map(Dem.from_array(e, v, pixel_size=900.0))
+        times = []
+        for _ in range(a.repeats):
+            t0 = time.perf_counter()
+            result = pipe.generate(topo)
+            times.append(time.perf_counter() - t0)
+        n_tiles = len(range(0, h - S, S - ov)) + 1, len(range(0, w - S, S - ov)) + 1
+        rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        seam = seam_ratio(result.height, S, ov)
+        base = seam_ratio(naive(pipe, topo), S, 0)
+        t = float(np.median(times))
+        print(f"{spec:>11} {n_tiles[0] * n_tiles[1]:>6} {t:>10.2f} s {h * w / t:>10.0f} {seam:>11.3f} "
+              f"{base:>13.3f} {rss:>7.0f} MB")
+
+
+if __name__ == "__main__":
+    main()
