@@ -151,6 +151,19 @@ def test_upload_map_and_pair_layout(client, real_maps):
     assert (got2[..., 1] == real_maps[6][..., 1]).mean() > 0.97
 
 
+def test_large_maps_are_tiled_through_the_api(client, shipped_pipeline, srtm_path):
+    r = client.post("/api/map/from-dem?filename=t.tif&size=384", content=srtm_path.read_bytes())
+    assert r.json()["meta"]["size"] == 384
+    m = r.json()["map"]
+    h = heights(client.post("/api/generate", json={"map": m}).json())
+    assert h.shape == (384, 384)
+    arr = np.asarray(Image.open(io.BytesIO(base64.b64decode(m.split(",")[1]))).convert("RGB"))
+    assert np.array_equal(h, shipped_pipeline.generate(arr).height)
+    up = client.post("/api/map?size=256", content=png_bytes(Samples().maps[0]))
+    assert Image.open(io.BytesIO(base64.b64decode(up.json()["map"].split(",")[1]))).size == (256, 256)
+    assert client.post("/api/map?size=9000", content=png_bytes(Samples().maps[0])).status_code == 422
+
+
 def test_map_from_uploaded_dem(client, srtm_path):
     r = client.post("/api/map/from-dem?filename=tamalpais.tif", content=srtm_path.read_bytes())
     assert r.status_code == 200

@@ -228,3 +228,22 @@ def test_load_map_and_errors_show_in_status_line(page, tmp_path, srtm_path):
     assert float(page.input_value("#max-elev")) > float(page.input_value("#min-elev"))
     assert map_pixels(page)[..., 1].max() == 255
     shot(page, "09-from-dem")
+
+
+def test_large_canvas_is_tiled(page):
+    page.select_option("#canvas-size", "512")
+    page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 512", timeout=30000)
+    assert page.evaluate("document.getElementById('map').width") == 512
+    page.keyboard.press("4")
+    n = generation(page)
+    box = page.locator("#map").bounding_box()
+    page.mouse.move(box["x"] + 60, box["y"] + 400)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 450, box["y"] + 420, steps=20)
+    page.mouse.up()
+    wait_generation(page, n + 1, timeout=30000)
+    h = terrain(page)
+    assert h.shape == (512, 512)
+    from terrasketch.tiles import seam_ratio
+    assert seam_ratio(h, 128, 64) < 1.3
+    shot(page, "10-large-canvas")

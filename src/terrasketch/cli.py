@@ -128,6 +128,10 @@ def _parser() -> argparse.ArgumentParser:
     ge.add_argument("maps", nargs="+", metavar="MAP")
     ge.add_argument("-o", "--output", required=True, metavar="OUT")
     ge.add_argument("--seed", type=int, default=None, help="sample z = mu + sigma*eps (default: z = mu)")
+    ge.add_argument("--temperature", type=float, default=1.0, help="spread of --seed samples (default 1)")
+    ge.add_argument("--whole", action="store_true",
+                    help="resize a map larger than the model's patch to one patch, instead of "
+                    "tiling it at its own scale (the default: one seamless DEM of the map's size)")
     model_options(ge)
     va = sub.add_parser("variants", help="N terrain variants of one map, plus a contact sheet")
     va.add_argument("map", metavar="MAP")
@@ -224,9 +228,27 @@ def _sheet(results, labels, path: Path, a) -> None:
     save_png(path, grid(cells, min(len(cells), 6), labels))
 
 
+def _tile_bar(name: str):
+    """A progress callback for tiled generation: a tqdm bar, opened at the first tile."""
+    bar = None
+
+    def progress(done: int, total: int) -> None:
+        nonlocal bar
+        if bar is None:
+            from tqdm import tqdm
+            bar = tqdm(total=total, desc=f"{name}: tiles", unit="tile", leave=False)
+        bar.n = done
+        bar.refresh()
+        if done >= total:
+            bar.close()
+    return progress
+
+
 def cmd_generate(a) -> None:
     problems = []
     _check_units(a, problems)
+    if a.temperature < 0:
+        problems.append("--temperature must be >= 0")
     for m in a.maps:
         if not Path(m).is_file():
             problems.append(f"{m}: no such map file")
@@ -240,7 +262,8 @@ def cmd_generate(a) -> None:
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model)
     for m in a.maps:
-        result = pipe.generate(m, seed=a.seed)
+        result = pipe.generate(m, seed=a.seed, temperature=a.temperature,
+                               tiled=False if a.whole else None, progress=_tile_bar(Path(m).name))
         base = out if len(a.maps) == 1 else out / Path(m).stem
         print(f"wrote {_write_terrain(result, base, a, Path(m).stem)} and {base.with_suffix('.png')}")
 

@@ -31,6 +31,7 @@ from terrasketch.app.uploads import (MAX_BYTES, MAX_SIDE, UploadError, check_siz
                                      map_array, open_png)
 from terrasketch.errors import TerrasketchError
 from terrasketch.pipeline import TerrainPipeline, TerrainResult
+from terrasketch.sketch.drawing import resize_map
 from terrasketch.sketch.encoding import band_levels
 
 STATIC = Path(str(resources.files("terrasketch.app").joinpath("static")))
@@ -41,6 +42,8 @@ DOWNLOADS = {"geotiff": (".tif", "image/tiff"), "png16": (".png", "image/png"),
              "obj": (".obj", "model/obj")}
 MAX_VARIANTS = 12
 MAX_FRAMES = 60
+#: Largest canvas the page offers (terrain from overlapping model tiles past the model's size).
+MAX_CANVAS = 2048
 
 
 # ---------------------------------------------------------------------------- requests
@@ -168,7 +171,7 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                 "latent": pipe.vae is not None, "typical_relief_m": pipe.default_relief,
                 "typical_pixel_size_m": pipe.default_pixel_size, "formats": list(DOWNLOADS),
                 "samples": len(real), "max_upload_bytes": MAX_BYTES, "max_side": MAX_SIDE,
-                "max_variants": MAX_VARIANTS}
+                "max_variants": MAX_VARIANTS, "max_canvas": MAX_CANVAS}
 
     @app.post("/api/generate")
     def generate(t: Terrain):
@@ -241,20 +244,30 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
     raw_body = {"requestBody": {"required": True, "content": {"application/octet-stream": {
         "schema": {"type": "string", "format": "binary"}}}}}
 
+    def canvas_size(size: int | None) -> int:
+        if size is None:
+            return pipe.size
+        if not pipe.size <= size <= MAX_CANVAS:
+            raise UploadError(f"size must be {pipe.size}..{MAX_CANVAS} px, not {size}", 422)
+        return size
+
     @app.post("/api/map", openapi_extra=raw_body)
-    async def load_map(request: Request):
+    async def load_map(request: Request, size: int | None = Query(None, description="canvas size (default: the model's)")):
         """An uploaded map (the PNG file as the body; a 2:1 aligned pair gives its sketch
-        half), snapped to the model's bands and stroke width, at the model's size."""
+        half), at ``size`` px with bands snapped and strokes thin and unbroken."""
+        n = canvas_size(size)
         data = await body(request, "uploaded map")
         arr = map_array(open_png(data, "uploaded map"), "uploaded map")
-        return {"map": _png_data_url(pipe.prepare(arr))}
+        return {"map": _png_data_url(resize_map(arr, n, pipe.bands))}
 
     @app.post("/api/map/from-dem", openapi_extra=raw_body)
     async def map_from_dem(request: Request,
                            filename: str = Query("upload.tif", max_length=255,
-                                                 description="the file's name; its suffix picks the reader")):
+                                                 description="the file's name; its suffix picks the reader"),
+                           size: int | None = Query(None, description="map size (default: the model's)")):
         """The topographic map of an uploaded DEM file (the body): GeoTIFF or another GDAL
-        raster, .npz, 16-bit PNG.  Its centre square is resampled to the model's size."""
+        raster, .npz, 16-bit PNG.  Its centre square is resampled to ``size`` px."""
+        n = canvas_size(size)
         from terrasketch.geo import read_dem_bytes
         from terrasketch.geo.tiling import centre_square, resize_dem
         from terrasketch.sketch import extract_map
@@ -262,7 +275,7 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         check_size(data, "DEM file")
         dem = read_dem_bytes(data, filename, max_side=MAX_SIDE)
         square = centre_square(dem)
-        patch = resize_dem(square, pipe.size, pipe.size)
+        patch = resize_dem(square, n, n)
         topo = extract_map(patch, pipe.bands)
         e = patch.elevation[patch.valid]
         px = patch.pixel_size
@@ -270,13 +283,14 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
             "source": Path(filename).name, "elevation_min_m": float(e.min()),
             "elevation_max_m": float(e.max()),
             "pixel_size_m": None if px is None else [float(px[0]), float(px[1])],
-            "cropped": list(square.shape) != list(dem.shape)}}
+            "cropped": list(square.shape) != list(dem.shape), "size": n}}
 
     @app.get("/api/samples/random")
     def random_sample(seed: int | None = Query(None, ge=0, lt=2**63)):
         """A random held-out real test patch's map (``seed`` picks it reproducibly)."""
         rng = np.random.default_rng(seed)
         i = int(rng.integers(len(real)))
-        return {"index": i, "map": _png_data_url(pipe.prepare(real.maps[i])), "meta": real.meta[i]}
+        return {"index": i, "map": _png_data_url(pipe.prepare(real.maps[i])),
+                "meta": dict(real.meta[i], size=pipe.size)}
 
     return app

@@ -66,7 +66,7 @@ function setUnits(min, max, px) {
 function autoExaggeration() {
   let u;
   try { u = units(); } catch (_) { return; }
-  const extent = u.pixel_size * state.info.size, relief = u.max_elevation - u.min_elevation;
+  const extent = u.pixel_size * (canvas ? canvas.size : state.info.size), relief = u.max_elevation - u.min_elevation;
   const x = Math.min(50, Math.max(1, extent / 6 / relief));
   $("exaggeration").value = x.toFixed(1);
   $("exaggeration-out").textContent = x.toFixed(1);
@@ -140,7 +140,7 @@ function toolFromButton(b) {
 }
 function nudgeSize(delta) {
   const k = canvas.tool.kind;
-  sizes[k] = Math.min(48, Math.max(1, sizes[k] + delta));
+  sizes[k] = Math.min(+$("brush-size").max, Math.max(1, sizes[k] + delta));
   selectTool(canvas.tool);
 }
 
@@ -154,8 +154,8 @@ function download(blob, name) {
   setTimeout(() => URL.revokeObjectURL(a.href), 10000);
 }
 
-async function fileToMap(file) {   // an uploaded map PNG -> data URL at the model's size
-  return (await call("/api/map", undefined, { file })).map;
+async function fileToMap(file, size) {   // an uploaded map PNG -> data URL at this size
+  return (await call(`/api/map?size=${size}`, undefined, { file })).map;
 }
 
 function leaveBlend() {
@@ -170,7 +170,9 @@ async function realPatch(seed) {
 }
 function applyReal(map, meta, label) {
   leaveBlend();
-  const px = meta.pixel_size_m ? (meta.pixel_size_m[0] + meta.pixel_size_m[1]) / 2 : parseFloat($("pixel-size").value);
+  // a real patch fills the canvas: a larger canvas shows it with finer pixels
+  const scale = meta.size ? meta.size / canvas.size : state.info.size / canvas.size;
+  const px = meta.pixel_size_m ? ((meta.pixel_size_m[0] + meta.pixel_size_m[1]) / 2) * scale : parseFloat($("pixel-size").value);
   setUnits(meta.elevation_min_m, meta.elevation_max_m, px);
   $("real-info").textContent = `${label}: ${Math.round(meta.elevation_min_m)}–${Math.round(meta.elevation_max_m)} m, ${px.toFixed(0)} m pixels`;
   return canvas.load(map);
@@ -265,6 +267,22 @@ async function main() {
   view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
 
+  for (const k of [1, 2, 4, 8]) {
+    const o = document.createElement("option");
+    o.value = info.size * k;
+    o.textContent = k === 1 ? `${info.size} px (one patch)` : `${info.size * k} px (${k === 2 ? "3x3" : k === 4 ? "7x7" : "15x15"} tiles)`;
+    $("canvas-size").appendChild(o);
+  }
+  $("canvas-size").onchange = (e) => {
+    const n = +e.target.value, k = n / canvas.size;
+    for (const t of Object.keys(sizes)) sizes[t] = Math.max(1, Math.min(48 * (n / info.size), Math.round(sizes[t] * k)));
+    $("brush-size").max = 48 * (n / info.size);
+    leaveBlend();
+    canvas.rescale(n);
+    autoExaggeration();
+    selectTool(canvas.tool);
+    status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh)`);
+  };
   tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
   $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
   $("undo").onclick = () => canvas.undo();
@@ -274,7 +292,7 @@ async function main() {
   $("load-map").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
     if (!f) return;
-    try { leaveBlend(); await canvas.load(await fileToMap(f)); status(`loaded map ${f.name}`); } catch (err) { report(err); }
+    try { leaveBlend(); await canvas.load(await fileToMap(f, canvas.size)); status(`loaded map ${f.name}`); } catch (err) { report(err); }
   };
   $("random-real").onclick = () => realPatch().catch(report);
   $("load-dem").onchange = async (e) => {
@@ -282,7 +300,7 @@ async function main() {
     if (!f) return;
     status(`reading ${f.name}…`);
     try {
-      const r = await call(`/api/map/from-dem?filename=${encodeURIComponent(f.name)}`, undefined, { file: f });
+      const r = await call(`/api/map/from-dem?size=${canvas.size}&filename=${encodeURIComponent(f.name)}`, undefined, { file: f });
       await applyReal(r.map, r.meta, `${f.name}${r.meta.cropped ? " (centre square)" : ""}`);
     } catch (err) { report(err); }
   };
@@ -303,7 +321,7 @@ async function main() {
     $(`${w}-file`).onchange = async (e) => {
       const f = e.target.files[0]; e.target.value = "";
       if (!f) return;
-      try { setSlot(w, await fileToMap(f)); blend(); } catch (err) { report(err); }
+      try { setSlot(w, await fileToMap(f, canvas.size)); blend(); } catch (err) { report(err); }
     };
   }
   $("gamma").oninput = blend;

@@ -27,6 +27,24 @@ export class MapCanvas {
     this.render();
   }
 
+  // Change the canvas size, keeping the drawing (nearest neighbour).  Undo history is
+  // per size, so it starts afresh.
+  rescale(size) {
+    const old = this.snapshot(), n = this.size;
+    this.resize(size);
+    for (let j = 0; j < size; j++) {
+      const sj = Math.min(n - 1, Math.floor(((j + 0.5) * n) / size));
+      for (let i = 0; i < size; i++) {
+        const si = Math.min(n - 1, Math.floor(((i + 0.5) * n) / size)), p = j * size + i, q = sj * n + si;
+        this.bands[p] = old.bands[q]; this.ridges[p] = old.ridges[q]; this.valleys[p] = old.valleys[q];
+      }
+    }
+    this.undoStack.length = 0;
+    this.redoStack.length = 0;
+    this.render();
+    this.onchange("rescale");
+  }
+
   // ------------------------------------------------------------------ state and undo
   snapshot() {
     return { bands: this.bands.slice(), ridges: this.ridges.slice(), valleys: this.valleys.slice() };
@@ -128,7 +146,7 @@ export class MapCanvas {
 
   #point(e) {
     const r = this.canvas.getBoundingClientRect();
-    return { x: (e.clientX - r.left) / r.width * this.size, y: (e.clientY - r.top) / r.height * this.size };
+    return { x: ((e.clientX - r.left) / r.width) * this.size, y: ((e.clientY - r.top) / r.height) * this.size };
   }
   #listen() {
     let last = null;

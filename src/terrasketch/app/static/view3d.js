@@ -3,6 +3,8 @@ import * as THREE from "./vendor/three.bundle.js";
 import { OrbitControls } from "./vendor/three.bundle.js";
 import { colour } from "./shade.js";
 
+const MAX_SIDE = 256;
+
 export class TerrainView {
   constructor(container) {
     this.container = container;
@@ -55,10 +57,17 @@ export class TerrainView {
     this.draw();
   }
 
-  // heights: Float32Array (w*h, 0..1); relief and pixel size in metres
+  // heights: Float32Array (w*h, 0..1); relief and pixel size in metres.  Terrains over
+  // MAX_SIDE vertices a side are shown subsampled (the 2D view and exports keep every pixel).
   setTerrain(heights, w, h, { relief, pixel } = {}) {
     if (relief) this.relief = relief;
     if (pixel) this.extent = pixel * Math.max(w, h);
+    const step = Math.ceil(Math.max(w, h) / MAX_SIDE);
+    if (step > 1) {
+      const sw = Math.ceil(w / step), sh = Math.ceil(h / step), sub = new Float32Array(sw * sh);
+      for (let j = 0; j < sh; j++) for (let i = 0; i < sw; i++) sub[j * sw + i] = heights[Math.min(h - 1, j * step) * w + Math.min(w - 1, i * step)];
+      heights = sub; w = sw; h = sh;
+    }
     if (!this.mesh || this.w !== w || this.h !== h) {
       if (this.mesh) { this.scene.remove(this.mesh); this.mesh.geometry.dispose(); }
       const g = new THREE.PlaneGeometry(w / Math.max(w, h), h / Math.max(w, h), w - 1, h - 1);
