@@ -1,0 +1,121 @@
+"""Loopback load on ``terrasketch serve``: concurrent clients, a fixed number of requests.
+
+    python bench/load.py [--clients 8] [--requests 400] [--rounds 3]
+
+Starts the server (shipped model) on a free port, warms it up, then runs rounds of
+``--requests`` requests spread over ``--clients`` concurrent keep-alive clients. The requests
+are a mix of what the page sends: live terrain (z = mu), seeded samples, interpolation
+blends, 4 variants, GeoTIFF exports, all with real held-out maps. Per round it prints
+throughput, p50/p99 latency, the error count (anything but HTTP 200; must be 0) and the
+server's resident memory (VmRSS) after the round, which must stay steady from round to round.
+"""
+
+from __future__ import annotations
+
+import argparse
+import http.client
+import json
+import socket
+import subprocess
+import sys
+import threading
+import time
+import urllib.request
+
+import numpy as np
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def rss_mb(pid: int) -> float:
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--clients", type=int, default=8)
+    ap.add_argument("--requests", type=int, default=400)
+    ap.add_argument("--rounds", type=int, default=3)
+    a = ap.parse_args()
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    base = f"http://127.0.0.1:{port}"
+    try:
+        for _ in range(300):
+            try:
+                urllib.request.urlopen(base + "/api/info", timeout=1)
+                break
+            except OSError:
+                if proc.poll() is not None:
+                    sys.exit(proc.stderr.read().decode())
+                time.sleep(0.2)
+        maps = [json.load(urllib.request.urlopen(f"{base}/api/samples/random?seed={i}"))["map"] for i in range(8)]
+        mix = []
+        for i, m in enumerate(maps):
+            other = maps[(i + 1) % len(maps)]
+            mix += [("/api/generate", {"map": m})] * 4
+            mix += [("/api/generate", {"map": m, "seed": i, "temperature": 0.8})] * 2
+            mix += [("/api/generate", {"map": m, "map_b": other, "g": 0.3})]
+            mix += [("/api/variants", {"map": m, "n": 4, "seed": i})]
+            mix += [("/api/export", {"map": m, "format": "geotiff", "max_elevation": 3000, "pixel_size": 30})]
+        bodies = [(path, json.dumps(b).encode()) for path, b in mix]
+        kinds = {"/api/generate": 0, "/api/variants": 0, "/api/export": 0}
+        for p, _ in bodies:
+            kinds[p] += 1
+        print(f"server pid {proc.pid}; {a.clients} clients; mix per {len(bodies)}: "
+              + ", ".join(f"{k} {v}" for k, v in kinds.items()))
+
+        def client(jobs, out):
+            conn = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+            for path, body in jobs:
+                t0 = time.perf_counter()
+                try:
+                    conn.request("POST", path, body, {"Content-Type": "application/json"})
+                    r = conn.getresponse()
+                    r.read()
+                    ok = r.status == 200
+                except (OSError, http.client.HTTPException):
+                    ok = False
+                    conn.close()
+                    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+                out.append(((time.perf_counter() - t0) * 1e3, ok))
+            conn.close()
+
+        def round_(n):
+            jobs = [bodies[i % len(bodies)] for i in range(n)]
+            per = [jobs[c::a.clients] for c in range(a.clients)]
+            outs = [[] for _ in range(a.clients)]
+            threads = [threading.Thread(target=client, args=(per[c], outs[c])) for c in range(a.clients)]
+            t0 = time.perf_counter()
+            for t in threads:
+                t.start()
+            for t in threads:
+                t.join()
+            wall = time.perf_counter() - t0
+            res = [x for o in outs for x in o]
+            lat = np.array([x[0] for x in res])
+            return wall, lat, sum(not x[1] for x in res)
+
+        round_(len(bodies))   # warm-up: every request kind once per client
+        print(f"server RSS after warm-up: {rss_mb(proc.pid):.0f} MB")
+        print(f"{'round':>5} {'requests':>8} {'req/s':>7} {'p50 ms':>7} {'p99 ms':>7} {'errors':>6} {'RSS MB':>7}")
+        for k in range(1, a.rounds + 1):
+            wall, lat, errors = round_(a.requests)
+            print(f"{k:>5} {len(lat):>8} {len(lat) / wall:>7.1f} {np.percentile(lat, 50):>7.1f} "
+                  f"{np.percentile(lat, 99):>7.1f} {errors:>6} {rss_mb(proc.pid):>7.0f}")
+    finally:
+        proc.terminate()
+        proc.wait(10)
+
+
+if __name__ == "__main__":
+    main()
