@@ -14,6 +14,7 @@ import numpy as np
 from PIL import Image
 
 from terrasketch.errors import TerrasketchError
+from terrasketch.sketch.drawing import load_map
 
 #: Largest upload accepted, bytes.
 MAX_BYTES = 10 * 1024 * 1024
@@ -84,9 +85,10 @@ def open_png(data: bytes, what: str = "map") -> Image.Image:
 def map_array(im: Image.Image, what: str = "map") -> np.ndarray:
     """An uploaded map image as HxWx3 uint8; an aligned pair (sketch left, DEM right,
     twice as wide as high) gives its left half."""
-    if im.mode not in ("RGB", "RGBA", "P", "L", "LA"):
-        raise UploadError(f"the {what} is a {im.mode} image; a topographic map is an RGB PNG", 422)
-    arr = np.asarray(im.convert("RGB"))
+    try:
+        arr = load_map(im)
+    except TerrasketchError as e:
+        raise UploadError(str(e).replace("the map ", f"the {what} ", 1), 422) from None
     h, w = arr.shape[:2]
     if w == 2 * h:
         arr = arr[:, :h]

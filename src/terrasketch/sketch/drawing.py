@@ -25,6 +25,13 @@ from terrasketch.sketch.encoding import BAND, DEFAULT_BANDS, RIDGE, VALLEY, band
 from terrasketch.sketch.lines import LineParams, _disc
 
 MAX_SIDE = 4096
+#: PIL modes that can hold a map (palette images convert to RGB losslessly).
+MAP_MODES = ("RGB", "RGBA", "P", "PA")
+
+
+def _name(im: Image.Image) -> str:
+    name = im.info.get("name")
+    return f"{name} " if name else "the map "
 
 
 def load_map(source) -> np.ndarray:
@@ -39,12 +46,17 @@ def load_map(source) -> np.ndarray:
                     raise TerrasketchError(f"{path} is {im.size[0]}x{im.size[1]}; maps are limited "
                                            f"to {MAX_SIDE} px a side")
                 im.load()
-                source = im.convert("RGB")
+                source = im.copy()
+                source.info["name"] = path.name
         except Image.DecompressionBombError:
             raise TerrasketchError(f"{path} claims too many pixels") from None
         except (OSError, SyntaxError) as e:
             raise TerrasketchError(f"{path} is not a readable image ({e})") from None
     if isinstance(source, Image.Image):
+        if source.mode not in MAP_MODES:
+            raise TerrasketchError(
+                f"{_name(source)}has {len(source.getbands())} channel(s) (image mode {source.mode}); a "
+                "topographic map is an RGB image (G: elevation bands, R: ridges, B: valleys)")
         source = np.asarray(source.convert("RGB"))
     arr = np.asarray(source)
     if arr.ndim != 3 or arr.shape[2] not in (3, 4) or arr.dtype != np.uint8:
