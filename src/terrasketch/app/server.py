@@ -53,15 +53,15 @@ class Terrain(BaseModel):
 
     map: str = Field(description="the topographic map, a PNG data URL")
     seed: int | None = Field(None, ge=0, lt=2**63, description="sample z = mu + T*sigma*eps from this seed; null: z = mu")
-    temperature: float = Field(1.0, ge=0, le=4, description="T, the spread of samples")
+    temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False, description="T, the spread of samples")
     map_b: str | None = Field(None, description="slot B's map: with g, interpolate z = g*mu_A + (1-g)*mu_B")
-    g: float | None = Field(None, ge=0, le=1, description="the interpolation weight of map (A)")
+    g: float | None = Field(None, ge=0, le=1, allow_inf_nan=False, description="the interpolation weight of map (A)")
 
 
 class Units(BaseModel):
-    min_elevation: float = Field(0.0, ge=-12000, le=9000, description="metres at height 0")
-    max_elevation: float | None = Field(None, ge=-12000, le=20000, description="metres at height 1 (default: min + the model's typical relief)")
-    pixel_size: float | None = Field(None, gt=0, le=1e5, description="ground metres per pixel (default: the model's)")
+    min_elevation: float = Field(0.0, ge=-12000, le=9000, allow_inf_nan=False, description="metres at height 0")
+    max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False, description="metres at height 1 (default: min + the model's typical relief)")
+    pixel_size: float | None = Field(None, gt=0, le=1e5, allow_inf_nan=False, description="ground metres per pixel (default: the model's)")
 
 
 class ExportRequest(Terrain, Units):
@@ -73,7 +73,7 @@ class VariantsRequest(BaseModel):
     map: str
     n: int = Field(6, ge=1, le=MAX_VARIANTS)
     seed: int = Field(0, ge=0, lt=2**63, description="variant k uses seed + k")
-    temperature: float = Field(1.0, ge=0, le=4)
+    temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False)
 
 
 class AnimationRequest(Units):
