@@ -170,8 +170,9 @@ def load_model(folder: str | os.PathLike, device: str | torch.device = "cpu") ->
     try:
         model.load_state_dict(state, strict=True)
     except RuntimeError as e:
-        first = str(e).strip().splitlines()
-        detail = " ".join(line.strip() for line in first[1:4]) if len(first) > 1 else str(e)
-        raise TerrasketchError(f"{weights}: weights do not match config ({info.class_name} "
-                               f"{info.config}): {detail}") from None
+        problems = [line.strip() for line in str(e).strip().splitlines()[1:] if line.strip()]
+        first = problems[0] if problems else str(e).strip().splitlines()[0]
+        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
+        raise TerrasketchError(f"{weights}: the weights do not match {CONFIG_FILE} "
+                               f"({info.class_name}): {first}{more}") from None
     return model.to(device).eval()
