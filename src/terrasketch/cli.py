@@ -27,7 +27,8 @@ def _crop(text: str) -> tuple[int, int, int]:
 def _add_dem_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--key", help="array name inside an .npz file (default: its only 2-D array)")
     p.add_argument("--height-scale", type=float, metavar="M",
-                   help="metres spanned by a 16-bit PNG heightmap's 0..65535 (default 1)")
+                   help="metres spanned by a 16-bit PNG or .r16/.raw heightmap's 0..65535 "
+                   "(default: its export sidecar's range, else 1)")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -52,6 +53,23 @@ def _parser() -> argparse.ArgumentParser:
     ex.add_argument("--crop", type=_crop, metavar="ROW,COL,SIZE", help="use this square window of the DEM")
     ex.add_argument("--preview", metavar="PNG", help="also write the map beside a hillshade of the DEM")
     _add_dem_options(ex)
+
+    xo = sub.add_parser("export", help="a DEM as GeoTIFF, 16-bit PNG/RAW heightmap, OBJ, glb or STL",
+                        description="Write a DEM in another format, chosen by the output's suffix: "
+                        ".tif (float32 GeoTIFF), .png (16-bit heightmap + .json range sidecar), "
+                        ".r16/.raw (Unity RAW + sidecar), .obj, .glb, .stl (meshes in metres).")
+    xo.add_argument("dem", metavar="DEM")
+    xo.add_argument("-o", "--output", required=True, metavar="OUT")
+    xo.add_argument("--format", metavar="F", help="geotiff, png16, r16, obj, glb or stl "
+                    "(default: from the output's suffix)")
+    xo.add_argument("--unity", action="store_true",
+                    help="png16/r16: resample to the square Unity size 2^n+1 nearest the larger side")
+    xo.add_argument("--size", metavar="N|HxW", help="resample to N x N or H rows x W columns (bilinear)")
+    xo.add_argument("--mesh-step", type=int, metavar="K", help="meshes: every K-th row and column (default 1)")
+    xo.add_argument("--max-triangles", type=int, metavar="N",
+                    help="meshes: the smallest mesh step giving at most N triangles")
+    xo.add_argument("--vertical-scale", type=float, metavar="S", help="meshes: height exaggeration (default 1)")
+    _add_dem_options(xo)
 
     data = sub.add_parser("data", help="packaged real DEMs and training datasets",
                           description="Packaged real DEMs and training datasets.")
@@ -366,6 +384,29 @@ def cmd_extract(a) -> None:
         print(f"wrote {a.preview}")
 
 
+def cmd_export(a) -> None:
+    from terrasketch import export
+    options = {k: v for k, v in (("unity", a.unity or None), ("size", a.size), ("mesh_step", a.mesh_step),
+                                 ("max_triangles", a.max_triangles),
+                                 ("vertical_scale", a.vertical_scale)) if v is not None}
+    problems, fmt = [], None
+    try:
+        fmt = export.format_for(a.output, a.format)
+    except TerrasketchError as e:
+        problems.append(str(e))
+    try:  # every problem at once, before reading the DEM
+        export.check_options(fmt, **options)
+    except TerrasketchError as e:
+        problems.append(str(e))
+    if problems:
+        raise TerrasketchError("; ".join(problems))
+    from terrasketch.data.catalog import resolve_dem
+    dem = resolve_dem(a.dem, key=a.key, height_scale=a.height_scale)
+    for p in export.export_dem(dem, a.output, fmt, **options):
+        n = p.stat().st_size
+        print(f"wrote {p} ({n / 1e6:.1f} MB)" if n >= 100_000 else f"wrote {p} ({n / 1e3:.1f} kB)")
+
+
 def cmd_data(a) -> None:
     from terrasketch.data import catalog as cat
     if a.data_command == "list":
@@ -427,7 +468,8 @@ def cmd_serve(a) -> None:
 
 
 COMMANDS = {"serve": cmd_serve, "extract": cmd_extract, "data": cmd_data, "train": cmd_train,
-            "generate": cmd_generate, "evaluate": cmd_evaluate, "variants": cmd_variants, "interpolate": cmd_interpolate}
+            "generate": cmd_generate, "evaluate": cmd_evaluate, "variants": cmd_variants, "interpolate": cmd_interpolate,
+            "export": cmd_export}
 
 
 def main(argv: list[str] | None = None) -> int:

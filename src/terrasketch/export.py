@@ -12,11 +12,13 @@ Formats and their conventions:
 ``png16`` (.png)
     16-bit grayscale PNG, rows north first. Metres are quantised linearly, 0 -> the lowest
     valid elevation and 65535 -> the highest (a flat terrain is all 0); the error is at most
-    half a step of (max - min) / 65535. Invalid cells are written as 0 and only counted
-    (``nodata_cells``). The range, size and pixel size go in a sidecar ``<stem>.json``::
+    half a step of (max - min) / 65535. A terrain with invalid cells keeps its mask: they
+    are written as 0, the heights use 1..65535, and the sidecar says ``"nodata_value": 0``
+    (readers of the sidecar turn it back into the mask). The range, size and pixel size
+    go in a sidecar ``<stem>.json``::
 
         {"format", "width", "height", "min_elevation_m", "max_elevation_m",
-         "pixel_size_m": [x, y] or null, "nodata_cells"}
+         "pixel_size_m": [x, y] or null, "nodata_cells", ["nodata_value": 0]}
 
     and, as JSON values, in the PNG's text chunks ``terrasketch:<key>``.
 ``r16`` (.r16 .raw)
@@ -27,8 +29,10 @@ Formats and their conventions:
     use ``unity=True``.
 ``obj``, ``glb``, ``stl``
     Triangle meshes over the elevation grid, in metres (pixel size 1 when unknown). A vertex
-    is x = column * pixel_x (east), height = elevation * vertical_scale, and row * pixel_y
-    (south). OBJ (text, ``v``/``vt``/``vn``, 1-based shared indices) and glTF binary (GLB:
+    is x = column * pixel_x (east), height = elevation * vertical_scale (absolute metres),
+    and row * pixel_y (south). OBJ (text: ``v`` to the millimetre, ``vt``, ``vn``, then
+    ``f a/a/a b/b/b c/c/c`` with 1-based shared indices; numbers right-aligned in columns
+    padded with spaces, which OBJ reads as separators) and glTF binary (GLB:
     POSITION, NORMAL, TEXCOORD_0, uint32 indices, one mesh and node) are Y up: (x, height,
     row * pixel_y). STL (binary, per-face normals) is Z up: (x, (rows - 1 - row) * pixel_y,
     height), north towards +y. Both frames are right-handed, so the terrain is not mirrored.
@@ -51,7 +55,7 @@ Options (:func:`encode` and :func:`export_dem`):
     keep every k-th row and column, and always the last, so a mesh decimates regularly.
 ``max_triangles`` (meshes)
     use the smallest mesh step (at least ``mesh_step``) whose mesh has at most this many
-    triangles.
+    triangles (and at least one).
 ``vertical_scale`` (meshes)
     multiply heights (exaggeration); must be positive.
 """
@@ -135,8 +139,9 @@ _APPLIES = {"unity": HEIGHTMAPS, "mesh_step": MESHES, "max_triangles": MESHES,
             "vertical_scale": MESHES}
 
 
-def check_options(fmt: str, **options) -> ExportOptions:
-    """Validate export options for a format; every problem is reported in one error."""
+def check_options(fmt: str | None, **options) -> ExportOptions:
+    """Validate export options for a format (None: skip the checks of which options apply to
+    which formats); every problem is reported in one error."""
     problems = []
     unknown = sorted(set(options) - set(ExportOptions.__dataclass_fields__))
     if unknown:
@@ -144,8 +149,7 @@ def check_options(fmt: str, **options) -> ExportOptions:
                         f"{', '.join(ExportOptions.__dataclass_fields__)}")
     default = ExportOptions()
     for key, formats in _APPLIES.items():
-        if key in options and options[key] != getattr(default, key) and options[key] is not None \
-                and fmt not in formats:
+        if fmt is not None and fmt not in formats and options.get(key) not in (None, getattr(default, key)):
             problems.append(f"{key.replace('_', ' ')} applies to {', '.join(formats)} only, not {fmt}")
     size = options.get("size")
     if size is not None:
@@ -191,7 +195,7 @@ def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
         else:
             data = q.astype("<u2").tobytes()
         return {main: data, ".json": (json.dumps(meta, indent=1) + "\n").encode()}
-    mesh = _mesh(dem, _mesh_step(dem, opt), opt.vertical_scale)
+    mesh = _mesh(dem, _mesh_step(dem, opt), opt.vertical_scale, vertex_attributes=fmt != "stl")
     return {main: {"obj": _obj, "glb": _glb, "stl": _stl}[fmt](mesh, dem)}
 
 
@@ -293,13 +297,17 @@ def resample(dem: Dem, height: int, width: int) -> Dem:
 
 def _quantise(dem: Dem, fmt: str) -> tuple[np.ndarray, dict]:
     lo, hi = dem.elevation_range()
-    scale = 65535.0 / (hi - lo) if hi > lo else 0.0
+    nodata = int(dem.valid.size - np.count_nonzero(dem.valid))
+    base = 1 if nodata else 0          # with holes, 0 marks them and heights use 1..65535
+    scale = (65535.0 - base) / (hi - lo) if hi > lo else 0.0
     with np.errstate(invalid="ignore"):
-        q = np.where(dem.valid, np.rint((dem.elevation.astype(np.float64) - lo) * scale), 0)
+        q = np.where(dem.valid, base + np.rint((dem.elevation.astype(np.float64) - lo) * scale), 0)
     meta = {"format": fmt, "width": dem.shape[1], "height": dem.shape[0],
             "min_elevation_m": lo, "max_elevation_m": hi,
             "pixel_size_m": list(dem.pixel_size) if dem.pixel_size else None,
-            "nodata_cells": int(dem.valid.size - np.count_nonzero(dem.valid))}
+            "nodata_cells": nodata}
+    if nodata:
+        meta["nodata_value"] = 0
     if fmt == "r16":
         meta["byte_order"] = "little"
     return np.clip(q, 0, 65535).astype(np.uint16), meta
@@ -313,7 +321,8 @@ def _png16(q: np.ndarray, meta: dict) -> bytes:
     for key, value in meta.items():
         info.add_text(f"terrasketch:{key}", json.dumps(value))
     buf = io.BytesIO()
-    Image.fromarray(q).save(buf, format="PNG", pnginfo=info, compress_level=6)  # uint16: mode I;16
+    # uint16 gives mode I;16; zlib level 3 takes half the time of the default 6 for ~1% more bytes
+    Image.fromarray(q).save(buf, format="PNG", pnginfo=info, compress_level=3)
     return buf.getvalue()
 
 
@@ -323,10 +332,10 @@ class _Mesh(NamedTuple):
     """A Y-up triangle mesh (see the module docstring); only vertices used by a face."""
 
     positions: np.ndarray      # (n, 3) float32: x east, y height, z south, metres
-    normals: np.ndarray        # (n, 3) float32, unit, area-weighted from the faces
-    uv: np.ndarray             # (n, 2) float32: u east, v south, 0..1 over the grid
+    normals: np.ndarray | None  # (n, 3) float32, unit, area-weighted from the faces
+    uv: np.ndarray | None      # (n, 2) float32: u east, v south, 0..1 over the grid
     faces: np.ndarray          # (m, 3) uint32, counter-clockwise from above
-    face_normals: np.ndarray   # (m, 3) float32, unit
+    face_normals: np.ndarray   # (m, 3) float32, length twice the triangle's area
     rows: int                  # grid rows and columns the mesh was built from
     cols: int
 
@@ -349,18 +358,24 @@ def triangle_count(dem: Dem, mesh_step: int = 1) -> int:
 
 
 def _mesh_step(dem: Dem, opt: ExportOptions) -> int:
-    step = opt.mesh_step
+    """``mesh_step``, or with ``max_triangles`` the smallest step from it whose mesh has
+    1..max_triangles triangles."""
     if opt.max_triangles is None:
-        return step
-    while triangle_count(dem, step) > opt.max_triangles:
-        if step >= max(dem.shape) - 1:
-            raise TerrasketchError(f"no mesh step fits max triangles {opt.max_triangles}: even the "
-                                   f"coarsest grid has {triangle_count(dem, step)} triangles")
-        step += 1
-    return step
+        return opt.mesh_step
+    fewest = None
+    for step in range(opt.mesh_step, max(opt.mesh_step, max(dem.shape) - 1) + 1):
+        n = triangle_count(dem, step)
+        if 0 < n <= opt.max_triangles:
+            return step
+        fewest = n if n and (fewest is None or n < fewest) else fewest
+    raise TerrasketchError(f"no mesh step fits max triangles {opt.max_triangles}: the smallest "
+                           f"mesh has {fewest or 0} triangles")
 
 
-def _mesh(dem: Dem, step: int, vertical_scale: float) -> _Mesh:
+def _mesh(dem: Dem, step: int, vertical_scale: float, vertex_attributes: bool = True) -> _Mesh:
+    """The mesh of the grid (every ``step``-th row and column and the last), built on the
+    grid's arrays: no per-triangle gathers or scatters. Without ``vertex_attributes``
+    (STL), ``normals`` and ``uv`` are None."""
     h, w = dem.shape
     rows, cols = _grid_indices(h, step), _grid_indices(w, step)
     nr, nc = len(rows), len(cols)
@@ -368,36 +383,60 @@ def _mesh(dem: Dem, step: int, vertical_scale: float) -> _Mesh:
         raise TerrasketchError(f"a {w}x{h} DEM is too small for a mesh (2 px a side at least)")
     px, py = dem.pixel_size or (1.0, 1.0)
     valid = dem.valid[np.ix_(rows, cols)]
-    idx = np.arange(nr * nc, dtype=np.uint32).reshape(nr, nc)
-    a, b, c, d = idx[:-1, :-1], idx[1:, :-1], idx[:-1, 1:], idx[1:, 1:]
-    tris = np.stack([np.stack([a, b, c], -1), np.stack([c, b, d], -1)], axis=2)  # (nr-1, nc-1, 2, 3)
-    faces = tris[_valid_triangles(valid)]
-    if len(faces) == 0:
+    ok = _valid_triangles(valid)  # quad corners a=(i,j) b=(i+1,j) c=(i,j+1) d=(i+1,j+1)
+    if not ok.any():
         raise TerrasketchError(f"{dem.name or 'the DEM'} has no three adjacent valid cells at mesh "
                                f"step {step}; no triangles to export")
-    used = np.zeros(nr * nc, bool)
-    used[faces] = True
-    remap = (np.cumsum(used, dtype=np.int64) - 1).astype(np.uint32)
-    faces = remap[faces]
-    keep = np.flatnonzero(used)
-    ri, ci = keep // nc, keep % nc
-    elev = dem.elevation[np.ix_(rows, cols)].ravel()[keep]
-    pos = np.empty((len(keep), 3), np.float32)
-    pos[:, 0] = cols[ci] * px
-    pos[:, 1] = elev * vertical_scale
-    pos[:, 2] = rows[ri] * py
-    uv = np.empty((len(keep), 2), np.float32)
-    uv[:, 0] = cols[ci] / (w - 1)
-    uv[:, 1] = rows[ri] / (h - 1)
-    p0 = pos[faces[:, 0]]
-    fn = np.cross(pos[faces[:, 1]] - p0, pos[faces[:, 2]] - p0)  # length = 2 * area
-    vn = np.empty_like(pos)
-    flat = faces.ravel()
-    for k in range(3):
-        vn[:, k] = np.bincount(flat, weights=np.repeat(fn[:, k], 3), minlength=len(pos))
-    vn /= np.linalg.norm(vn, axis=1, keepdims=True)
-    fn /= np.linalg.norm(fn, axis=1, keepdims=True)
+    x = (cols * px).astype(np.float32)
+    z = (rows * py).astype(np.float32)
+    y = np.where(valid, dem.elevation[np.ix_(rows, cols)], 0).astype(np.float32)
+    y *= np.float32(vertical_scale)
+    dx, dz = np.diff(x)[None, :], np.diff(z)[:, None]
+    ya, yb, yc, yd = y[:-1, :-1], y[1:, :-1], y[:-1, 1:], y[1:, 1:]
+    # (b - a) x (c - a) and (b - c) x (d - c): counter-clockwise seen from +y, length 2 * area
+    fn = np.empty((nr - 1, nc - 1, 2, 3), np.float32)
+    fn[..., 0, 0], fn[..., 0, 1], fn[..., 0, 2] = -dz * (yc - ya), dz * dx, -dx * (yb - ya)
+    fn[..., 1, 0], fn[..., 1, 1], fn[..., 1, 2] = dz * (yb - yd), dz * dx, -dx * (yd - yc)
+    fn[~ok] = 0
+    used = np.zeros((nr, nc), bool)
+    ok1, ok2 = ok[..., 0], ok[..., 1]
+    used[:-1, :-1] |= ok1
+    used[1:, :-1] |= ok1 | ok2
+    used[:-1, 1:] |= ok1 | ok2
+    used[1:, 1:] |= ok2
+    ids = (np.cumsum(used, dtype=np.int64) - 1).astype(np.uint32).reshape(nr, nc)
+    faces = np.empty((nr - 1, nc - 1, 2, 3), np.uint32)
+    a, b, c, d = ids[:-1, :-1], ids[1:, :-1], ids[:-1, 1:], ids[1:, 1:]
+    faces[..., 0, 0], faces[..., 0, 1], faces[..., 0, 2] = a, b, c
+    faces[..., 1, 0], faces[..., 1, 1], faces[..., 1, 2] = c, b, d
+    pos = np.empty((nr, nc, 3), np.float32)
+    pos[..., 0], pos[..., 1], pos[..., 2] = x[None, :], y, z[:, None]
+    vn = uv = None
+    if vertex_attributes:
+        vn = np.zeros((nr, nc, 3), np.float32)  # area-weighted sum over each vertex's triangles
+        t1, t2 = fn[:, :, 0], fn[:, :, 1]
+        vn[:-1, :-1] += t1
+        vn[1:, :-1] += t1 + t2
+        vn[:-1, 1:] += t1 + t2
+        vn[1:, 1:] += t2
+        vn = _rows(vn, used)
+        vn /= np.sqrt(np.einsum("ij,ij->i", vn, vn))[:, None]
+        uv = np.empty((nr, nc, 2), np.float32)
+        uv[..., 0] = (cols / (w - 1))[None, :]
+        uv[..., 1] = (rows / (h - 1))[:, None]
+        uv = _rows(uv, used)
+    faces, fn, pos = _rows(faces, ok), _rows(fn, ok), _rows(pos, used)
     return _Mesh(pos, vn, uv, faces, fn, nr, nc)
+
+
+def _rows(arr: np.ndarray, keep: np.ndarray) -> np.ndarray:
+    """``arr`` as (n, k) rows where ``keep`` (its leading dims) is True; rows are moved as
+    single void items, several times faster than boolean indexing with trailing dims."""
+    k = arr.shape[-1]
+    flat = np.ascontiguousarray(arr).reshape(-1, k)
+    if keep.all():
+        return flat
+    return flat.view(f"V{flat.itemsize * k}")[:, 0][keep.ravel()].view(arr.dtype).reshape(-1, k)
 
 
 def _obj(mesh: _Mesh, dem: Dem) -> bytes:
@@ -406,13 +445,8 @@ def _obj(mesh: _Mesh, dem: Dem) -> bytes:
     header = (f"# terrasketch terrain {dem.name}: {mesh.cols}x{mesh.rows} grid, "
               f"{len(mesh.positions)} vertices, {len(mesh.faces)} triangles\n"
               "# metres; x east, y up, z south\no terrain\n").encode()
-    return b"".join([
-        header,
-        _text_rows(b"v ", mesh.positions, 3),
-        _text_rows(b"vt ", uv, 6),
-        _text_rows(b"vn ", mesh.normals, 4),
-        _text_rows(b"f ", mesh.faces.astype(np.int64) + 1, 0, repeat=3),
-    ])
+    return b"".join([header, *_text_rows(b"v ", mesh.positions, 3), *_text_rows(b"vt ", uv, 6),
+                     *_text_rows(b"vn ", mesh.normals, 4), *_face_rows(mesh.faces, len(mesh.positions))])
 
 
 def _glb(mesh: _Mesh, dem: Dem) -> bytes:
@@ -420,89 +454,139 @@ def _glb(mesh: _Mesh, dem: Dem) -> bytes:
     arrays = [(mesh.positions, g.VEC3, g.FLOAT, g.ARRAY_BUFFER),
               (mesh.normals, g.VEC3, g.FLOAT, g.ARRAY_BUFFER),
               (mesh.uv, g.VEC2, g.FLOAT, g.ARRAY_BUFFER),
-              (mesh.faces.ravel(), g.SCALAR, g.UNSIGNED_INT, g.ELEMENT_ARRAY_BUFFER)]
+              (mesh.faces.reshape(-1, 1), g.SCALAR, g.UNSIGNED_INT, g.ELEMENT_ARRAY_BUFFER)]
     views, accessors, offset = [], [], 0
     for i, (arr, kind, ctype, target) in enumerate(arrays):
-        n = arr.nbytes
-        views.append(g.BufferView(buffer=0, byteOffset=offset, byteLength=n, target=target))
-        lo = arr.min(axis=0) if arr.ndim == 2 else np.array([arr.min()])
-        hi = arr.max(axis=0) if arr.ndim == 2 else np.array([arr.max()])
+        views.append(g.BufferView(buffer=0, byteOffset=offset, byteLength=arr.nbytes, target=target))
         accessors.append(g.Accessor(bufferView=i, componentType=ctype, count=len(arr), type=kind,
-                                    min=lo.tolist(), max=hi.tolist()))
-        offset += n  # every array is 4-byte aligned
+                                    min=[c.min().item() for c in arr.T],  # per column: fast
+                                    max=[c.max().item() for c in arr.T]))
+        offset += arr.nbytes  # every array is of 4-byte items, so views stay aligned
     prim = g.Primitive(attributes=g.Attributes(POSITION=0, NORMAL=1, TEXCOORD_0=2), indices=3,
                        mode=g.TRIANGLES)
+    name = dem.name or "terrain"
     gltf = g.GLTF2(asset=g.Asset(generator="terrasketch"), scene=0, scenes=[g.Scene(nodes=[0])],
-                   nodes=[g.Node(mesh=0, name=dem.name or "terrain")],
-                   meshes=[g.Mesh(primitives=[prim], name=dem.name or "terrain")],
+                   nodes=[g.Node(mesh=0, name=name)], meshes=[g.Mesh(primitives=[prim], name=name)],
                    accessors=accessors, bufferViews=views, buffers=[g.Buffer(byteLength=offset)])
-    gltf.set_binary_blob(b"".join(np.ascontiguousarray(a).tobytes() for a, *_ in arrays))
-    return b"".join(gltf.save_to_bytes())
+    # The GLB container (header, JSON chunk, BIN chunk) is assembled here rather than by
+    # pygltflib's save_to_bytes, which copies the binary blob twice more.
+    meta = gltf.gltf_to_json(separators=(",", ":"), indent=None).encode()
+    meta += b" " * (-len(meta) % 4)
+    total = 12 + 8 + len(meta) + 8 + offset
+    return b"".join([struct.pack("<4sII", b"glTF", 2, total), struct.pack("<I4s", len(meta), b"JSON"),
+                     meta, struct.pack("<I4s", offset, b"BIN\0"),
+                     *(memoryview(np.ascontiguousarray(a, a.dtype.newbyteorder("<"))) for a, *_ in arrays)])
 
 
 def _stl(mesh: _Mesh, dem: Dem) -> bytes:
     # Y up (x, y, z) -> Z up (x, north, up): a rotation about x, so the winding stays up
     north = (dem.shape[0] - 1) * (dem.pixel_size or (1.0, 1.0))[1]
-    pos = np.stack([mesh.positions[:, 0], north - mesh.positions[:, 2], mesh.positions[:, 1]], 1)
-    fn = mesh.face_normals
-    rec = np.zeros(len(mesh.faces), np.dtype([("n", "<f4", 3), ("v", "<f4", (3, 3)), ("a", "<u2")]))
-    rec["n"] = np.stack([fn[:, 0], -fn[:, 2], fn[:, 1]], 1)
-    rec["v"] = pos[mesh.faces]
+    p, fn = mesh.positions, mesh.face_normals
+    fn = fn / np.sqrt(np.einsum("ij,ij->i", fn, fn))[:, None]
+    pos = np.stack([p[:, 0], north - p[:, 2], p[:, 1]], 1).astype("<f4").view("V12")[:, 0]
+    rec = np.empty(len(mesh.faces), np.dtype([("n", "V12"), ("v0", "V12"), ("v1", "V12"),
+                                              ("v2", "V12"), ("attr", "<u2")]))
+    rec["n"] = np.stack([fn[:, 0], -fn[:, 2], fn[:, 1]], 1).astype("<f4").view("V12")[:, 0]
+    for i in range(3):  # 12-byte void items: gathers several times faster than float triples
+        rec[f"v{i}"] = pos[mesh.faces[:, i]]
+    rec["attr"] = 0
     header = f"terrasketch terrain {dem.name}, metres, z up".encode()[:80].ljust(80, b" ")
-    return header + struct.pack("<I", len(rec)) + rec.tobytes()
+    return b"".join([header, struct.pack("<I", len(rec)), memoryview(rec)])
 
 
 # -- fast text ----------------------------------------------------------------------------
+# OBJ text is built with numpy, never a Python loop per vertex: lines are laid out at a fixed
+# width per column (numbers right-aligned, padded with spaces: OBJ tokens are separated by
+# any whitespace), digits written a column of characters at a time, in chunks of rows.
 
 _CHUNK = 1 << 16
 
 
-def _text_rows(prefix: bytes, table: np.ndarray, decimals: int, repeat: int = 1) -> bytes:
-    """Rows of numbers as text lines: ``prefix``, then the columns with ``decimals`` fixed
-    decimals, separated by spaces; with ``repeat`` > 1 each number is written that many
-    times joined by '/' (OBJ's ``f a/a/a``).
-
-    Vectorised, in chunks of rows: each line is laid out at a fixed width, numbers right
-    aligned with a 0 byte in place of leading zeros (and of '-' for positive numbers),
-    then the 0 bytes are dropped."""
-    return b"".join(_text_chunk(prefix, table[i:i + _CHUNK], decimals, repeat)
-                    for i in range(0, len(table), _CHUNK))
+def _text_rows(prefix: bytes, table: np.ndarray, decimals: int) -> list[memoryview]:
+    """Lines of ``prefix`` and the columns of ``table`` with ``decimals`` fixed decimals,
+    separated by spaces (a list of buffers to join)."""
+    return [_text_chunk(prefix, table[i:i + _CHUNK], decimals) for i in range(0, len(table), _CHUNK)]
 
 
-def _digits(mag: np.ndarray, forced: int) -> np.ndarray:
-    """(n, width) ASCII digits of non-negative integers, 0 bytes for leading zeros beyond
-    the last ``forced`` digits."""
-    width = max(len(str(int(mag.max()))), forced)
-    out = np.empty((len(mag), width), np.uint8)
-    q = mag
-    for p in range(width):
-        q, r = np.divmod(q, 10)
-        col = r.astype(np.uint8) + 48
-        if p >= forced:  # a leading zero only where nothing is left above this digit
-            col[(q == 0) & (r == 0)] = 0
-        out[:, width - 1 - p] = col
+def _numbers(values: np.ndarray, decimals: int) -> np.ndarray:
+    """(n, width) ASCII of numbers with ``decimals`` fixed decimals, right-aligned in spaces."""
+    ints = np.rint(values.astype(np.float64) * 10.0 ** decimals).astype(np.int64)
+    neg = ints < 0
+    q = np.abs(ints)
+    q = q.astype(np.uint32 if q.max() < 2 ** 32 else np.uint64)  # 32-bit divides faster
+    forced = decimals + 1  # digits always written: "0.005", "0"
+    most = max(len(str(int(q.max()))), forced)   # digits of the widest number
+    least = max(len(str(int(q.min()))), forced)  # and of the narrowest
+    has_neg = bool(neg.any())
+    width = most + (1 if decimals else 0) + has_neg
+    out = np.empty((len(q), width), np.uint8)
+    nd = np.maximum(np.searchsorted(_POW10, q, side="right") + 1, forced) if least < most else None
+    col = width - 1  # written right to left
+    for p in range(most + has_neg):  # digit p from the right, then the sign column
+        if decimals and p == decimals:
+            out[:, col] = ord(".")
+            col -= 1
+        if p < most:
+            q10 = q // 10
+            if p < least:  # every number has this digit
+                np.subtract(q + 48, q10 * 10, out=out[:, col], casting="unsafe")
+            else:  # digit, or the sign just left of the first digit, or padding
+                out[:, col] = np.where(p < nd, (q - q10 * 10 + 48).astype(np.uint8),
+                                       np.where(neg & (p == nd), np.uint8(45), np.uint8(32)))
+            q = q10
+        else:
+            out[:, col] = np.where(neg & (True if nd is None else p == nd), np.uint8(45), np.uint8(32))
+        col -= 1
     return out
 
 
-def _text_chunk(prefix: bytes, table: np.ndarray, decimals: int, repeat: int) -> bytes:
-    n, k = table.shape
-    if decimals:
-        ints = np.rint(table.astype(np.float64) * 10.0 ** decimals).astype(np.int64)
-    else:
-        ints = table
-    neg = ints < 0
-    blocks = []  # the fixed-width byte blocks of one line, left to right
-    blocks.append(np.frombuffer(prefix, np.uint8)[None, :].repeat(n, 0))
-    for j in range(k):
-        digits = _digits(np.abs(ints[:, j]) if neg[:, j].any() else ints[:, j], decimals + 1)
-        if decimals:
-            digits = np.insert(digits, digits.shape[1] - decimals, ord("."), axis=1)
-        if neg[:, j].any():
-            digits = np.concatenate([np.where(neg[:, j], ord("-"), 0).astype(np.uint8)[:, None],
-                                     digits], axis=1)
-        for rep in range(repeat):
-            blocks.append(digits)
-            end = "/" if rep < repeat - 1 else (" " if j < k - 1 else "\n")
-            blocks.append(np.full((n, 1), ord(end), np.uint8))
-    lines = np.concatenate(blocks, axis=1)
-    return lines[lines != 0].tobytes()
+def _text_chunk(prefix: bytes, table: np.ndarray, decimals: int) -> memoryview:
+    fields = [np.frombuffer(prefix, np.uint8)[None].repeat(len(table), 0)]
+    for j in range(table.shape[1]):
+        fields.append(_numbers(table[:, j], decimals))
+        fields.append(np.full((len(table), 1), ord(" ") if j < table.shape[1] - 1 else ord("\n"),
+                              np.uint8))
+    return _join_columns(fields)
+
+
+def _join_columns(fields: list[np.ndarray]) -> memoryview:
+    """Side by side (n, w_i) byte arrays as one buffer of n lines, each field moved as one
+    void item per row (much faster than byte-wise strided copies)."""
+    rec = np.empty(len(fields[0]), np.dtype([(f"f{i}", f"V{f.shape[1]}") for i, f in enumerate(fields)]))
+    for i, f in enumerate(fields):
+        rec[f"f{i}"] = np.ascontiguousarray(f).view(f"V{f.shape[1]}")[:, 0]
+    return memoryview(rec)
+
+
+def _face_rows(faces: np.ndarray, n_vertices: int) -> list[memoryview]:
+    """``f a/a/a b/b/b c/c/c`` lines (1-based, shared v/vt/vn indices). Each vertex's token
+    ``a/a/a`` is formatted once, right-aligned in spaces to the widest, then gathered."""
+    width = len(str(n_vertices))
+    tw = 3 * width + 2
+    tokens = np.full((n_vertices, tw), ord(" "), np.uint8)
+    for d in range(1, width + 1):  # vertices whose 1-based index has d digits: a contiguous run
+        lo, hi = 10 ** (d - 1) - 1, min(10 ** d - 1, n_vertices)
+        q = np.arange(lo + 1, hi + 1, dtype=np.uint32)
+        digits = np.empty((hi - lo, d), np.uint8)
+        for p in range(d):
+            q10 = q // 10
+            np.subtract(q + 48, q10 * 10, out=digits[:, d - 1 - p], casting="unsafe")
+            q = q10
+        t = tokens[lo:hi, tw - (3 * d + 2):]
+        t[:, :d], t[:, d + 1:2 * d + 1], t[:, 2 * d + 2:] = digits, digits, digits
+        t[:, d] = t[:, 2 * d + 1] = ord("/")
+    tokens = tokens.view(f"V{tw}")[:, 0]
+    sep = {c: np.full((_CHUNK, 1), ord(c), np.uint8) for c in " \n"}
+    head = np.frombuffer(b"f ", np.uint8)[None].repeat(_CHUNK, 0)
+    out = []
+    for i in range(0, len(faces), _CHUNK):
+        fc = faces[i:i + _CHUNK]
+        n = len(fc)
+        cols = [head[:n]]
+        for j in range(3):
+            cols += [tokens[fc[:, j]].view(np.uint8).reshape(n, tw), sep[" " if j < 2 else "\n"][:n]]
+        out.append(_join_columns(cols))
+    return out
+
+
+_POW10 = 10 ** np.arange(1, 20, dtype=np.uint64)

@@ -21,9 +21,9 @@ without a CRS reads it back from them.
 
 from __future__ import annotations
 
+import io
 import json
 import math
-import io
 import os
 import re
 import warnings
@@ -37,7 +37,6 @@ from affine import Affine
 from PIL import Image
 from rasterio.crs import CRS
 from rasterio.errors import RasterioIOError
-from rasterio.io import MemoryFile
 from rasterio.io import MemoryFile
 
 from terrasketch.atomic import atomic_path
@@ -177,7 +176,7 @@ def _read_png_heightmap(path: Path, height_scale: float | None):
     if meta and (meta["height"], meta["width"]) != arr.shape:
         raise TerrasketchError(f"{meta['source']} describes a {meta['width']}x{meta['height']} "
                                f"heightmap but {path} is {arr.shape[1]}x{arr.shape[0]}")
-    return _heights(arr, meta, height_scale), np.ones(arr.shape, bool), meta["px"] if meta else None
+    return _heights(arr, meta, height_scale), _valid(arr, meta), meta["px"] if meta else None
 
 
 def _read_raw_heightmap(path: Path, height_scale: float | None):
@@ -201,7 +200,7 @@ def _read_raw_heightmap(path: Path, height_scale: float | None):
     if max(h, w) > MAX_SIDE:
         raise TerrasketchError(f"{path} is {w}x{h}; over {MAX_SIDE} px a side")
     arr = np.fromfile(path, dtype="<u2" if order == "little" else ">u2").reshape(h, w)
-    return _heights(arr, meta, height_scale), np.ones(arr.shape, bool), meta["px"] if meta else None
+    return _heights(arr, meta, height_scale), _valid(arr, meta), meta["px"] if meta else None
 
 
 def _heightmap_meta(path: Path, text: dict | None = None) -> dict | None:
@@ -232,7 +231,8 @@ def _heightmap_meta(path: Path, text: dict | None = None) -> dict | None:
         px = meta.get("pixel_size_m")
         px = None if px is None else (float(px[0]), float(px[1]))
         order = meta.get("byte_order", "little")
-        ok = (isinstance(w, int) and isinstance(h, int) and w > 0 and h > 0
+        nodata = meta.get("nodata_value")
+        ok = (nodata in (None, 0) and isinstance(w, int) and isinstance(h, int) and w > 0 and h > 0
               and math.isfinite(lo) and math.isfinite(hi) and hi >= lo
               and order in ("little", "big")
               and (px is None or all(math.isfinite(v) and v > 0 for v in px)))
@@ -243,12 +243,22 @@ def _heightmap_meta(path: Path, text: dict | None = None) -> dict | None:
                                "height, min_elevation_m <= max_elevation_m, optional pixel_size_m "
                                "[x, y] and byte_order little/big)")
     return {"width": w, "height": h, "lo": lo, "hi": hi, "px": px, "byte_order": order,
-            "source": source}
+            "nodata": nodata, "source": source}
+
+
+def _valid(arr: np.ndarray, meta: dict | None) -> np.ndarray:
+    """The mask of an exported heightmap: cells at its sidecar's ``nodata_value`` are holes."""
+    if meta is None or meta["nodata"] is None:
+        return np.ones(arr.shape, bool)
+    return arr != meta["nodata"]
 
 
 def _heights(arr: np.ndarray, meta: dict | None, height_scale: float | None) -> np.ndarray:
     """16-bit values to metres: the sidecar's range, else relative (``height_scale``)."""
-    q = arr.astype(np.float64) / 65535.0
+    if meta is not None and meta["nodata"] is not None:   # heights in 1..65535, 0 = hole
+        q = (arr.astype(np.float64) - 1.0) / 65534.0
+    else:
+        q = arr.astype(np.float64) / 65535.0
     if meta is None or height_scale is not None:
         return (q * (1.0 if height_scale is None else float(height_scale))).astype(np.float32)
     return (meta["lo"] + q * (meta["hi"] - meta["lo"])).astype(np.float32)
