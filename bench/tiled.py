@@ -1,26 +1,30 @@
 """Terrains larger than the model's patch: time, seams and memory of tiled generation.
 
-    python bench/tiled.py [--sizes 1024x1024 2048x2048 1024x2048] [--repeats 3]
+    python bench/tiled.py [--sizes 1024x1024 2048x2048 1024x2048] [--repeats 3] [--figure PNG]
 
 Maps are the topographic maps of real GLOBE terrain (Himalaya, 900 m pixels), extracted at
 each size. For each: the median time of ``TerrainPipeline.generate`` (shipped model), the
-process's peak resident memory after it, and the **seam ratio** (mean gradient on tile
+peak of array memory during one more (untimed) run, traced by ``tracemalloc`` (numpy
+reports its buffers there; torch's per-batch activations are not included), and the
+**seam ratio** (mean gradient on tile
 borders over the mean gradient elsewhere: 1.0 = borders look like any other pixel). The
 baseline is naive tiling (tiles side by side, no overlap or alignment, each tile's own
-0..1 heights), which shows what a seam scores.
+0..1 heights), which shows what a seam scores. ``--figure`` saves, for the first size, the
+map beside the hillshades of the tiled terrain and of the naive tiling.
 """
 
 from __future__ import annotations
 
 import argparse
-import resource
 import time
+import tracemalloc
 
 import numpy as np
 
 from terrasketch.data.catalog import resolve_dem
 from terrasketch.geo import Dem
 from terrasketch.pipeline import TerrainPipeline
+from terrasketch.render import hillshade, save_png, side_by_side
 from terrasketch.sketch import extract_map
 from terrasketch.tiles import TileParams, seam_ratio
 
@@ -41,6 +45,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", nargs="+", default=["1024x1024", "2048x2048", "1024x2048"])
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--figure", metavar="PNG", help="save map | tiled | naive for the first size")
     a = ap.parse_args()
     globe = resolve_dem("globe")
     pipe = TerrainPipeline.from_pretrained()
@@ -48,10 +53,8 @@ def main() -> None:
     S = pipe.size
     ov = int(round(TileParams().overlap_fraction * S))
     print(f"model {pipe.folder.name}, {S} px tiles, overlap {ov} px; seam ratio 1.0 = no visible borders")
-    print(f"peak RSS before generating (GLOBE tile + model loaded): "
-          f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MB")
     print(f"{'map (HxW)':>11} {'tiles':>6} {'time median':>12} {'px/s':>10} {'seam ratio':>11} "
-          f"{'naive tiling':>13} {'peak RSS':>9}")
+          f"{'naive tiling':>13} {'array peak':>11} {'output':>8}")
     for spec in a.sizes:
         h, w = (int(v) for v in spec.split("x"))
         y0, x0 = 1100, 8600   # Himalaya / Karakoram in the GLOBE tile
@@ -63,12 +66,22 @@ def main() -> None:
             result = pipe.generate(topo)
             times.append(time.perf_counter() - t0)
         n_tiles = len(range(0, h - S, S - ov)) + 1, len(range(0, w - S, S - ov)) + 1
-        rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+        tracemalloc.start()
+        pipe.generate(topo)
+        peak = tracemalloc.get_traced_memory()[1] / 2**20
+        tracemalloc.stop()
         seam = seam_ratio(result.height, S, ov)
-        base = seam_ratio(naive(pipe, topo), S, 0)
+        flat = naive(pipe, topo)
+        base = seam_ratio(flat, S, 0)
         t = float(np.median(times))
         print(f"{spec:>11} {n_tiles[0] * n_tiles[1]:>6} {t:>10.2f} s {h * w / t:>10.0f} {seam:>11.3f} "
-              f"{base:>13.3f} {rss:>7.0f} MB")
+              f"{base:>13.3f} {peak:>8.0f} MB {h * w * 4 / 2**20:>5.0f} MB")
+        if a.figure and spec == a.sizes[0]:
+            k = max(1, max(h, w) // 512)
+            cells = [topo[::k, ::k], hillshade(result.height[::k, ::k] * 6000, None, (900.0 * k,) * 2),
+                     hillshade(flat[::k, ::k] * 6000, None, (900.0 * k,) * 2)]
+            save_png(a.figure, side_by_side(cells))
+            print(f"wrote {a.figure} (every {k}th pixel)")
 
 
 if __name__ == "__main__":

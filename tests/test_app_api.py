@@ -110,7 +110,8 @@ def test_export_geotiff_in_metres(client, shipped_pipeline, real_maps, tmp_path)
     assert dem.pixel_size == (30.0, 30.0)
 
 
-@pytest.mark.parametrize("fmt,suffix", [("png16", ".png"), ("r16", ".r16"), ("glb", ".glb"), ("obj", ".obj")])
+@pytest.mark.parametrize("fmt,suffix", [("png16", ".png"), ("r16", ".r16"), ("glb", ".glb"), ("obj", ".obj"),
+                                        ("stl", ".stl")])
 def test_export_other_formats(client, real_maps, fmt, suffix, tmp_path):
     r = client.post("/api/export", json={"map": data_url(real_maps[5]), "format": fmt,
                                          "min_elevation": 0, "max_elevation": 1000, "pixel_size": 10})
@@ -126,8 +127,22 @@ def test_export_other_formats(client, real_maps, fmt, suffix, tmp_path):
     else:
         import trimesh
         mesh = trimesh.load(path, force="mesh")
-        assert len(mesh.vertices) == 128 * 128
+        if fmt != "stl":   # STL stores triangles, not shared vertices
+            assert len(mesh.vertices) == 128 * 128
         assert mesh.bounds[1][0] == pytest.approx(127 * 10)   # x spans the ground in metres
+        assert len(mesh.faces) == 2 * 127 * 127
+
+
+def test_export_options_unity_and_decimation(client, real_maps, tmp_path):
+    m = data_url(real_maps[5])
+    r = client.post("/api/export", json={"map": m, "format": "r16", "unity": True})
+    assert r.status_code == 200 and len(r.content) == 2 * 129 * 129   # 128 -> Unity's 129
+    g = client.post("/api/export", json={"map": m, "format": "glb", "max_triangles": 10000})
+    (tmp_path / "d.glb").write_bytes(g.content)
+    import trimesh
+    assert 0 < len(trimesh.load(tmp_path / "d.glb", force="mesh").faces) <= 10000
+    bad = client.post("/api/export", json={"map": m, "format": "obj", "unity": True})
+    assert bad.status_code == 422 and "unity" in detail(bad)
 
 
 def test_samples_are_held_out_and_reproducible(client):
@@ -185,6 +200,33 @@ def test_bad_uploads_get_one_line(client, path, body, status, words):
     r = client.post(path, content=body)
     assert r.status_code == status
     assert words in detail(r)
+
+
+def test_bombs_and_empty_rasters(client, tmp_path):
+    import struct
+    import zlib
+
+    import rasterio
+    from affine import Affine
+
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+    bomb = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 60000, 60000, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(b"\0" * 1000)) + chunk(b"IEND", b""))
+    r = client.post("/api/map", content=bomb)   # a 1 kB file claiming 3.6 gigapixels
+    assert r.status_code == 413 and "60000x60000" in detail(r)
+    nan = tmp_path / "nan.tif"
+    with rasterio.open(nan, "w", driver="GTiff", width=32, height=32, count=1, dtype="float32",
+                       transform=Affine(30, 0, 0, 0, -30, 0), crs="EPSG:32610") as d:
+        d.write(np.full((32, 32), np.nan, np.float32), 1)
+    r = client.post("/api/map/from-dem?filename=nan.tif", content=nan.read_bytes())
+    assert r.status_code == 400 and "no valid elevations" in detail(r)
+    big = tmp_path / "big.tif"
+    with rasterio.open(big, "w", driver="GTiff", width=5000, height=8, count=1, dtype="uint8",
+                       compress="deflate") as d:
+        d.write(np.zeros((8, 5000), np.uint8), 1)
+    r = client.post("/api/map/from-dem?filename=big.tif", content=big.read_bytes())
+    assert r.status_code == 400 and "4096" in detail(r)
 
 
 def test_upload_limits(client):

@@ -39,7 +39,7 @@ SAMPLES = Path(str(resources.files("terrasketch.app").joinpath("samples.npz")))
 #: Export formats offered for download, with their file suffix and media type.
 DOWNLOADS = {"geotiff": (".tif", "image/tiff"), "png16": (".png", "image/png"),
              "r16": (".r16", "application/octet-stream"), "glb": (".glb", "model/gltf-binary"),
-             "obj": (".obj", "model/obj")}
+             "obj": (".obj", "model/obj"), "stl": (".stl", "model/stl")}
 MAX_VARIANTS = 12
 MAX_FRAMES = 60
 #: Largest canvas the page offers (terrain from overlapping model tiles past the model's size).
@@ -65,8 +65,10 @@ class Units(BaseModel):
 
 
 class ExportRequest(Terrain, Units):
-    format: Literal["geotiff", "png16", "r16", "glb", "obj"] = "geotiff"
+    format: Literal["geotiff", "png16", "r16", "glb", "obj", "stl"] = "geotiff"
     name: str = Field("terrain", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="download file stem")
+    unity: bool = Field(False, description="png16/r16: resample to Unity's square 2^n+1 size")
+    max_triangles: int | None = Field(None, ge=2, le=50_000_000, description="meshes: decimate to at most this many")
 
 
 class VariantsRequest(BaseModel):
@@ -190,11 +192,18 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
 
     @app.post("/api/export")
     def export(x: ExportRequest):
-        """The terrain as a file in metres: GeoTIFF, 16-bit PNG, RAW 16-bit, .glb or OBJ."""
+        """The terrain as a file in metres: GeoTIFF, 16-bit PNG, RAW 16-bit, .glb, OBJ or STL."""
         from terrasketch.export import encode
         dem = terrain(x).to_dem(x.min_elevation, x.max_elevation, x.pixel_size, name=x.name)
         suffix, media = DOWNLOADS[x.format]
-        files = encode(dem, x.format)
+        options = {}
+        if x.unity:
+            if x.format not in ("png16", "r16"):
+                raise UploadError("unity sizes apply to png16 and r16 only", 422)
+            options["unity"] = True
+        if x.max_triangles is not None and x.format in ("glb", "obj", "stl"):
+            options["max_triangles"] = x.max_triangles
+        files = encode(dem, x.format, **options)
         body = files[suffix]
         headers = {"Content-Disposition": f'attachment; filename="{x.name}{suffix}"'}
         if ".json" in files:  # the metre range of quantised formats travels in a header too

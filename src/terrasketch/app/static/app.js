@@ -232,6 +232,8 @@ async function animation(format) {
 async function exportTerrain() {
   const format = $("format").value;
   const body = { ...spec(), ...units(), format, name: "terrain" };
+  if ($("unity").checked && (format === "r16" || format === "png16")) body.unity = true;
+  if ($("mesh-detail").value && ["glb", "obj", "stl"].includes(format)) body.max_triangles = +$("mesh-detail").value;
   const res = await call("/api/export", body, { raw: true });
   const name = (res.headers.get("Content-Disposition") || "").match(/filename="([^"]+)"/)?.[1] || "terrain";
   download(await res.blob(), name);
