@@ -214,7 +214,7 @@ def test_bombs_and_empty_rasters(client, tmp_path):
     bomb = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", 60000, 60000, 8, 2, 0, 0, 0))
             + chunk(b"IDAT", zlib.compress(b"\0" * 1000)) + chunk(b"IEND", b""))
     r = client.post("/api/map", content=bomb)   # a 1 kB file claiming 3.6 gigapixels
-    assert r.status_code == 413 and "60000x60000" in detail(r)
+    assert r.status_code == 413 and "claims more pixels" in detail(r)
     nan = tmp_path / "nan.tif"
     with rasterio.open(nan, "w", driver="GTiff", width=32, height=32, count=1, dtype="float32",
                        transform=Affine(30, 0, 0, 0, -30, 0), crs="EPSG:32610") as d:

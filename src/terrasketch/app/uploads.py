@@ -75,7 +75,8 @@ def open_png(data: bytes, what: str = "map") -> Image.Image:
                 raise UploadError(f"the {what} is {w}x{h} px; at least 8x8 is needed", 422)
             im.load()
     except (Image.DecompressionBombError, Image.DecompressionBombWarning):
-        raise UploadError(f"the {what} claims more pixels than allowed", 413) from None
+        raise UploadError(f"the {what} claims more pixels than allowed (the limit is {MAX_SIDE} px a side)",
+                          413) from None
     except (OSError, SyntaxError, ValueError) as e:
         raise UploadError(f"the {what} is not a readable PNG ({str(e).splitlines()[0] if str(e) else type(e).__name__})",
                           422) from None
