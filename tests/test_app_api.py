@@ -174,6 +174,9 @@ def test_large_maps_are_tiled_through_the_api(client, shipped_pipeline, srtm_pat
     assert h.shape == (384, 384)
     arr = np.asarray(Image.open(io.BytesIO(base64.b64decode(m.split(",")[1]))).convert("RGB"))
     assert np.array_equal(h, shipped_pipeline.generate(arr).height)
+    wide = arr[:160]   # non-square maps generate at their own shape
+    hw = heights(client.post("/api/generate", json={"map": data_url(wide)}).json())
+    assert hw.shape == (160, 384) and np.array_equal(hw, shipped_pipeline.generate(wide).height)
     up = client.post("/api/map?size=256", content=png_bytes(Samples().maps[0]))
     assert Image.open(io.BytesIO(base64.b64decode(up.json()["map"].split(",")[1]))).size == (256, 256)
     assert client.post("/api/map?size=9000", content=png_bytes(Samples().maps[0])).status_code == 422

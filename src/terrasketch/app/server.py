@@ -266,7 +266,7 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         half), at ``size`` px with bands snapped and strokes thin and unbroken."""
         n = canvas_size(size)
         data = await body(request, "uploaded map")
-        arr = map_array(open_png(data, "uploaded map"), "uploaded map")
+        arr = map_array(open_png(data, "uploaded map"), "uploaded map", canvas=True)
         return {"map": _png_data_url(resize_map(arr, n, pipe.bands))}
 
     @app.post("/api/map/from-dem", openapi_extra=raw_body)

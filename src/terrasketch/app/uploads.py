@@ -83,13 +83,16 @@ def open_png(data: bytes, what: str = "map") -> Image.Image:
     return im
 
 
-def map_array(im: Image.Image, what: str = "map") -> np.ndarray:
-    """An uploaded map image as HxWx3 uint8; an aligned pair (sketch left, DEM right,
-    twice as wide as high) gives its left half."""
+def map_array(im: Image.Image, what: str = "map", canvas: bool = False) -> np.ndarray:
+    """An uploaded map image as HxWx3 uint8, of any shape.  For the canvas (``canvas``),
+    it must be square, or an aligned pair (sketch left, DEM right, twice as wide as high),
+    which gives its left half."""
     try:
         arr = load_map(im)
     except TerrasketchError as e:
         raise UploadError(str(e).replace("the map ", f"the {what} ", 1), 422) from None
+    if not canvas:
+        return arr
     h, w = arr.shape[:2]
     if w == 2 * h:
         arr = arr[:, :h]

@@ -269,10 +269,10 @@ async function main() {
   view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
 
-  for (const k of [1, 2, 4, 8]) {
-    const o = document.createElement("option");
+  for (let k = 1; info.size * k <= info.max_canvas; k *= 2) {
+    const o = document.createElement("option"), tiles = 2 * k - 1;   // half-overlapping tiles
     o.value = info.size * k;
-    o.textContent = k === 1 ? `${info.size} px (one patch)` : `${info.size * k} px (${k === 2 ? "3x3" : k === 4 ? "7x7" : "15x15"} tiles)`;
+    o.textContent = k === 1 ? `${info.size} px (one patch)` : `${info.size * k} px (${tiles}x${tiles} tiles)`;
     $("canvas-size").appendChild(o);
   }
   $("canvas-size").onchange = (e) => {
