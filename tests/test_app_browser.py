@@ -213,6 +213,19 @@ def test_variants_and_adoption(page):
     shot(page, "07-variants")
 
 
+def test_load_map_file_and_pair(page, tmp_path):
+    from terrasketch.app.server import Samples
+    m = Samples().maps[3]
+    Image.fromarray(np.concatenate([m, np.full_like(m, 80)], axis=1)).save(tmp_path / "pair.png")
+    n = generation(page)
+    page.set_input_files("#load-map", str(tmp_path / "pair.png"))   # sketch | DEM, 128 x 256
+    wait_generation(page, n + 1)
+    got = map_pixels(page)
+    assert (got[..., 1] == m[..., 1]).mean() > 0.99   # the sketch half, bands intact
+    assert not page.evaluate("document.getElementById('statusline').classList.contains('error')")
+    assert terrain(page).shape == (128, 128)
+
+
 def test_load_map_and_errors_show_in_status_line(page, tmp_path, srtm_path):
     bad = tmp_path / "notes.png"
     bad.write_text("not an image")

@@ -108,6 +108,9 @@ function regenerate() {       // debounced; one request in flight, the latest ed
   timer = setTimeout(async () => {
     if (inFlight) { pending = true; return; }
     inFlight = true;
+    // large canvases take seconds (many tiles): say so while waiting
+    const slow = setTimeout(() => status(canvas.size > state.info.size
+      ? `generating ${canvas.size} px terrain from overlapping tiles…` : "generating…"), 250);
     try {
       const t0 = performance.now();
       const r = await call("/api/generate", spec());
@@ -117,6 +120,7 @@ function regenerate() {       // debounced; one request in flight, the latest ed
       const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
       status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
     } catch (e) { report(e); }
+    clearTimeout(slow);
     inFlight = false;
     if (pending) { pending = false; regenerate(); }
   }, DEBOUNCE_MS);
