@@ -119,3 +119,22 @@ def test_generate_endpoint_never_crashes(client, body):
 def test_dem_upload_endpoint_never_crashes(client, srtm_path, edits, name):
     r = client.post(f"/api/map/from-dem?filename={name}", content=_mutate(srtm_path.read_bytes(), edits))
     _answer_ok(r)
+
+
+POSTS = ["/api/generate", "/api/variants", "/api/export", "/api/animation"]
+
+
+@pytest.mark.parametrize("path", POSTS)
+@pytest.mark.parametrize("body", [b"", b"not json", b"[]", b"{}", b'{"map": 5}', b'{"map": "AAAA", "n": "six"}',
+                                  b'{"map": "data:text/plain,hello"}', b"\xff\xfe garbage"])
+def test_every_json_endpoint_refuses_garbage(client, path, body):
+    r = client.post(path, content=body, headers={"Content-Type": "application/json"})
+    assert 400 <= r.status_code < 500
+    _answer_ok(r)
+
+
+def test_samples_endpoint_checks_its_seed(client):
+    for q in ("-1", "abc", str(2**64)):
+        r = client.get(f"/api/samples/random?seed={q}")
+        assert r.status_code == 422
+        _answer_ok(r)

@@ -3,6 +3,7 @@ and leaves no output file (nor a temporary one); an interrupted command leaves t
 output intact."""
 
 import json
+import re
 import shutil
 import signal
 import socket
@@ -83,8 +84,12 @@ def srtm_path_module():
 def _fails_cleanly(capsys, argv, out: Path, words: str = ""):
     before = set(out.parent.iterdir()) if out.parent.exists() else set()
     assert main([str(a) for a in argv]) == 2
-    err = capsys.readouterr().err.strip()
-    assert err.startswith("terrasketch: error: ") and "\n" not in err and "Traceback" not in err, err
+    raw = capsys.readouterr().err
+    # progress bars (tqdm, cleared on a terminal) may precede the message: one line remains
+    lines = [ln for ln in re.split(r"[\r\n]", raw) if ln.strip() and not re.search(r"\d+%\|", ln)]
+    assert len(lines) == 1 and "Traceback" not in raw, raw
+    err = lines[0]
+    assert err.startswith("terrasketch: error: "), err
     assert words.lower() in err.lower(), err
     assert not out.exists(), f"{out} was left behind"
     after = set(out.parent.iterdir()) if out.parent.exists() else set()
@@ -179,3 +184,19 @@ def test_ctrl_c_leaves_the_old_file_intact(bad, tmp_path, srtm_path_module):
     assert rc == 130 and "interrupted" in err and "Traceback" not in err, err
     assert out.read_bytes() == old
     assert sorted(p.name for p in tmp_path.iterdir()) == ["big.png", "terrain.png", "terrain.tif"]
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["data", "import-pairs", "{bad}/pairs", "-o", "{tmp}/out"], "not a readable image"),
+    (["data", "import-pairs", "{bad}/squares", "-o", "{tmp}/out"], "twice as wide"),
+    (["data", "sheet", "{bad}/squares", "-o", "{tmp}/out"], "not a terrasketch dataset"),
+    (["train", "{bad}/text.png", "-o", "{tmp}/out"], "not valid JSON"),
+    (["evaluate", "--dataset", "{bad}/squares", "-o", "{tmp}/out"], "not a terrasketch dataset"),
+])
+def test_dataset_commands(bad, tmp_path, capsys, argv, words):
+    (bad / "pairs").mkdir(exist_ok=True)
+    shutil.copy(bad / "text.png", bad / "pairs" / "a.png")
+    (bad / "squares").mkdir(exist_ok=True)
+    shutil.copy(bad / "good.png", bad / "squares" / "a.png")
+    argv = [a.format(bad=bad, tmp=tmp_path) for a in argv]
+    _fails_cleanly(capsys, argv, tmp_path / "out", words)
