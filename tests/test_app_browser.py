@@ -260,3 +260,26 @@ def test_large_canvas_is_tiled(page):
     from terrasketch.tiles import seam_ratio
     assert seam_ratio(h, 128, 64) < 1.3
     shot(page, "10-large-canvas")
+
+
+def test_eraser_brush_size_and_save_map(page, tmp_path):
+    n = generation(page)
+    page.click("#clear")
+    wait_generation(page, n + 1)
+    page.keyboard.press("v")                        # valley pen
+    assert "active" in page.get_attribute("[data-tool=valley]", "class")
+    stroke_and_wait(page, [(20, 64), (108, 64)])
+    assert map_pixels(page)[62:67, 30:100, 2].max() == 255
+    page.keyboard.press("e")                        # eraser, made broad with ]
+    for _ in range(10):
+        page.keyboard.press("]")
+    assert int(page.input_value("#brush-size")) == 16
+    stroke_and_wait(page, [(10, 64), (118, 64)])
+    assert map_pixels(page)[..., 2].max() == 0      # the valley is gone, the bands stay
+    assert (map_pixels(page)[..., 1] == 63).all()
+    with page.expect_download() as dl:
+        page.click("#save-map")
+    assert dl.value.suggested_filename == "map.png"
+    dl.value.save_as(tmp_path / "map.png")
+    saved = np.asarray(Image.open(tmp_path / "map.png").convert("RGB"))
+    np.testing.assert_array_equal(saved, map_pixels(page))
