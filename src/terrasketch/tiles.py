@@ -183,8 +183,8 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
     a, b = x[0::2], x[1::2]
 
     # ---- pass 2: blend the corrected tiles
-    num = np.zeros((H, W), np.float64)
-    den = np.zeros((H, W), np.float64)
+    num = np.zeros((H, W), np.float32)
+    den = np.zeros((H, W), np.float32)
     wy = [ramp(size, overlap, r == 0, r == ny - 1) for r in range(ny)]
     wx = [ramp(size, overlap, c == 0, c == nx - 1) for c in range(nx)]
     if not keep:
@@ -193,15 +193,16 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
         row = [cache.pop(r * nx + c) for c in range(nx)] if keep else run_row(r)
         for c, h in enumerate(row):
             t = r * nx + c
-            w = wy[r][:, None] * wx[c][None, :]
+            w = (wy[r][:, None] * wx[c][None, :]).astype(np.float32)
             sl = (slice(ys[r], ys[r] + size), slice(xs[c], xs[c] + size))
-            num[sl] += w * (a[t] * h.astype(np.float64) + b[t])
+            num[sl] += w * (np.float32(a[t]) * h + np.float32(b[t]))
             den[sl] += w
     if progress:
         progress(total_calls, total_calls)
-    g = num / den
-    lo, hi = g.min(), g.max()
-    out = ((g - lo) / (hi - lo) if hi > lo else np.zeros_like(g)).astype(np.float32)
+    g = np.divide(num, den, out=num)   # in place: the output is the only full-size array left
+    del den
+    lo, hi = float(g.min()), float(g.max())
+    out = (g - lo) / (hi - lo) if hi > lo else np.zeros_like(g)
     return out, TileReport(n, (ny, nx), overlap, not keep, a.reshape(ny, nx), b.reshape(ny, nx))
 
 
