@@ -86,3 +86,19 @@ def test_non_square_and_thin_maps(shipped_pipeline, big_real_map):
     assert thin.height.shape == (100, 384)
     whole = shipped_pipeline.generate(big_real_map, tiled=False)
     assert whole.height.shape == (384, 384)
+
+
+def test_large_variants_and_interpolation_are_tiled_and_consistent(shipped_pipeline, big_real_map):
+    p = shipped_pipeline
+    m = big_real_map[:256, :256]
+    other = np.ascontiguousarray(big_real_map[128:, 128:])
+    v = p.samples(m, [3, 4], 1.0)
+    assert np.array_equal(v[0].height, p.generate(m, seed=3).height)   # adopting a variant is exact
+    ends = p.interpolate(m, other, [1.0, 0.0, 0.5])
+    assert np.array_equal(ends[0].height, p.generate(m).height)
+    assert np.array_equal(ends[1].height, p.generate(other).height)
+    mid = ends[2].height
+    assert mid.shape == (256, 256) and seam_ratio(mid, 128, 64) < 1.3
+    assert np.abs(mid - ends[0].height).mean() > 0.01 and np.abs(mid - ends[1].height).mean() > 0.01
+    with pytest.raises(Exception, match="same size"):
+        p.interpolate(m, big_real_map, [0.5])

@@ -32,7 +32,7 @@ from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem
 from terrasketch.models import load_model, signed_to_dem
 from terrasketch.sketch.drawing import _resize_float, load_map, resize_map
-from terrasketch.tiles import TileParams, generate_tiled
+from terrasketch.tiles import TileParams, band_anchor, blend_anchor, generate_tiled
 
 SHIPPED = "cpu-128"
 
@@ -182,7 +182,7 @@ class TerrainPipeline:
         """
         m = load_map(topo)
         if tiled is None:
-            tiled = max(m.shape[:2]) > self.size and min(m.shape[:2]) >= self.size
+            tiled = self.tiles(m.shape[:2])
         if tiled:
             if temperature < 0:
                 raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
@@ -204,6 +204,11 @@ class TerrainPipeline:
             return self.decode(mu, m.shape[:2])[0]
         return self.samples(m, [seed], temperature)[0]
 
+    def tiles(self, shape: tuple[int, int]) -> bool:
+        """Whether a map of this shape is generated from tiles (larger than the patch, and
+        at least a patch on each side)."""
+        return max(shape) > self.size and min(shape) >= self.size
+
     def _tile_heights(self, seed: int | None, temperature: float):
         """Batch function for tiling: model-sized map tiles -> heights 0..1.  A seed gives
         every tile the same eps, so the sample's character is shared across the terrain."""
@@ -224,6 +229,8 @@ class TerrainPipeline:
         if len(seeds) == 0:
             raise TerrasketchError("give at least one seed")
         m = load_map(topo)
+        if self.tiles(m.shape[:2]):
+            return [self.generate(m, int(s), temperature) for s in seeds]
         mu, sigma = self.encode(m)
         out = []
         for s in seeds:  # one at a time: a batch would differ from generate() in the last bits
@@ -245,12 +252,41 @@ class TerrainPipeline:
         return self.decode(mu + temperature * sigma * eps, m.shape[:2])
 
     def interpolate(self, topo_a, topo_b, gammas: Sequence[float]) -> list[TerrainResult]:
-        """Terrains along z = g*mu_a + (1-g)*mu_b (g=1 is A, g=0 is B), at A's size."""
+        """Terrains along z = g*mu_a + (1-g)*mu_b (g=1 is A, g=0 is B), at A's size.
+
+        Maps larger than the patch are blended tile by tile (B must then be A's size), so
+        g = 1 and g = 0 give exactly ``generate`` of A and of B."""
         gammas = np.asarray(list(gammas), dtype=np.float32)
         if gammas.size == 0 or (gammas < 0).any() or (gammas > 1).any():
             raise TerrasketchError("interpolation weights must be in 0..1")
         a = load_map(topo_a)
+        if self.tiles(a.shape[:2]):
+            b = load_map(topo_b)
+            if b.shape != a.shape:
+                raise TerrasketchError(f"map B is {b.shape[1]}x{b.shape[0]}, map A {a.shape[1]}x{a.shape[0]}: "
+                                       "large maps interpolate only at the same size")
+            self._need_latent()
+            both = np.concatenate([a, b], axis=-1)
+            out = []
+            for g in gammas:
+                g = float(g)   # the endpoints anchor to their own map's bands, as generate does
+                anchor = (band_anchor(a, self.bands) if g == 1.0 else band_anchor(b, self.bands) if g == 0.0
+                          else blend_anchor(a, b, self.bands, g))
+                h, _ = generate_tiled(both, self.size, self.bands, self._blend_heights(g), anchor=anchor)
+                out.append(TerrainResult(h, None, None, self.default_relief, self.default_pixel_size))
+            return out
         mu_a, _ = self.encode(a)
         mu_b, _ = self.encode(topo_b)
         z = gammas[:, None] * mu_a[None] + (1 - gammas[:, None]) * mu_b[None]
         return self.decode(z, a.shape[:2])
+
+    def _blend_heights(self, g: float):
+        """Batch function for tiled interpolation: tiles of A and B stacked on channels."""
+        @torch.inference_mode()
+        def run(tiles):
+            if g == 1.0 or g == 0.0:   # the endpoints are exactly the maps' own terrains
+                return self.heights([self.prepare(t[..., :3] if g == 1.0 else t[..., 3:]) for t in tiles])
+            mu_a, _ = self.vae.encode(self._tensor([self.prepare(t[..., :3]) for t in tiles]))
+            mu_b, _ = self.vae.encode(self._tensor([self.prepare(t[..., 3:]) for t in tiles]))
+            return self._heights_from_z(g * mu_a + (1 - g) * mu_b)[0].numpy()
+        return run

@@ -83,12 +83,34 @@ class TileReport:
     offset: np.ndarray  # per tile b
 
 
+def band_anchor(topo: np.ndarray, bands: int) -> tuple[np.ndarray, np.ndarray]:
+    """Anchor classes of a map: each pixel's band (-1 unset), and each band's global centre."""
+    return decode_bands(topo[..., BAND], bands).astype(np.int32), (np.arange(bands) + 0.5) / bands
+
+
+def blend_anchor(topo_a: np.ndarray, topo_b: np.ndarray, bands: int,
+                 g: float) -> tuple[np.ndarray, np.ndarray]:
+    """Anchor classes of the blend g*A + (1-g)*B: one class per (band in A, band in B),
+    centred at g*centre_A + (1-g)*centre_B."""
+    ka, centres = band_anchor(topo_a, bands)
+    kb, _ = band_anchor(topo_b, bands)
+    classes = np.where((ka >= 0) & (kb >= 0), ka * bands + kb, -1)
+    grid_a, grid_b = np.divmod(np.arange(bands * bands), bands)
+    return classes, g * centres[grid_a] + (1 - g) * centres[grid_b]
+
+
 def generate_tiled(topo: np.ndarray, size: int, bands: int,
                    heights: Callable[[list[np.ndarray]], np.ndarray],
                    params: TileParams = TileParams(),
-                   progress: Callable[[int, int], None] | None = None) -> tuple[np.ndarray, TileReport]:
+                   progress: Callable[[int, int], None] | None = None,
+                   anchor: tuple[np.ndarray, np.ndarray] | None = None) -> tuple[np.ndarray, TileReport]:
     """Heights 0..1 of a map at least ``size`` px a side, from ``heights`` (a batch of
-    model-sized tile maps -> their 0..1 heights)."""
+    model-sized tiles of ``topo`` -> their 0..1 heights).
+
+    ``anchor`` (per-pixel class, class -> global height) says where heights belong;
+    by default the map's bands (:func:`band_anchor`).  ``topo`` may carry more channels
+    than a map (two maps for a blend, with :func:`blend_anchor`): it is only sliced.
+    """
     H, W = topo.shape[:2]
     if min(H, W) < size:
         raise ValueError(f"tiling needs a map at least {size} px a side")
@@ -96,8 +118,8 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
     ys, xs = positions(H, size, overlap), positions(W, size, overlap)
     ny, nx = len(ys), len(xs)
     n = ny * nx
-    band_idx = decode_bands(topo[..., BAND], bands)
-    centres = (np.arange(bands) + 0.5) / bands
+    classes, targets = anchor if anchor is not None else band_anchor(topo, bands)
+    half_band = 0.5 / bands
 
     def tiles_of_row(r: int) -> Iterator[np.ndarray]:
         yield from (topo[ys[r]:ys[r] + size, x:x + size] for x in xs)
@@ -158,14 +180,17 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
         row = run_row(r)
         for c, h in enumerate(row):
             t = r * nx + c
-            idx = band_idx[ys[r]:ys[r] + size, xs[c]:xs[c] + size]
-            present = [k for k in range(bands) if (idx == k).any()]
+            idx = classes[ys[r]:ys[r] + size, xs[c]:xs[c] + size]
+            present = [k for k in np.unique(idx) if k >= 0]
             for k in present:
                 sel = idx == k
-                add([(2 * t, float(h[sel].mean(dtype=np.float64))), (2 * t + 1, 1.0)], centres[k], params.w_band * sel.mean())
-            lo, hi_ = (min(present), max(present)) if present else (0, bands - 1)
-            add([(2 * t, 1.0)], (hi_ - lo + 1) / bands, params.w_prior)
-            add([(2 * t + 1, 1.0)], lo / bands, params.w_prior)
+                add([(2 * t, float(h[sel].mean(dtype=np.float64))), (2 * t + 1, 1.0)], targets[k],
+                    params.w_band * sel.mean())
+            # the prior: the tile's 0..1 spans the bands it holds (all of them when unset)
+            lo, hi_ = ((min(targets[k] for k in present), max(targets[k] for k in present))
+                       if present else (half_band, 1 - half_band))
+            add([(2 * t, 1.0)], hi_ - lo + 2 * half_band, params.w_prior)
+            add([(2 * t + 1, 1.0)], lo - half_band, params.w_prior)
             if c > 0:   # left neighbour
                 d = xs[c - 1] + size - xs[c]
                 if d > 0:

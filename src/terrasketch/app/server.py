@@ -223,8 +223,13 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         # one colour scale and one exaggeration for all frames, so heights compare across them
         frames = [Image.fromarray(hillshade(d.elevation, d.valid, d.pixel_size, vert_exag=2.0,
                                             limits=(lo, hi))) for d in dems]
-        scale = max(1, 256 // frames[0].width)
-        frames = [f.resize((f.width * scale, f.height * scale), Image.Resampling.NEAREST) for f in frames]
+        if frames[0].width < 256:   # small maps: upscaled to be seen; large ones: at most 512 px
+            k = 256 // frames[0].width
+            frames = [f.resize((f.width * k, f.height * k), Image.Resampling.NEAREST) for f in frames]
+        elif max(frames[0].size) > 512:
+            k = 512 / max(frames[0].size)
+            size = (round(frames[0].width * k), round(frames[0].height * k))
+            frames = [f.resize(size, Image.Resampling.BOX) for f in frames]
         buf = io.BytesIO()
         if x.format == "gif":
             frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:],
