@@ -68,6 +68,11 @@ class TerrainResult:
                               transform=Affine(px, 0, 0, 0, -px, 0), pixel_size=px, name=name)
 
 
+def _eps(seed: int, dim: int) -> np.ndarray:
+    """The standard normal draw of a seed: the same for one patch and for every tile."""
+    return torch.randn((dim,), generator=torch.Generator().manual_seed(int(seed))).numpy()
+
+
 PARTS = {"vae_cgan": ["vae", "generator"], "tsynthnet": ["generator"], "only_vae": ["vae"],
          "two_vaes": ["vae", "dem_decoder"]}
 
@@ -181,22 +186,20 @@ class TerrainPipeline:
         patch.  ``progress(done, total)`` is called as tiles finish.
         """
         m = load_map(topo)
+        if seed is not None and self.kind == "tsynthnet":
+            raise TerrasketchError("this model (tsynthnet) has no latent space to sample: drop --seed")
+        if temperature < 0:
+            raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
         if tiled is None:
             tiled = self.tiles(m.shape[:2])
         if tiled:
-            if temperature < 0:
-                raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
             if min(m.shape[:2]) < self.size:
                 raise TerrasketchError(f"a tiled map must be at least {self.size} px on each side, "
                                        f"not {m.shape[1]}x{m.shape[0]}")
-            if seed is not None and self.kind == "tsynthnet":
-                raise TerrasketchError("this model (tsynthnet) has no latent space to sample: drop --seed")
             h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
                                   tile_params, progress)
             return TerrainResult(h, None, None, self.default_relief, self.default_pixel_size)
         if self.kind == "tsynthnet":
-            if seed is not None:
-                raise TerrasketchError("this model (tsynthnet) has no latent space to sample: drop --seed")
             h = signed_to_dem(self.generator(self._tensor([self.prepare(m)]))).clamp(0, 1)[:, 0]
             return self._results(h.numpy(), None, None, m.shape[:2])[0]
         if seed is None:
@@ -218,7 +221,7 @@ class TerrainPipeline:
             if seed is None:
                 return self.heights(prepared)
             mu, logvar = self.vae.encode(self._tensor(prepared))
-            eps = torch.randn((mu.shape[1],), generator=torch.Generator().manual_seed(int(seed)))
+            eps = torch.from_numpy(_eps(seed, mu.shape[1]))
             return self._heights_from_z(mu + temperature * torch.exp(0.5 * logvar) * eps)[0].numpy()
         return run
 
@@ -234,8 +237,7 @@ class TerrainPipeline:
         mu, sigma = self.encode(m)
         out = []
         for s in seeds:  # one at a time: a batch would differ from generate() in the last bits
-            eps = torch.randn((mu.shape[0],), generator=torch.Generator().manual_seed(int(s))).numpy()
-            out += self.decode(mu + temperature * sigma * eps, m.shape[:2])
+            out += self.decode(mu + temperature * sigma * _eps(s, mu.shape[0]), m.shape[:2])
         return out
 
     def variants(self, topo, n: int, temperature: float = 1.0,
