@@ -16,39 +16,16 @@ Prints medians and 90th percentiles.  The target is a round trip of at most 150 
 from __future__ import annotations
 
 import argparse
-import base64
-import io
 import json
-import socket
-import subprocess
-import sys
 import time
 import urllib.request
 
 import numpy as np
-from PIL import Image
+
+from _server import serving
 
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--no-first-run"]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_up(url: str, proc, timeout: float = 60) -> None:
-    t0 = time.time()
-    while time.time() - t0 < timeout:
-        if proc.poll() is not None:
-            sys.exit(f"the server exited: {proc.stderr.read().decode()}")
-        try:
-            urllib.request.urlopen(url + "api/info", timeout=1)
-            return
-        except OSError:
-            time.sleep(0.2)
-    sys.exit("the server did not come up")
 
 
 def stats(xs) -> str:
@@ -61,12 +38,7 @@ def main() -> None:
     ap.add_argument("--strokes", type=int, default=40)
     ap.add_argument("--requests", type=int, default=50)
     a = ap.parse_args()
-    port = free_port()
-    url = f"http://127.0.0.1:{port}/"
-    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    try:
-        wait_up(url, proc)
+    with serving() as (url, _):
         sample = json.load(urllib.request.urlopen(url + "api/samples/random?seed=0"))
         body = json.dumps({"map": sample["map"]}).encode()
         times, server = [], []
@@ -106,9 +78,6 @@ def main() -> None:
             b.close()
         print(f"browser: request round trip (encode, send, draw 2D+3D): {stats(rt)}")
         print(f"browser: end of stroke -> terrain drawn (incl. 40 ms debounce): {stats(e2t)}")
-    finally:
-        proc.terminate()
-        proc.wait(10)
 
 
 if __name__ == "__main__":

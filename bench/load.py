@@ -15,20 +15,13 @@ from __future__ import annotations
 import argparse
 import http.client
 import json
-import socket
-import subprocess
-import sys
 import threading
 import time
 import urllib.request
 
 import numpy as np
 
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from _server import serving
 
 
 def rss_mb(pid: int) -> float:
@@ -45,19 +38,9 @@ def main() -> None:
     ap.add_argument("--requests", type=int, default=400)
     ap.add_argument("--rounds", type=int, default=3)
     a = ap.parse_args()
-    port = free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    base = f"http://127.0.0.1:{port}"
-    try:
-        for _ in range(300):
-            try:
-                urllib.request.urlopen(base + "/api/info", timeout=1)
-                break
-            except OSError:
-                if proc.poll() is not None:
-                    sys.exit(proc.stderr.read().decode())
-                time.sleep(0.2)
+    with serving() as (url, proc):
+        base = url.rstrip("/")
+        port = int(base.rsplit(":", 1)[1])
         maps = [json.load(urllib.request.urlopen(f"{base}/api/samples/random?seed={i}"))["map"] for i in range(8)]
         mix = []
         for i, m in enumerate(maps):
@@ -112,9 +95,6 @@ def main() -> None:
             wall, lat, errors = round_(a.requests)
             print(f"{k:>5} {len(lat):>8} {len(lat) / wall:>7.1f} {np.percentile(lat, 50):>7.1f} "
                   f"{np.percentile(lat, 99):>7.1f} {errors:>6} {rss_mb(proc.pid):>7.0f}")
-    finally:
-        proc.terminate()
-        proc.wait(10)
 
 
 if __name__ == "__main__":

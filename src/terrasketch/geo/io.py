@@ -90,10 +90,7 @@ def read_dem(path: str | os.PathLike, *, key: str | None = None, band: int = 1,
         valid &= elev != np.float32(v)
     if pixel_size is None and crs is None:
         pixel_size = file_px
-    dem = Dem.from_array(elev, valid, transform, crs, pixel_size, name=path.name)
-    if not dem.has_data:
-        raise TerrasketchError(f"{path} holds no valid elevations (all nodata or NaN)")
-    return dem
+    return _checked(Dem.from_array(elev, valid, transform, crs, pixel_size, name=path.name), str(path))
 
 
 def _read_gdal(path: Path, band: int):

@@ -1,0 +1,39 @@
+"""Shared by the benches that need a running app: ``terrasketch serve`` on a free loopback
+port, in its own process, stopped afterwards."""
+
+from __future__ import annotations
+
+import contextlib
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+from typing import Iterator
+
+
+@contextlib.contextmanager
+def serving(timeout: float = 60) -> Iterator[tuple[str, subprocess.Popen]]:
+    """Yield (base URL ending in '/', the server process) once /api/info answers."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    url = f"http://127.0.0.1:{port}/"
+    try:
+        t0 = time.time()
+        while True:
+            if proc.poll() is not None:
+                sys.exit(f"the server exited: {proc.stderr.read().decode()}")
+            try:
+                urllib.request.urlopen(url + "api/info", timeout=1)
+                break
+            except OSError:
+                if time.time() - t0 > timeout:
+                    sys.exit("the server did not come up")
+                time.sleep(0.2)
+        yield url, proc
+    finally:
+        proc.terminate()
+        proc.wait(10)
