@@ -170,7 +170,7 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         """The model and the limits the page works with."""
         return {"version": __version__, "model": model_name, "kind": pipe.kind, "size": pipe.size,
                 "bands": pipe.bands, "band_levels": [int(v) for v in band_levels(pipe.bands)],
-                "latent": pipe.vae is not None, "typical_relief_m": pipe.default_relief,
+                "latent": pipe.latent, "typical_relief_m": pipe.default_relief,
                 "typical_pixel_size_m": pipe.default_pixel_size, "formats": list(DOWNLOADS),
                 "samples": len(real), "max_upload_bytes": MAX_BYTES, "max_side": MAX_SIDE,
                 "max_variants": MAX_VARIANTS, "max_canvas": MAX_CANVAS}

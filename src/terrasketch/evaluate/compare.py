@@ -30,16 +30,19 @@ from terrasketch.evaluate.metrics import summarise_table
 from terrasketch.evaluate.run import evaluate_model, write_rows
 from terrasketch.render import grid, hillshade, save_png
 from terrasketch.train.checkpoint import load_state, save_state
-from terrasketch.train.config import TrainConfig, load_config
-from terrasketch.train.loop import build_models, build_optimisers, resolve_dataset, run
+from terrasketch.kinds import get_kind
+from terrasketch.train.config import TrainConfig, config_from_dict, load_config
+from terrasketch.train.loop import resolve_dataset, run
 
+#: The rows, as data: (name, label, overrides of the base config). ``kind`` picks the model
+#: family; the rest overrides config sections.
 ROWS = [
-    ("tsynthnet", "TSynthNet (pix2pix straight from the map)", {"vae": {"epochs": 0}, "gan": {"input": "map"}}),
-    ("only_vae", "Only VAE (the VAE decodes the DEM)", {"vae": {"target": "dem"}, "gan": {"epochs": 0}}),
+    ("tsynthnet", "TSynthNet (pix2pix straight from the map)", {"kind": "tsynthnet"}),
+    ("only_vae", "Only VAE (the VAE decodes the DEM)", {"kind": "only_vae"}),
     ("vae_cgan", "VAE + cGAN (the method)", {}),
     ("alpha_1", "VAE + cGAN, alpha = 1", {"vae": {"alpha": 1.0}}),
     ("decoder_ft", "VAE + cGAN, cGAN gradients train the VAE decoder", {"gan": {"train_decoder": True}}),
-    ("two_vaes", "Two VAEs (second decoder emits DEMs)", {"gan": {"kind": "dem_decoder"}}),
+    ("two_vaes", "Two VAEs (second decoder emits DEMs)", {"kind": "two_vaes"}),
     ("l1_only", "VAE + cGAN, L1-only generator (the authors' code)", {"gan": {"adv_weight": 0.0}}),
 ]
 TABLE_METRICS = ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1",
@@ -47,28 +50,35 @@ TABLE_METRICS = ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ss
 
 
 def row_config(base: TrainConfig, overrides: dict, budget: float, name: str) -> TrainConfig:
+    """A row's config: the base with each stage's epochs scaled by ``budget``, then the overrides."""
     raw = copy.deepcopy(base.to_dict())
     for stage in ("vae", "gan"):
         raw[stage]["epochs"] = max(1, round(raw[stage]["epochs"] * budget)) if raw[stage]["epochs"] else 0
     for key, val in overrides.items():
-        raw[key].update(val)
+        if isinstance(val, dict):
+            raw[key].update(val)
+        else:
+            raw[key] = val
     raw["name"] = name
-    return TrainConfig.from_dict(raw, f"row {name}")
+    return config_from_dict(raw, f"row {name}")
 
 
 def _stage1_key(cfg: TrainConfig) -> str | None:
-    if cfg.vae.epochs == 0:
+    if "vae" not in get_kind(cfg.kind).stages or cfg.vae.epochs == 0:
         return None
     d = cfg.to_dict()
-    return json.dumps([d["vae"], d["seed"], d["image_size"], d["dataset"], d["bf16"]], sort_keys=True)
+    # the stage-1 network must be the same too (Only VAE's decodes DEMs, not maps)
+    net = getattr(get_kind(cfg.kind), "vae_out_channels", cfg.kind)
+    return json.dumps([d["vae"], d["seed"], d["image_size"], d["dataset"], d["bf16"], net], sort_keys=True)
 
 
 def _seed_from_stage1(row_dir: Path, shared: Path, cfg: TrainConfig) -> None:
     """Start ``row_dir`` at the end of an identical stage 1 (see the module docstring)."""
     state = load_state(shared)
     torch.manual_seed(cfg.seed)
-    nets = build_models(cfg)
-    opts, scheds = build_optimisers(cfg, nets)
+    kind = get_kind(cfg.kind)(cfg)
+    nets = kind.build()
+    opts, scheds = kind.optimisers(nets)
     models = {k: m.state_dict() for k, m in nets.items()}
     models["vae"] = state["models"]["vae"]
     optimisers = {k: o.state_dict() for k, o in opts.items()}
@@ -76,7 +86,8 @@ def _seed_from_stage1(row_dir: Path, shared: Path, cfg: TrainConfig) -> None:
     optimisers["vae"] = state["optimisers"]["vae"]
     schedulers["vae"] = state["schedulers"]["vae"]
     row_dir.mkdir(parents=True, exist_ok=True)
-    save_state(row_dir, {"config": cfg.to_dict(), "history": {"vae": state["history"]["vae"], "gan": []},
+    save_state(row_dir, {"config": cfg.to_dict(),
+                         "history": {s: state["history"]["vae"] if s == "vae" else [] for s in kind.stages},
                          "models": models, "optimisers": optimisers, "schedulers": schedulers})
 
 

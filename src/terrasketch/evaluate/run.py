@@ -115,7 +115,7 @@ def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bo
     for src in sorted({r["source"] for r in rows}):
         by_source[src] = summarise_table([r for r in rows if r["source"] == src])
     summary["by_source"] = by_source
-    if studies and pipe.vae is not None:  # a latent space to sample and walk
+    if studies and pipe.latent:  # a latent space to sample and walk
         summary["variants"] = variant_study(pipe, dataset, split)
         summary["interpolation"] = interpolation_study(pipe, dataset, split)
     write_json(out / "summary.json", summary)

@@ -1,6 +1,6 @@
 """Self-describing model folders: ``save_model`` / ``load_model`` / ``read_model_info``.
 
-A model folder holds two files:
+A network's folder holds two files:
 
 * ``config.json``: ``format`` and ``format_version``, the model's ``class`` name, its config
   dataclass as a dict (``config``), caller-supplied ``extra`` facts (sketch format,
@@ -13,6 +13,11 @@ Loading needs nothing but the folder: the class comes from a registry of known c
 is rebuilt from the stored config. Each file is written atomically (weights first, then the
 config, which carries the weights' checksum, so a save torn between the two is detected on
 load rather than silently mixing two models). Training resume state is not stored here.
+
+A *model* folder (what ``TerrainPipeline.from_pretrained`` loads) holds one such folder per
+part and ``pipeline.json`` (:func:`write_pipeline_info` / :func:`read_pipeline_info`, one
+schema for the writer and the reader): the model ``kind``, the parts present, whether
+training finished, and the facts the pipeline needs (map format, heights, training data).
 """
 
 from __future__ import annotations
@@ -31,7 +36,9 @@ from torch import nn
 
 from terrasketch.atomic import atomic_path, sha256_file, write_json
 from terrasketch.errors import TerrasketchError
+from terrasketch.models.band_generator import BandGenerator, DemEncoder
 from terrasketch.models.pix2pix import PatchDiscriminator, UNetGenerator
+from terrasketch.models.spatial_vae import SpatialVAE
 from terrasketch.models.vae import TopoVAE
 
 FORMAT = "terrasketch-model"
@@ -41,7 +48,8 @@ WEIGHTS_FILE = "model.safetensors"
 
 #: Classes a model folder may name, by their ``class`` entry.
 REGISTRY: dict[str, type[nn.Module]] = {cls.__name__: cls
-                                        for cls in (TopoVAE, UNetGenerator, PatchDiscriminator)}
+                                        for cls in (TopoVAE, UNetGenerator, PatchDiscriminator,
+                                                    SpatialVAE, BandGenerator, DemEncoder)}
 
 
 @dataclass
@@ -176,3 +184,37 @@ def load_model(folder: str | os.PathLike, device: str | torch.device = "cpu") ->
         raise TerrasketchError(f"{weights}: the weights do not match {CONFIG_FILE} "
                                f"({info.class_name}): {first}{more}") from None
     return model.to(device).eval()
+
+
+PIPELINE_FILE = "pipeline.json"
+PIPELINE_FORMAT = 2
+
+
+def write_pipeline_info(folder: str | os.PathLike, kind: str, stages: list[str], complete: bool,
+                        **facts: Any) -> Path:
+    """Write ``pipeline.json`` of a model folder (atomically): ``kind``, the ``stages``
+    (parts) present, ``complete``, and the given facts (``sketch``, ``dem``, ...)."""
+    path = Path(folder) / PIPELINE_FILE
+    write_json(path, {"format": PIPELINE_FORMAT, "class": "TerrainPipeline", "kind": kind,
+                      "stages": list(stages), "complete": bool(complete), **facts})
+    return path
+
+
+def read_pipeline_info(folder: str | os.PathLike) -> dict:
+    """``pipeline.json`` of a model folder, checked: a one-line error for anything unusable.
+    Folders of format 1 (no ``kind`` recorded before the default model) read as ``vae_cgan``."""
+    folder = Path(folder)
+    path = folder / PIPELINE_FILE
+    if not path.exists():
+        raise TerrasketchError(f"{folder} is not a terrasketch model folder (no {PIPELINE_FILE})")
+    try:
+        info = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise TerrasketchError(f"{path} is not valid JSON ({e})") from None
+    if not isinstance(info, dict) or not isinstance(info.get("sketch"), dict):
+        raise TerrasketchError(f"{path} is not a terrasketch pipeline description")
+    if not isinstance(info.get("format"), int) or info["format"] > PIPELINE_FORMAT:
+        raise TerrasketchError(f"{path} has format {info.get('format')!r}; this terrasketch reads up "
+                               f"to {PIPELINE_FORMAT} (upgrade terrasketch)")
+    info.setdefault("kind", "vae_cgan")
+    return info

@@ -12,6 +12,7 @@ Resizing keeps the map's meaning rather than its pixels:
 
 from __future__ import annotations
 
+import math
 import os
 from pathlib import Path
 
@@ -72,24 +73,35 @@ def _resize_float(a: np.ndarray, h: int, w: int) -> np.ndarray:
     return np.asarray(Image.fromarray(a.astype(np.float32), mode="F").resize((w, h), method))
 
 
-def resize_map(topo: np.ndarray, size: int, bands: int = DEFAULT_BANDS,
-               params: LineParams = LineParams()) -> np.ndarray:
-    """The map at ``size x size``, bands snapped to their levels, strokes thin and unbroken."""
+def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAULT_BANDS,
+               params: LineParams = LineParams(), stroke_width: int | None = None) -> np.ndarray:
+    """The map at ``size x size`` (or ``(rows, cols)``), bands snapped to their levels,
+    strokes thin, unbroken and ``stroke_width`` px wide (default: the training data's width
+    at that size, ``stroke_fraction`` of it)."""
     h, w = topo.shape[:2]
-    out = np.zeros((size, size, 3), np.uint8)
-    g = _resize_float(topo[..., BAND], size, size)
-    idx = decode_bands(np.clip(np.round(g), 0, 255).astype(np.uint8), bands)
+    oh, ow = (size, size) if isinstance(size, int) else size
+    out = np.zeros((oh, ow, 3), np.uint8)
+    g = topo[..., BAND] if (oh, ow) == (h, w) else np.clip(np.round(_resize_float(topo[..., BAND], oh, ow)), 0, 255)
+    idx = decode_bands(g.astype(np.uint8), bands)
     levels = band_levels(bands)
     out[..., BAND] = np.where(idx >= 0, levels[np.maximum(idx, 0)], 0)
-    width = max(1, round(params.stroke_fraction * size))
+    width = stroke_width or max(1, round(params.stroke_fraction * math.sqrt(oh * ow)))
     for ch in (RIDGE, VALLEY):
         stroke = topo[..., ch] >= 128
         if not stroke.any():
             continue
-        if (h, w) != (size, size):
-            stroke = _resize_float(stroke, size, size) > 0.0
+        if (h, w) != (oh, ow):
+            stroke = _resize_float(stroke, oh, ow) > 0.0
         centre = skeletonize(stroke)
         if width > 1:
             centre = ndimage.binary_dilation(centre, _disc(width))
         out[..., ch] = np.where(centre, 255, 0)
     return out
+
+
+def canonical_map(topo: np.ndarray, patch: int, bands: int = DEFAULT_BANDS,
+                  params: LineParams = LineParams()) -> np.ndarray:
+    """The map at its own size and scale, as a model trained on ``patch`` px patches reads
+    it: bands snapped, strokes redrawn at the width they have in a training patch."""
+    return resize_map(topo, topo.shape[:2], bands, params,
+                      stroke_width=max(1, round(params.stroke_fraction * patch)))

@@ -1,22 +1,22 @@
-"""Training both stages: plain functions per epoch, and ``run`` tying them together.
+"""Training: the generic loop over a kind's stages (``run``), checkpoints, logs, exports.
 
-Stage 1 trains the VAE on the maps (BCE(G) + alpha*(BCE(R)+BCE(B)) + gamma*KL, Adam,
-exponential LR decay per epoch).  Stage 2 trains pix2pix on the **frozen** VAE's
-``decode(mu)`` of each map, with :func:`terrasketch.models.gan_step` (adversarial + L1).
+The kind (:mod:`terrasketch.kinds`) says what each stage trains and how; this module runs
+its epochs: reseeding every epoch from ``(seed, stage, epoch)`` (so a resumed run is
+bit-identical to an uninterrupted one), checkpointing, logging and exporting.
 
 A run folder holds ``config.json``, ``checkpoint.pt`` (every epoch, atomic),
 ``vae_log.csv`` / ``gan_log.csv`` (every loss, every epoch), ``val/*.png`` grids
-(map | VAE reconstruction | generated | truth, hillshaded) and ``model/``, the current
-self-describing pipeline folder (updated every epoch, so the newest model is always usable).
+(map | reconstruction | generated | truth, hillshaded) and ``model/``, the current
+self-describing model folder (updated every epoch, so the newest model is always usable).
 
-Multi-process training uses PyTorch's DDP when started by ``torchrun`` (gloo on CPU, NCCL on
-GPUs): each process sees ``batch_size / world_size`` samples of a DistributedSampler; rank 0
-writes files.
+``device`` moves the networks and every batch (``cpu``, ``cuda``, ``auto``); bf16 autocast
+follows it. Multi-process training uses PyTorch's DDP when started by ``torchrun`` (gloo on
+CPU, NCCL on GPUs): each process sees ``batch_size / world_size`` samples of a
+DistributedSampler; rank 0 writes files.
 """
 
 from __future__ import annotations
 
-import contextlib
 import csv
 import io
 import os
@@ -32,15 +32,14 @@ from torch.utils.data.distributed import DistributedSampler
 from tqdm import tqdm
 
 from terrasketch.atomic import write_bytes, write_json
-from terrasketch.data.dataset import PairDataset
+from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.models import (PatchConfig, PatchDiscriminator, TopoVAE, UNetConfig,
-                                UNetGenerator, VAEConfig, dem_to_signed, gan_step, save_model,
-                                signed_to_dem, vae_dem_loss, vae_loss)
-from terrasketch.models.io import unwrap
+from terrasketch.kinds import get_kind
+from terrasketch.kinds.base import Kind, TrainConfig
+from terrasketch.models import save_model
+from terrasketch.models.io import unwrap, write_pipeline_info
 from terrasketch.render import grid, hillshade, save_png
 from terrasketch.train.checkpoint import load_state, save_state
-from terrasketch.train.config import TrainConfig
 
 STAGES = ("vae", "gan")
 
@@ -51,48 +50,13 @@ def epoch_seed(seed: int, stage: str, epoch: int) -> int:
 
 # --------------------------------------------------------------------------- setup
 
-def build_models(cfg: TrainConfig) -> dict:
-    """The networks a config trains: ``vae``, ``g``, ``d`` always (in this order, so the
-    random initialisation is the same for every variant), ``dd`` (the second, DEM-emitting
-    VAE) for the two-VAEs ablation."""
-    vae_cfg = VAEConfig(image_size=cfg.image_size, width=cfg.vae.width, latent_dim=cfg.vae.latent_dim,
-                        out_channels=1 if cfg.vae.target == "dem" else 3)
-    nets = {"vae": TopoVAE(vae_cfg),
-            "g": UNetGenerator(UNetConfig(image_size=cfg.image_size, width=cfg.gan.width)),
-            "d": PatchDiscriminator(PatchConfig(image_size=cfg.image_size, width=cfg.gan.d_width))}
-    if cfg.gan.kind == "dem_decoder":
-        nets["dd"] = TopoVAE(VAEConfig(image_size=cfg.image_size, width=cfg.vae.width,
-                                       latent_dim=cfg.vae.latent_dim, out_channels=1))
-    return nets
-
-
-def decoder_parameters(vae: TopoVAE) -> list:
-    return [*vae.from_latent.parameters(), *vae.decoder.parameters(), *vae.head.parameters()]
-
-
-def build_optimisers(cfg: TrainConfig, nets: dict):
-    betas = (cfg.gan.beta1, cfg.gan.beta2)
-    g_params = list(nets["g"].parameters())
-    if cfg.gan.train_decoder:
-        g_params += decoder_parameters(nets["vae"])
-    opts = {"vae": torch.optim.Adam(nets["vae"].parameters(), lr=cfg.vae.lr),
-            "g": torch.optim.Adam(g_params, lr=cfg.gan.lr, betas=betas),
-            "d": torch.optim.Adam(nets["d"].parameters(), lr=cfg.gan.lr, betas=betas)}
-    if "dd" in nets:
-        opts["dd"] = torch.optim.Adam(decoder_parameters(nets["dd"]), lr=cfg.vae.lr)
-    decay = {"vae": cfg.vae.lr_decay, "dd": cfg.vae.lr_decay}
-    scheds = {k: torch.optim.lr_scheduler.ExponentialLR(o, decay.get(k, cfg.gan.lr_decay))
-              for k, o in opts.items()}
-    return opts, scheds
-
-
 def _world() -> tuple[int, int]:
     if dist.is_available() and dist.is_initialized():
         return dist.get_rank(), dist.get_world_size()
     return 0, 1
 
 
-def _loader(ds: PairDataset, batch: int, seed: int, shuffle: bool) -> DataLoader:
+def _loader(ds, batch: int, seed: int, shuffle: bool) -> DataLoader:
     rank, world = _world()
     per_rank = max(2, batch // world)
     if world > 1:
@@ -106,154 +70,20 @@ def _loader(ds: PairDataset, batch: int, seed: int, shuffle: bool) -> DataLoader
     return DataLoader(ds, batch_size=per_rank, sampler=sampler, drop_last=shuffle, num_workers=0)
 
 
-def _autocast(cfg: TrainConfig):
-    return torch.autocast("cpu", dtype=torch.bfloat16) if cfg.bf16 else contextlib.nullcontext()
-
-
-# --------------------------------------------------------------------------- epochs
-
-def _mean(rows: list[dict]) -> dict:
-    return {k: float(np.mean([r[k] for r in rows])) for k in rows[0]} if rows else {}
-
-
-def _vae_losses(logits, maps, dems, mu, logvar, cfg: TrainConfig) -> dict:
-    if cfg.vae.target == "dem":
-        return vae_dem_loss(logits.float(), dems, mu.float(), logvar.float(), cfg.vae.gamma,
-                            reduction="mean")
-    return vae_loss(logits.float(), maps, mu.float(), logvar.float(), cfg.vae.alpha, cfg.vae.gamma,
-                    reduction="mean")
-
-
-def train_vae_epoch(vae, loader, opt, cfg: TrainConfig, bar=None) -> dict:
-    vae.train()
-    rows = []
-    for step, (maps, dems) in enumerate(loader):
-        if cfg.vae.max_steps_per_epoch is not None and step >= cfg.vae.max_steps_per_epoch:
-            break
-        with _autocast(cfg):
-            logits, mu, logvar = vae(maps, return_logits=True)
-        losses = _vae_losses(logits, maps, dems, mu, logvar, cfg)
-        opt.zero_grad(set_to_none=True)
-        losses["total"].backward()
-        opt.step()
-        rows.append({k: v.item() for k, v in losses.items()})
-        if bar is not None:
-            bar.update(1)
-            bar.set_postfix(loss=f"{rows[-1]['total']:.4f}", kl=f"{rows[-1]['kl']:.4f}")
-    return _mean(rows)
-
-
-@torch.no_grad()
-def vae_condition(vae, maps: torch.Tensor) -> torch.Tensor:
-    """Stage 2's input: the frozen VAE's reconstruction decode(mu) of the maps."""
-    mu, _ = unwrap(vae).encode(maps)
-    return unwrap(vae).decode(mu)
-
-
-def condition(vae, maps: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
-    """What the generator sees: decode(mu) (frozen, or with the decoder trainable), or the map."""
-    if cfg.gan.input == "map":
-        return maps
-    if cfg.gan.train_decoder:
-        with torch.no_grad():
-            mu, _ = unwrap(vae).encode(maps)
-        return unwrap(vae).decode(mu)
-    return vae_condition(vae, maps)
-
-
-def train_gan_epoch(vae, g, d, loader, opt_g, opt_d, cfg: TrainConfig, bar=None) -> dict:
-    vae.eval()
-    g.train()
-    d.train()
-    rows = []
-    for step, (maps, dems) in enumerate(loader):
-        if cfg.gan.max_steps_per_epoch is not None and step >= cfg.gan.max_steps_per_epoch:
-            break
-        cond = condition(vae, maps, cfg)
-        with _autocast(cfg):
-            losses = gan_step(g, d, opt_g, opt_d, cond, dem_to_signed(dems),
-                              l1_weight=cfg.gan.l1_weight, adv_weight=cfg.gan.adv_weight)
-        rows.append(losses)
-        if bar is not None:
-            bar.update(1)
-            bar.set_postfix(l1=f"{losses['g_l1']:.4f}", adv=f"{losses['g_adv']:.3f}",
-                            d=f"{losses['d_loss']:.3f}")
-    return _mean(rows)
-
-
-def freeze_encoder(dd: TopoVAE, vae: TopoVAE) -> None:
-    """The two-VAEs ablation: the second VAE borrows the stage-1 encoder, frozen."""
-    for name in ("encoder", "to_mu", "to_logvar"):
-        getattr(dd, name).load_state_dict(getattr(vae, name).state_dict())
-        for p in getattr(dd, name).parameters():
-            p.requires_grad_(False)
-
-
-def train_dem_decoder_epoch(dd, loader, opt, cfg: TrainConfig, bar=None) -> dict:
-    dd.train()
-    for name in ("encoder", "to_mu", "to_logvar"):
-        getattr(dd, name).eval()  # frozen: no BatchNorm statistics updates either
-    rows = []
-    for step, (maps, dems) in enumerate(loader):
-        if cfg.gan.max_steps_per_epoch is not None and step >= cfg.gan.max_steps_per_epoch:
-            break
-        with _autocast(cfg):
-            logits, mu, logvar = dd(maps, return_logits=True)
-        losses = vae_dem_loss(logits.float(), dems, mu.float(), logvar.float(), cfg.vae.gamma,
-                              reduction="mean")
-        opt.zero_grad(set_to_none=True)
-        losses["bce"].backward()  # the KL term is constant: the encoder is frozen
-        opt.step()
-        rows.append({"dd_" + k: v.item() for k, v in losses.items()})
-        if bar is not None:
-            bar.update(1)
-            bar.set_postfix(bce=f"{rows[-1]['dd_bce']:.4f}")
-    return _mean(rows)
-
-
-@torch.no_grad()
-def predict_heights(nets: dict, maps: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
-    """DEMs in 0..1 (``B x 1 x S x S``) from maps, by the config's variant (z = mu)."""
-    vae = unwrap(nets["vae"])
-    kind = cfg.kind
-    if kind == "tsynthnet":
-        return signed_to_dem(unwrap(nets["g"])(maps)).clamp(0, 1)
-    mu, _ = vae.encode(maps)
-    if kind == "only_vae":
-        return vae.decode(mu)
-    if kind == "two_vaes":
-        return unwrap(nets["dd"]).decode(mu)
-    return signed_to_dem(unwrap(nets["g"])(vae.decode(mu))).clamp(0, 1)
-
-
-@torch.no_grad()
-def validate(nets: dict, loader, cfg: TrainConfig, with_dem: bool) -> tuple[dict, tuple | None]:
-    """Validation losses (z = mu, no sampling; networks in eval mode) and one batch of
-    pictures (maps, reconstructions, generated DEMs, true DEMs)."""
-    for m in nets.values():
-        m.eval()
-    vae = unwrap(nets["vae"])
-    rows, first = [], None
-    for i, (maps, dems) in enumerate(loader):
-        if i >= cfg.val_batches:
-            break
-        losses, recon = {}, None
-        if cfg.kind != "tsynthnet":
-            mu, logvar = vae.encode(maps)
-            logits = vae.decode_logits(mu)
-            losses = {f"val_{k}": float(v) for k, v in
-                      _vae_losses(logits, maps, dems, mu, logvar, cfg).items()}
-            recon = torch.sigmoid(logits) if cfg.vae.target == "map" else None
-        gen = None
-        if with_dem:
-            gen = predict_heights(nets, maps, cfg)
-            err = gen - dems
-            losses["val_l1"] = float(err.abs().mean())
-            losses["val_rmse"] = float(err.pow(2).mean().sqrt())
-        rows.append(losses)
-        if first is None:
-            first = (maps, recon, gen, dems)
-    return _mean(rows), first
+def resolve_device(spec: str | None) -> torch.device:
+    """``cpu``, ``cuda`` (or ``cuda:N``), or ``auto`` (CUDA when available); under torchrun
+    each process takes the GPU of its local rank."""
+    spec = spec or "cpu"
+    if spec == "auto":
+        spec = "cuda" if torch.cuda.is_available() else "cpu"
+    if spec.startswith("cuda"):
+        if not torch.cuda.is_available():
+            raise TerrasketchError(f"--device {spec}: this machine has no CUDA GPU (use cpu or auto)")
+        if spec == "cuda" and "LOCAL_RANK" in os.environ:
+            spec = f"cuda:{int(os.environ['LOCAL_RANK'])}"
+    elif spec != "cpu":
+        raise TerrasketchError(f"--device must be cpu, cuda or auto, not {spec!r}")
+    return torch.device(spec)
 
 
 def val_picture(batch, n: int = 4) -> np.ndarray:
@@ -286,36 +116,36 @@ def resolve_dataset(spec: str, image_size: int) -> Path:
     return Path(spec)
 
 
-def pipeline_extra(cfg: TrainConfig, ds: PairDataset) -> dict:
+def pipeline_extra(cfg: TrainConfig, store: DatasetStore) -> dict:
+    """What a model folder records about its map format, its heights and its training data."""
     from terrasketch.sketch.encoding import CHANNELS, band_levels
-    recs = ds.records
+    recs = store.records("train")
     ranges = [r["elevation_max"] - r["elevation_min"] for r in recs if r.get("units", "m") == "m"]
     px = [r["pixel_size_m"][1] for r in recs if r.get("pixel_size_m")]
-    bands = int(ds.store.manifest["params"].get("bands", 4))
+    bands = int(store.manifest["params"].get("bands", 4))
     return {
         "sketch": {"channels": list(CHANNELS), "bands": bands,
                    "band_levels": band_levels(bands).tolist(), "stroke_values": [0, 255],
                    "image_size": cfg.image_size},
-        "dem": {"normalisation": "per-patch min-max to 0..1; generator output y in -1..1 "
-                                 "maps to (y + 1) / 2; metres = min + h * (max - min)",
+        "dem": {"normalisation": "heights 0..1 are min-max normalised per map; "
+                                 "metres = min + h * (max - min)",
                 "typical_relief_m": float(np.median(ranges)) if ranges else None,
                 "typical_pixel_size_m": float(np.median(px)) if px else None},
         "training": {"config": cfg.name, "dataset": cfg.dataset, "train_patches": len(recs),
-                     "dataset_counts": ds.store.manifest.get("counts")},
+                     "dataset_counts": store.manifest.get("counts")},
     }
 
 
-def export_model(run_dir: Path, nets: dict, cfg: TrainConfig, extra: dict, history: dict) -> Path:
+def export_model(run_dir: Path, kind: Kind, nets: dict, extra: dict, history: dict) -> Path:
     """The self-describing model folder: the parts trained so far, and ``pipeline.json``."""
     folder = run_dir / "model"
-    names = {"vae": "vae", "generator": "g", "dem_decoder": "dd"}
-    done = [p for p in cfg.parts
-            if (p == "vae" and history["vae"]) or (p != "vae" and history["gan"])]
-    for part in done:
-        save_model(unwrap(nets[names[part]]), folder / part, extra=extra)
-    write_json(folder / "pipeline.json", {"format": 1, "class": "TerrainPipeline", "kind": cfg.kind,
-                                          "stages": done, "complete": done == cfg.parts,
-                                          **extra, "epochs": {k: len(v) for k, v in history.items()}})
+    trained = [s for s in kind.stages if history.get(s)]
+    parts = kind.export_parts(nets, trained)
+    for part, module in parts.items():
+        save_model(unwrap(module), folder / part, extra=extra)
+    done = [p for p in kind.parts if p in parts]
+    write_pipeline_info(folder, kind.name, done, complete=done == list(kind.parts),
+                        epochs={k: len(v) for k, v in history.items()}, **extra)
     return folder
 
 
@@ -332,28 +162,32 @@ def _write_csv(path: Path, rows: list[dict]) -> None:
     write_bytes(path, buf.getvalue().encode())
 
 
-def _init_distributed() -> bool:
+def _init_distributed(device) -> bool:
+    """Join the torchrun process group: NCCL when training on CUDA, gloo on the CPU."""
     if int(os.environ.get("WORLD_SIZE", "1")) > 1 and not dist.is_initialized():
-        dist.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+        on_gpu = str(device).startswith("cuda") or (device == "auto" and torch.cuda.is_available())
+        dist.init_process_group("nccl" if on_gpu else "gloo")
         return True
     return False
 
 
 def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: bool = True,
-        stop_after: tuple[str, int] | None = None) -> dict:
-    """Train (or resume) both stages; returns the loss history.
+        stop_after: tuple[str, int] | None = None, device: str | torch.device = "cpu") -> dict:
+    """Train (or resume) every stage of the config's kind; returns the loss history.
 
     ``stop_after=(stage, epoch)`` ends the run once that epoch's checkpoint is written
-    (used to test resuming).
+    (used to test resuming). ``device`` is ``cpu``, ``cuda`` or ``auto``.
     """
-    started_dist = _init_distributed()
+    started_dist = _init_distributed(device)
     rank, world = _world()
     run_dir = Path(run_dir)
+    dev = device if isinstance(device, torch.device) else resolve_device(device)
     try:
+        kind = get_kind(cfg.kind)(cfg, dev)
         torch.manual_seed(cfg.seed)
-        nets = build_models(cfg)
-        opts, scheds = build_optimisers(cfg, nets)
-        history = {"vae": [], "gan": []}
+        nets = kind.build()
+        opts, scheds = kind.optimisers(nets)
+        history = {s: [] for s in kind.stages}
         if resume:
             state = load_state(run_dir)
             if state["config"] != cfg.to_dict():
@@ -368,71 +202,81 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
         elif (run_dir / "checkpoint.pt").exists():
             raise TerrasketchError(f"{run_dir} already holds a run; add --resume to go on, or "
                                    "choose another --out")
+        for m in nets.values():
+            m.to(dev)
+        for o in opts.values():   # optimiser state follows its parameters' device
+            for st in o.state.values():
+                for k, v in st.items():
+                    if torch.is_tensor(v) and k != "step":
+                        st[k] = v.to(dev)
         if rank == 0:
             run_dir.mkdir(parents=True, exist_ok=True)
             write_json(run_dir / "config.json", cfg.to_dict())
 
         data_root = resolve_dataset(cfg.dataset, cfg.image_size)
-        train_ds = PairDataset(data_root, "train")
-        val_ds = PairDataset(data_root, "val")
-        if train_ds.store.size != cfg.image_size:
-            raise TerrasketchError(f"{data_root} holds {train_ds.store.size} px patches, the config "
+        store = DatasetStore(data_root)
+        if store.size != cfg.image_size:
+            raise TerrasketchError(f"{data_root} holds {store.size} px patches, the config "
                                    f"wants {cfg.image_size}")
-        if len(train_ds) < max(cfg.vae.batch_size, cfg.gan.batch_size) or len(val_ds) == 0:
-            raise TerrasketchError(f"{data_root} has too few patches ({len(train_ds)} train, "
-                                   f"{len(val_ds)} val) for this config")
-        extra = pipeline_extra(cfg, train_ds)
-        val_loader = DataLoader(val_ds, batch_size=16, shuffle=False)
-        vae = nets["vae"]
-        wrapped = {k: DDP(m) if world > 1 else m for k, m in nets.items()}
+        n_train, n_val = len(store.records("train")), len(store.records("val"))
+        biggest = max(cfg.section(s).batch_size for s in kind.stages)
+        if n_train < biggest or n_val == 0:
+            raise TerrasketchError(f"{data_root} has too few patches ({n_train} train, "
+                                   f"{n_val} val) for this config")
+        extra = {**pipeline_extra(cfg, store), **kind.folder_extra()}
+        ids = [] if dev.type == "cpu" else [dev.index if dev.index is not None else 0]
+        wrapped = {k: DDP(m, device_ids=ids or None) if world > 1 and any(p.requires_grad for p in m.parameters())
+                   else m for k, m in nets.items()}
 
-        for stage, total in (("vae", cfg.vae.epochs), ("gan", cfg.gan.epochs)):
-            s_cfg = cfg.vae if stage == "vae" else cfg.gan
-            for epoch in range(len(history[stage]), total):
+        for stage in kind.stages:
+            s_cfg = cfg.section(stage)
+            train_ds = kind.dataset(data_root, "train", stage)
+            val_loader = DataLoader(kind.dataset(data_root, "val", stage), batch_size=16, shuffle=False)
+            for epoch in range(len(history[stage]), s_cfg.epochs):
                 seed = epoch_seed(cfg.seed, stage, epoch)
                 torch.manual_seed(seed + 7919 * rank)
                 train_ds.reseed(seed + 7919 * rank)
                 loader = _loader(train_ds, s_cfg.batch_size, seed, shuffle=True)
                 steps = len(loader) if s_cfg.max_steps_per_epoch is None else min(len(loader), s_cfg.max_steps_per_epoch)
                 t0 = time.perf_counter()
-                with tqdm(total=steps, desc=f"{stage} {epoch + 1}/{total}", unit="batch",
+                with tqdm(total=steps, desc=f"{stage} {epoch + 1}/{s_cfg.epochs}", unit="batch",
                           disable=not progress or rank != 0, leave=False) as bar:
-                    if stage == "vae":
-                        row = train_vae_epoch(wrapped["vae"], loader, opts["vae"], cfg, bar)
-                        scheds["vae"].step()
-                    elif cfg.gan.kind == "dem_decoder":
-                        if epoch == 0:
-                            freeze_encoder(nets["dd"], vae)
-                        row = train_dem_decoder_epoch(wrapped["dd"], loader, opts["dd"], cfg, bar)
-                        scheds["dd"].step()
-                    else:
-                        row = train_gan_epoch(vae, wrapped["g"], wrapped["d"], loader, opts["g"],
-                                              opts["d"], cfg, bar)
-                        scheds["g"].step()
-                        scheds["d"].step()
-                dem_ready = stage == "gan" or cfg.kind == "only_vae"
-                val, pics = validate(nets, val_loader, cfg, with_dem=dem_ready)
-                row = {"epoch": epoch + 1, **row, **val,
-                       "lr": opts["vae" if stage == "vae" else ("dd" if "dd" in opts else "g")].param_groups[0]["lr"],
+                    row = kind.train_epoch(stage, wrapped, loader, opts, bar)
+                    kind.step_schedulers(stage, scheds)
+                val, pics = kind.validate(stage, nets, val_loader)
+                row = {"epoch": epoch + 1, **row, **val, "lr": kind.lr(stage, opts),
                        "seconds": round(time.perf_counter() - t0, 2)}
                 history[stage].append(row)
                 if rank == 0:
                     save_state(run_dir, {
                         "config": cfg.to_dict(), "history": history,
-                        "models": {k: unwrap(m).state_dict() for k, m in nets.items()},
-                        "optimisers": {k: o.state_dict() for k, o in opts.items()},
-                        "schedulers": {k: s.state_dict() for k, s in scheds.items()}})
+                        "models": {k: {n: t.cpu() for n, t in unwrap(m).state_dict().items()}
+                                   for k, m in nets.items()},
+                        "optimisers": {k: _cpu(o.state_dict()) for k, o in opts.items()},
+                        "schedulers": {k: sc.state_dict() for k, sc in scheds.items()}})
                     _write_csv(run_dir / f"{stage}_log.csv", history[stage])
                     save_png(run_dir / "val" / f"{stage}-epoch-{epoch + 1:03d}.png", val_picture(pics))
-                    export_model(run_dir, nets, cfg, extra, history)
+                    export_model(run_dir, kind, nets, extra, history)
                     if progress:
                         shown = ", ".join(f"{k} {v:.4g}" for k, v in row.items()
                                           if k in ("total", "kl", "val_total", "g_l1", "g_adv",
-                                                   "d_loss", "dd_bce", "val_l1", "seconds"))
-                        print(f"{stage} epoch {epoch + 1}/{total}: {shown}", flush=True)
+                                                   "d_loss", "dd_bce", "val_l1", "val_band_accuracy",
+                                                   "seconds"))
+                        print(f"{stage} epoch {epoch + 1}/{s_cfg.epochs}: {shown}", flush=True)
                 if stop_after == (stage, epoch + 1):
                     return history
         return history
     finally:
         if started_dist:
             dist.destroy_process_group()
+
+
+def _cpu(obj):
+    """A state dict (nested) with every tensor on the CPU, so checkpoints load anywhere."""
+    if torch.is_tensor(obj):
+        return obj.cpu()
+    if isinstance(obj, dict):
+        return {k: _cpu(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_cpu(v) for v in obj]
+    return obj

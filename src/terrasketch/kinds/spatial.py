@@ -1,0 +1,410 @@
+"""The default model (``spatial``): a spatial-latent VAE over maps and a cGAN that places
+height inside the drawn bands. The paper's framework, rebuilt so the terrain obeys the sketch.
+
+* **Stage 1** (:class:`~terrasketch.models.spatial_vae.SpatialVAE`): the map's latent is a grid
+  (8 numbers per 8 x 8 pixels at 128 px), so ridges, valleys and band edges survive the
+  bottleneck. Loss: class-weighted cross-entropy of the bands + ``alpha`` x BCE of ridges and
+  valleys + ``gamma`` x KL, summed per image as in the paper. Trained on hand-drawn-looking
+  maps (:mod:`terrasketch.data.augment`).
+* **Stage 2** (:class:`~terrasketch.models.band_generator.BandGenerator`): trained on the frozen
+  VAE's decode(mu), like the paper's stage 2. It reads the soft map and the map's
+  contour-interpolation surface and places height in each pixel's band; a variation latent
+  ``v`` (:class:`~terrasketch.models.band_generator.DemEncoder`, a conditional VAE) carries
+  what the map leaves open. Loss: L1 (heavier near drawn strokes) + adversarial (PatchGAN)
+  + ``kl_weight`` x KL(v); the exported generator is an exponential moving average.
+* **The latent** ``z`` of a map is the stage-1 grid and ``v`` stacked on channels
+  (``latent_channels + z_channels`` per 8 x 8 pixels). Its mean is ``(mu, 0)`` and its
+  spread ``(sigma, 1)``: variants ``z = mu + T*sigma*eps`` vary the terrain within the
+  sketch; interpolation ``z = g*z1 + (1-g)*z2`` blends two maps and their terrains.
+* Fully convolutional: a map of any size runs in one pass at its own scale (padded to a
+  multiple of 16 px), so large maps need no tiles and have no seams.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from terrasketch.data.augment import AugmentParams, SketchDataset
+from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
+from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
+from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
+                                               DemEncoderConfig)
+from terrasketch.models.io import unwrap
+from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
+from terrasketch.sketch.contour import contour_fraction
+from terrasketch.sketch.drawing import canonical_map
+from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_levels
+
+#: Maps are padded to a multiple of this before the networks (the generator's 2**levels).
+MULTIPLE = 16
+
+
+@dataclass
+class SpatialVAEStage(StageConfig):
+    latent_channels: int = 8
+    factor: int = 8
+    width: int = 48
+    inner_width: int = 64
+    alpha: float = 5.0
+    gamma: float = 0.65
+    #: cross-entropy weight per band, lowest first (inverse square root of the bands'
+    #: frequencies in the default dataset, normalised to a mean of 1 per pixel)
+    band_weights: list = field(default_factory=lambda: [0.81, 0.91, 1.28, 2.79])
+    lr: float = 1e-3
+    lr_decay: float = 0.93
+    batch_size: int = 32
+    epochs: int = 40
+    augment: bool = True
+
+
+@dataclass
+class SpatialGANStage(StageConfig):
+    width: int = 16
+    levels: int = 4
+    z_channels: int = 4
+    use_contour: bool = True
+    d_width: float = 0.25
+    lr: float = 2e-4
+    beta1: float = 0.5
+    beta2: float = 0.999
+    lr_decay: float = 0.97
+    batch_size: int = 16
+    epochs: int = 40
+    l1_weight: float = 100.0
+    adv_weight: float = 1.0
+    kl_weight: float = 0.02
+    #: extra L1 weight on pixels within 2 px of a drawn stroke (1 + stroke_weight there)
+    stroke_weight: float = 1.0
+    ema: float = 0.999
+    augment: bool = True
+
+
+# ---------------------------------------------------------------------- shared helpers
+
+def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Band indices (nearest painted level) and stroke masks of ``B x 3 x H x W`` maps in 0..1."""
+    levels = torch.as_tensor(band_levels(bands), dtype=maps.dtype, device=maps.device) / 255.0
+    idx = (maps[:, BAND, ..., None] - levels).abs().argmin(-1)
+    return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
+
+
+def fractions(soft: torch.Tensor, bands: int) -> torch.Tensor:
+    """Contour-interpolation fraction of each pixel in its decoded band, ``B x 1 x H x W``."""
+    idx = soft[:, :bands].argmax(1).cpu().numpy()
+    out = np.stack([contour_fraction(b, bands) for b in idx])[:, None]
+    return torch.from_numpy(out).to(soft.device, soft.dtype)
+
+
+def stroke_weights(soft: torch.Tensor, bands: int, extra: float) -> torch.Tensor:
+    """1 everywhere, 1 + ``extra`` within 2 px of a (decoded) ridge or valley."""
+    strokes = (soft[:, bands:] > 0.5).any(1, keepdim=True).to(soft.dtype)
+    return 1.0 + extra * F.max_pool2d(strokes, 5, 1, 2)
+
+
+class SpatialKind(Kind):
+    name = "spatial"
+    label = "Spatial-latent VAE + band-placing cGAN (the default)"
+    stages = ("vae", "gan")
+    stage_configs = {"vae": SpatialVAEStage, "gan": SpatialGANStage}
+    parts = ("vae", "generator")
+
+    @classmethod
+    def check(cls, cfg: TrainConfig) -> list[str]:
+        problems = []
+        if len(cfg.vae.band_weights) != 4:
+            problems.append("vae.band_weights must give one weight per band (4)")
+        if cfg.image_size % MULTIPLE:
+            problems.append(f"image_size must be a multiple of {MULTIPLE}")
+        return problems
+
+    # ------------------------------------------------------------------ building
+    def vae_config(self) -> SpatialVAEConfig:
+        c = self.cfg
+        return SpatialVAEConfig(image_size=c.image_size, latent_channels=c.vae.latent_channels,
+                                factor=c.vae.factor, width=c.vae.width, inner_width=c.vae.inner_width)
+
+    def build(self) -> dict:
+        c = self.cfg
+        g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
+                                              width=c.gan.width, levels=c.gan.levels,
+                                              use_contour=c.gan.use_contour))
+        nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
+                "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
+                                                 factor=c.vae.factor)),
+                "d": PatchDiscriminator(PatchConfig(image_size=c.image_size, in_channels=g.config.map_channels,
+                                                    width=c.gan.d_width))}
+        nets["g_ema"] = copy.deepcopy(g)
+        for p in nets["g_ema"].parameters():
+            p.requires_grad_(False)
+        return nets
+
+    def optimisers(self, nets: dict):
+        c = self.cfg
+        betas = (c.gan.beta1, c.gan.beta2)
+        opts = {"vae": torch.optim.Adam(nets["vae"].parameters(), lr=c.vae.lr),
+                "g": torch.optim.Adam([*nets["g"].parameters(), *nets["e"].parameters()], lr=c.gan.lr,
+                                      betas=betas),
+                "d": torch.optim.Adam(nets["d"].parameters(), lr=c.gan.lr, betas=betas)}
+        decay = {"vae": c.vae.lr_decay, "g": c.gan.lr_decay, "d": c.gan.lr_decay}
+        return opts, {k: torch.optim.lr_scheduler.ExponentialLR(o, decay[k]) for k, o in opts.items()}
+
+    def step_schedulers(self, stage, scheds):
+        for k in (("vae",) if stage == "vae" else ("g", "d")):
+            scheds[k].step()
+
+    def lr(self, stage, opts):
+        return opts["vae" if stage == "vae" else "g"].param_groups[0]["lr"]
+
+    def dataset(self, root, split: str, stage: str = "vae"):
+        aug = self.cfg.section(stage).augment
+        return SketchDataset(root, split, AugmentParams() if aug else None)
+
+    def export_parts(self, nets, trained):
+        out = {}
+        if "vae" in trained:
+            out["vae"] = nets["vae"]
+        if "gan" in trained:
+            out["generator"] = nets["g_ema"]
+        return out
+
+    # ------------------------------------------------------------------ stage 1
+    def _batches(self, loader, max_steps):
+        for step, batch in enumerate(loader):
+            if max_steps is not None and step >= max_steps:
+                break
+            yield [t.to(self.device) for t in batch]
+
+    def vae_losses(self, vae, maps: torch.Tensor, sample: bool = True) -> dict:
+        """The stage-1 objective on a batch, per image (``total``), its parts per pixel (for
+        logs), and the logits. ``sample=False`` decodes z = mu (validation)."""
+        c, K = self.cfg.vae, 4
+        bands, ridges, valleys = split_map(maps, K)
+        x = unwrap(vae).features(bands, ridges, valleys)
+        with autocast(self.cfg, self.device):
+            if sample:
+                logits, mu, logvar = vae(x)          # through the (possibly DDP) wrapper
+            else:
+                mu, logvar = unwrap(vae).encode(x)
+                logits = unwrap(vae).decode_logits(mu)
+        logits, mu, logvar = logits.float(), mu.float(), logvar.float()
+        n, px = maps.shape[0], maps.shape[-1] * maps.shape[-2]
+        w = torch.as_tensor(c.band_weights, dtype=logits.dtype, device=logits.device)
+        ce = F.cross_entropy(logits[:, :K], bands, weight=w, reduction="sum") / n
+        bce_r = F.binary_cross_entropy_with_logits(logits[:, K], ridges, reduction="sum") / n
+        bce_b = F.binary_cross_entropy_with_logits(logits[:, K + 1], valleys, reduction="sum") / n
+        kl = (-0.5 * (1 + logvar - mu ** 2 - logvar.exp())).sum() / n
+        total = ce + c.alpha * (bce_r + bce_b) + c.gamma * kl
+        return {"total": total, "ce_bands": ce / px, "bce_r": bce_r / px, "bce_b": bce_b / px,
+                "kl": kl / px, "logits": logits.detach(), "bands": bands, "ridges": ridges,
+                "valleys": valleys}
+
+    def train_epoch(self, stage, nets, loader, opts, bar=None):
+        return (self.train_vae_epoch if stage == "vae" else self.train_gan_epoch)(nets, loader, opts, bar)
+
+    def train_vae_epoch(self, nets, loader, opts, bar=None) -> dict:
+        vae = nets["vae"]
+        vae.train()
+        rows = []
+        for maps, _, _ in self._batches(loader, self.cfg.vae.max_steps_per_epoch):
+            losses = self.vae_losses(vae, maps)
+            opts["vae"].zero_grad(set_to_none=True)
+            (losses["total"] / (maps.shape[-1] * maps.shape[-2])).backward()
+            opts["vae"].step()
+            rows.append({k: float(losses[k].detach()) for k in ("total", "ce_bands", "bce_r", "bce_b", "kl")})
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix(ce=f"{rows[-1]['ce_bands']:.4f}", kl=f"{rows[-1]['kl']:.4f}")
+        return mean_rows(rows)
+
+    # ------------------------------------------------------------------ stage 2
+    @torch.no_grad()
+    def condition(self, vae, maps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Stage 2's input: the frozen VAE's soft decode(mu) of the maps, and its contour fractions."""
+        v = unwrap(vae)
+        mu, _ = v.encode(v.features(*split_map(maps, 4)))
+        soft = v.decode_map(mu)
+        return soft, fractions(soft, 4)
+
+    def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
+        c = self.cfg.gan
+        vae, g, e, d, ema = nets["vae"], nets["g"], nets["e"], nets["d"], unwrap(nets["g_ema"])
+        vae.eval()
+        for m in (g, e, d):
+            m.train()
+        rows = []
+        for maps, target, weight in self._batches(loader, c.max_steps_per_epoch):
+            soft, frac = self.condition(vae, maps)
+            with autocast(self.cfg, self.device):
+                losses = cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target,
+                                       weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight),
+                                       l1_weight=c.l1_weight, adv_weight=c.adv_weight,
+                                       kl_weight=c.kl_weight, use_latent=c.z_channels > 0)
+            ema_update(ema, unwrap(g), c.ema)
+            rows.append(losses)
+            if bar is not None:
+                bar.update(1)
+                bar.set_postfix(l1=f"{losses['g_l1']:.4f}", adv=f"{losses['g_adv']:.3f}",
+                                d=f"{losses['d_loss']:.3f}")
+        return mean_rows(rows)
+
+    # ------------------------------------------------------------------ validation
+    @torch.no_grad()
+    def validate(self, stage, nets, loader):
+        for m in nets.values():
+            m.eval()
+        vae = unwrap(nets["vae"])
+        rows, first = [], None
+        for i, (maps, target, _) in enumerate(loader):
+            if i >= self.cfg.val_batches:
+                break
+            maps, target = maps.to(self.device), target.to(self.device)
+            losses = self.vae_losses(vae, maps, sample=False)
+            logits = losses.pop("logits")
+            bands, ridges, valleys = losses.pop("bands"), losses.pop("ridges"), losses.pop("valleys")
+            row = {f"val_{k}": float(v) for k, v in losses.items()}
+            row["val_band_accuracy"] = float((logits[:, :4].argmax(1) == bands).float().mean())
+            for name, ch, truth in (("ridge", 4, ridges), ("valley", 5, valleys)):
+                pred = (logits[:, ch] > 0).float()
+                tp = float((pred * truth).sum())
+                row[f"val_{name}_f1_0px"] = 2 * tp / max(float(pred.sum() + truth.sum()), 1.0)
+            gen = None
+            soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
+            if stage == "gan":
+                frac = fractions(soft, 4)
+                z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels), *latent_shape(soft.shape[-2:], self.cfg.vae.factor),
+                                device=soft.device)
+                gen = unwrap(nets["g_ema"])(soft, frac, z)
+                err = gen - target
+                row["val_l1"] = float(err.abs().mean())
+                row["val_rmse"] = float(err.pow(2).mean().sqrt())
+            rows.append(row)
+            if first is None:
+                first = tuple(t.cpu() if t is not None else None
+                              for t in (maps, soft_to_map(soft, 4), gen, target))
+        return mean_rows(rows), first
+
+    def folder_extra(self) -> dict:
+        c = self.cfg
+        return {"latent": {"layout": "channels: stage-1 grid, then the variation latent v",
+                           "map_channels": c.vae.latent_channels, "variation_channels": c.gan.z_channels,
+                           "factor": c.vae.factor, "multiple": MULTIPLE}}
+
+
+def latent_shape(hw, factor: int) -> tuple[int, int]:
+    return hw[0] // factor, hw[1] // factor
+
+
+def soft_to_map(soft: torch.Tensor, bands: int) -> torch.Tensor:
+    """A soft map as a ``B x 3 x H x W`` map in the usual encoding (argmax band, strokes > 0.5)."""
+    levels = torch.as_tensor(band_levels(bands), dtype=soft.dtype, device=soft.device) / 255.0
+    out = torch.zeros(soft.shape[0], 3, *soft.shape[-2:], dtype=soft.dtype, device=soft.device)
+    out[:, BAND] = levels[soft[:, :bands].argmax(1)]
+    out[:, RIDGE] = (soft[:, bands] > 0.5).to(soft.dtype)
+    out[:, VALLEY] = (soft[:, bands + 1] > 0.5).to(soft.dtype)
+    return out
+
+
+@torch.no_grad()
+def ema_update(ema: torch.nn.Module, model: torch.nn.Module, decay: float) -> None:
+    """``ema = decay * ema + (1 - decay) * model`` for parameters; buffers copied."""
+    for pe, pm in zip(ema.parameters(), model.parameters()):
+        pe.mul_(decay).add_(pm.detach(), alpha=1 - decay)
+    for be, bm in zip(ema.buffers(), model.buffers()):
+        be.copy_(bm)
+
+
+def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
+                  adv_weight: float, kl_weight: float, use_latent: bool = True) -> dict[str, float]:
+    """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
+
+    G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
+    ``l1_weight * mean(pixel_weight * |G - dem|) + adv_weight * BCE(D(map, G), real)
+    + kl_weight * KL(q || N(0, I))`` (KL summed over the latent, averaged over the batch).
+    D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D is restored
+    whatever happens.
+    """
+    if use_latent:
+        mu, logvar = e(soft, target)
+        v = mu + torch.randn_like(mu) * torch.exp(0.5 * logvar)
+        kl = (-0.5 * (1 + logvar - mu.pow(2) - logvar.exp())).flatten(1).sum(1).mean()
+    else:
+        v, kl = None, torch.zeros((), device=soft.device)
+    fake = g(soft, frac, v)
+
+    opt_d.zero_grad(set_to_none=True)
+    d_real = adversarial_loss(d(soft, target * 2 - 1), real=True)
+    d_fake = adversarial_loss(d(soft, fake.detach() * 2 - 1), real=False)
+    d_loss = 0.5 * (d_real + d_fake)
+    d_loss.backward()
+    opt_d.step()
+
+    flags = [p.requires_grad for p in d.parameters()]
+    for p in d.parameters():
+        p.requires_grad_(False)
+    try:
+        opt_g.zero_grad(set_to_none=True)
+        g_adv = adversarial_loss(d(soft, fake * 2 - 1), real=True)
+        g_l1 = ((fake - target).abs() * pixel_weight).mean()
+        g_loss = l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl
+        g_loss.backward()
+        opt_g.step()
+    finally:
+        for p, flag in zip(d.parameters(), flags):
+            p.requires_grad_(flag)
+    return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
+            "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean()), "g_kl": float(kl),
+            "g_loss": float(g_loss)}
+
+
+# ---------------------------------------------------------------------- inference
+
+class SpatialRuntime(Runtime):
+    """The default model at inference: any map size in one pass, a grid latent."""
+
+    latent = True
+    fully_convolutional = True
+
+    def __init__(self, parts, info):
+        super().__init__(parts, info)
+        self.vae: SpatialVAE = self.parts["vae"]
+        self.generator: BandGenerator = self.parts["generator"]
+        self.map_channels = self.vae.config.latent_channels
+        self.v_channels = self.generator.config.z_channels
+        self.factor = self.vae.config.factor
+
+    def prepare(self, topo: np.ndarray) -> np.ndarray:
+        """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
+        return canonical_map(topo, self.size, self.bands)
+
+    def _padded(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
+        """Maps as a tensor, padded (edge pixels repeated) to a multiple of 16 px."""
+        x = self.tensor(maps)
+        ph, pw = (-x.shape[-2]) % MULTIPLE, (-x.shape[-1]) % MULTIPLE
+        return F.pad(x, (0, pw, 0, ph), mode="replicate") if ph or pw else x
+
+    @torch.inference_mode()
+    def encode(self, maps):
+        x = self._padded(maps)
+        mu, logvar = self.vae.encode(self.vae.features(*split_map(x, self.bands)))
+        zeros = torch.zeros(mu.shape[0], self.v_channels, *mu.shape[-2:], dtype=mu.dtype, device=mu.device)
+        return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
+
+    @torch.inference_mode()
+    def decode(self, z):
+        """Heights and reconstructed maps of latents, at the padded size (the pipeline crops)."""
+        soft = self.vae.decode_map(z[:, :self.map_channels])
+        v = z[:, self.map_channels:] if self.v_channels else None
+        frac = fractions(soft, self.bands) if self.generator.config.use_contour else None
+        h = self.generator(soft, frac, v)[:, 0]
+        recon = soft_to_map(soft, self.bands).permute(0, 2, 3, 1).cpu().numpy()
+        return h, (recon * 255).round().astype(np.uint8)
+
+
+SpatialKind.runtime_class = SpatialRuntime
+

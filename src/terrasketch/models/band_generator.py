@@ -1,0 +1,180 @@
+"""Stage 2 of the default model: a U-Net that places height *inside the drawn band*
+(``BandGeneratorConfig``, ``BandGenerator``), and the encoder of its variation latent
+(``DemEncoderConfig``, ``DemEncoder``).
+
+**Placing height in the band.** A map's band ``k`` of ``K`` says the height there lies in
+``[k/K, (k+1)/K]`` of the terrain's range. The generator never has to learn that: it
+predicts a logit ``r`` per pixel and the height is
+
+    h = (E[k] + sigmoid(logit(t) + r)) / K
+
+where ``E[k]`` is the expected band under the decoded band probabilities (the band itself
+for a crisp map; a smooth blend along an interpolation) and ``t`` is the pixel's
+contour-interpolation fraction inside its band (:mod:`terrasketch.sketch.contour`), a
+classical starting surface the network corrects. With ``r = 0`` the generator *is*
+contour interpolation; band edges stay continuous because ``t`` is 0 or 1 there.
+
+**Inputs**: the soft map (band probabilities, ridge and valley probabilities), ``t``, and
+the variation latent ``v`` (``z_channels`` per latent cell), upsampled bilinearly. Encoder
+levels use stride-2 convs, decoder levels nearest-neighbour upsampling followed by a 3x3
+conv (transposed convs leave the checkerboard "hatching" of the old model). Fully
+convolutional: any size that is a multiple of ``2 ** levels`` runs in one pass.
+
+**The variation latent.** Given a map, the terrain is not determined: the same bands and
+strokes fit many terrains. ``DemEncoder`` sees the map *and* the true DEM during training
+and encodes what the map does not say into ``v`` (a conditional VAE, as in BicycleGAN's
+cVAE-GAN), regularised towards N(0, I) by a KL term. At inference ``v = 0`` is the typical
+terrain and ``v ~ N(0, T^2)`` gives variants that keep the sketch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from terrasketch.models._config import require
+
+#: ``t`` is clamped to this margin before the logit, so the residual can still move it.
+FRACTION_MARGIN = 0.02
+
+
+@dataclass
+class BandGeneratorConfig:
+    image_size: int = 128
+    bands: int = 4
+    z_channels: int = 4
+    width: int = 16             # channels of the outermost level; inner levels 2x, 4x, 8x (capped)
+    levels: int = 4
+    use_contour: bool = True
+    leaky_slope: float = 0.2
+
+    def __post_init__(self) -> None:
+        require(self.levels >= 1, f"levels must be at least 1, not {self.levels}")
+        require(self.image_size % 2 ** self.levels == 0,
+                f"image_size {self.image_size} must be a multiple of 2**levels = {2 ** self.levels}")
+        require(self.width >= 4 and self.z_channels >= 0 and 2 <= self.bands <= 16,
+                "width >= 4, z_channels >= 0 and bands 2..16 are required")
+
+    @property
+    def map_channels(self) -> int:
+        return self.bands + 2
+
+    @property
+    def in_channels(self) -> int:
+        return self.map_channels + int(self.use_contour) + self.z_channels
+
+    @property
+    def widths(self) -> list[int]:
+        return [self.width * min(2 ** i, 8) for i in range(self.levels + 1)]
+
+
+def _cbl(cin: int, cout: int, slope: float) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(cin, cout, 3, 1, 1, bias=False), nn.BatchNorm2d(cout),
+                         nn.LeakyReLU(slope))
+
+
+def expected_band(soft: torch.Tensor, bands: int) -> torch.Tensor:
+    """``B x 1 x H x W``: the expected band index under the soft map's band probabilities."""
+    k = torch.arange(bands, dtype=soft.dtype, device=soft.device).view(1, bands, 1, 1)
+    return (soft[:, :bands] * k).sum(1, keepdim=True)
+
+
+class BandGenerator(nn.Module):
+    """``forward(soft_map, fraction, v) -> height`` in 0..1, ``B x 1 x H x W``."""
+
+    config_class = BandGeneratorConfig
+
+    def __init__(self, config: BandGeneratorConfig | None = None):
+        super().__init__()
+        self.config = c = config or BandGeneratorConfig()
+        w, s = c.widths, c.leaky_slope
+        self.inc = _cbl(c.in_channels, w[0], s)
+        self.downs = nn.ModuleList(
+            nn.Sequential(nn.Conv2d(w[i], w[i + 1], 4, 2, 1, bias=False), nn.BatchNorm2d(w[i + 1]),
+                          nn.LeakyReLU(s), _cbl(w[i + 1], w[i + 1], s))
+            for i in range(c.levels))
+        self.ups = nn.ModuleList(
+            nn.Sequential(nn.Upsample(scale_factor=2, mode="nearest"),
+                          _cbl(w[i + 1] * (1 if i == c.levels - 1 else 2), w[i], s), _cbl(w[i], w[i], s))
+            for i in range(c.levels))
+        self.out = nn.Conv2d(2 * w[0], 1, 3, 1, 1)
+        nn.init.zeros_(self.out.weight)   # start as contour interpolation (r = 0)
+        nn.init.zeros_(self.out.bias)
+
+    def residual(self, soft: torch.Tensor, fraction: torch.Tensor | None,
+                 v: torch.Tensor | None) -> torch.Tensor:
+        """The network's logit ``r`` (``B x 1 x H x W``)."""
+        c = self.config
+        m = 2 ** c.levels
+        if soft.ndim != 4 or soft.shape[1] != c.map_channels or soft.shape[-1] % m or soft.shape[-2] % m:
+            raise ValueError(f"BandGenerator expects a B x {c.map_channels} x H x W soft map with H "
+                             f"and W multiples of {m}, got {tuple(soft.shape)}")
+        parts = [soft]
+        if c.use_contour:
+            parts.append(fraction)
+        if c.z_channels:
+            parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False))
+        h = self.inc(torch.cat(parts, 1))
+        skips = [h]
+        for down in self.downs:
+            h = down(h)
+            skips.append(h)
+        h = skips.pop()
+        for i in range(c.levels - 1, -1, -1):
+            h = self.ups[i](h if i == c.levels - 1 else torch.cat([h, skips[i + 1]], 1))
+        return self.out(torch.cat([h, skips[0]], 1))
+
+    def forward(self, soft: torch.Tensor, fraction: torch.Tensor | None = None,
+                v: torch.Tensor | None = None) -> torch.Tensor:
+        c = self.config
+        if c.use_contour:
+            base = torch.logit(fraction.clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
+        else:
+            base = torch.zeros_like(soft[:, :1])
+        r = self.residual(soft, fraction, v)
+        return (expected_band(soft, c.bands) + torch.sigmoid(base + r)) / c.bands
+
+
+@dataclass
+class DemEncoderConfig:
+    image_size: int = 128
+    bands: int = 4
+    z_channels: int = 4
+    factor: int = 8            # one latent cell per factor x factor pixels
+    width: int = 16
+    leaky_slope: float = 0.2
+
+    def __post_init__(self) -> None:
+        require(self.factor >= 2 and (self.factor & (self.factor - 1)) == 0,
+                f"factor must be a power of 2, not {self.factor}")
+        require(self.z_channels >= 1 and self.width >= 4, "z_channels and width must be positive")
+
+
+class DemEncoder(nn.Module):
+    """``forward(soft_map, dem) -> (mu, logvar)`` of the variation latent, one cell per
+    ``factor`` pixels: what the true terrain adds to its map."""
+
+    config_class = DemEncoderConfig
+
+    def __init__(self, config: DemEncoderConfig | None = None):
+        super().__init__()
+        self.config = c = config or DemEncoderConfig()
+        s, w = c.leaky_slope, c.width
+        layers: list[nn.Module] = []
+        ch = c.bands + 3
+        for i in range(c.factor.bit_length() - 1):
+            out = w * min(2 ** i, 4)
+            layers += [nn.Conv2d(ch, out, 4, 2, 1, bias=i == 0)]
+            if i:
+                layers.append(nn.BatchNorm2d(out))
+            layers.append(nn.LeakyReLU(s))
+            ch = out
+        layers.append(nn.Conv2d(ch, 2 * c.z_channels, 3, 1, 1))
+        self.net = nn.Sequential(*layers)
+
+    def forward(self, soft: torch.Tensor, dem: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mu, logvar = self.net(torch.cat([soft, dem], 1)).chunk(2, 1)
+        return mu, logvar.clamp(-10.0, 4.0)

@@ -1,0 +1,82 @@
+"""Classical surfaces from a map's elevation bands, with no training.
+
+* :func:`contour_fraction`: where each pixel sits inside its own band, 0 (the band's lower
+  edge) .. 1 (its upper edge), by distances to the bands around it: a pixel of band ``k``
+  gets ``d_lo / (d_lo + d_hi)``, with ``d_lo`` / ``d_hi`` its Euclidean distances to the
+  nearest pixel of a lower / higher band.  Where no higher band exists anywhere (the top
+  band), ``d_hi`` is replaced by the distance still to go to the farthest pixel of that
+  band region from a lower band (so peaks reach the band's top); likewise at the bottom.
+  A map of one band gets 0.5 everywhere.
+* :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
+  interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
+  kind ``contour``).
+* :func:`band_blur_surface`: each pixel at its band's midpoint ``(k + 0.5) / K``, blurred
+  (Gaussian, sigma ``blur_fraction`` of the map's size): the simplest stroke-blind floor.
+
+Unset pixels (band -1) take the nearest set pixel's band first.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy import ndimage
+
+#: Sigma of the band-midpoint blur as a fraction of sqrt(H*W) (4 px at 128 px).
+BLUR_FRACTION = 1 / 32
+
+
+def fill_unset(bands: np.ndarray) -> np.ndarray:
+    """Band indices with every unset pixel (-1) given its nearest set pixel's band."""
+    unset = bands < 0
+    if not unset.any() or unset.all():
+        return np.where(unset, 0, bands).astype(np.int8)
+    _, (iy, ix) = ndimage.distance_transform_edt(unset, return_indices=True)
+    return bands[iy, ix].astype(np.int8)
+
+
+def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
+    """For each pixel of ``region``, the distance still to go to its connected component's
+    largest ``d`` (the far end of the band region)."""
+    labels, n = ndimage.label(region)
+    if n == 0:
+        return np.zeros_like(d)
+    peak = ndimage.maximum(d, labels, index=np.arange(1, n + 1))
+    top = np.concatenate([[0.0], np.asarray(peak, np.float64)])[labels]
+    return np.maximum(top - d, 0.0)
+
+
+def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
+    """Each pixel's position 0..1 inside its band (see the module docstring), float32."""
+    b = fill_unset(np.asarray(bands))
+    present = np.unique(b)
+    out = np.full(b.shape, 0.5, np.float32)
+    if present.size < 2:
+        return out
+    for band in present:
+        region = b == band
+        lower, higher = b < band, b > band
+        d_lo = ndimage.distance_transform_edt(~lower) if lower.any() else None
+        d_hi = ndimage.distance_transform_edt(~higher) if higher.any() else None
+        if d_lo is None:
+            d_lo = _to_far_end(d_hi, region)
+        if d_hi is None:
+            d_hi = _to_far_end(d_lo, region)
+        lo, hi = d_lo[region], d_hi[region]
+        tot = lo + hi
+        out[region] = np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5)
+    return out
+
+
+def contour_surface(bands: np.ndarray, k: int) -> np.ndarray:
+    """Contour interpolation of a band-index map: heights 0..1, float32."""
+    b = fill_unset(np.asarray(bands))
+    return ((b + contour_fraction(b, k)) / k).astype(np.float32)
+
+
+def band_blur_surface(bands: np.ndarray, k: int, blur_fraction: float = BLUR_FRACTION) -> np.ndarray:
+    """Band midpoints, Gaussian-blurred: heights 0..1, float32."""
+    b = fill_unset(np.asarray(bands))
+    sigma = blur_fraction * math.sqrt(b.size)
+    return ndimage.gaussian_filter((b + 0.5) / k, sigma, mode="nearest").astype(np.float32)
