@@ -3,8 +3,9 @@
     python bench/latency.py [--repeats 50]
 
 Rows: the shipped model (``TerrainPipeline.generate`` on a real map from the test fixture:
-map resizing, VAE encode + decode, U-Net, resize back), its network part alone, and the
-paper-256 architecture (full width, 256 px; untrained weights, same compute) for comparison.
+the map read as the model reads it, encode, decode, terrain, back to 0..1), the same on a
+1024 x 1024 map (one pass for the default model), and the paper-256 architecture (full
+width, 256 px; untrained weights, same compute) for comparison.
 Run on an otherwise idle machine: the figure is only as quiet as the machine.
 """
 
@@ -46,6 +47,15 @@ def networks(vae, g, size: int):
     return fn
 
 
+def big_map(topo, n: int):
+    """A real map tiled up to n x n (mirrored, so it stays continuous)."""
+    import numpy as np
+    reps = -(-n // topo.shape[0])
+    row = np.concatenate([topo if i % 2 == 0 else topo[:, ::-1] for i in range(reps)], axis=1)
+    full = np.concatenate([row if i % 2 == 0 else row[::-1] for i in range(reps)], axis=0)
+    return np.ascontiguousarray(full[:n, :n])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=50)
@@ -54,9 +64,11 @@ def main() -> None:
     pipe = TerrainPipeline.from_pretrained()
     dem = resize_dem(centre_square(read_dem(FIXTURE)), pipe.size, pipe.size)
     topo = extract_map(dem)
-    print(f"shipped model, {pipe.size} px, generate(map): {median_ms(lambda: pipe.generate(topo), a.repeats):.1f} ms")
-    print(f"shipped model, {pipe.size} px, networks only: "
-          f"{median_ms(networks(pipe.vae, pipe.generator, pipe.size), a.repeats):.1f} ms")
+    print(f"shipped model ({pipe.kind}), {pipe.size} px, generate(map): "
+          f"{median_ms(lambda: pipe.generate(topo), a.repeats):.1f} ms")
+    large = big_map(topo, 1024)
+    print(f"shipped model, 1024 x 1024 map, generate(map): "
+          f"{median_ms(lambda: pipe.generate(large), max(3, a.repeats // 10)):.0f} ms")
     vae = TopoVAE(VAEConfig(image_size=256)).eval()
     g = UNetGenerator(UNetConfig(image_size=256)).eval()
     print(f"paper-256 architecture (width 1.0), networks only: "

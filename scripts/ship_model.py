@@ -1,31 +1,59 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
-    python scripts/ship_model.py runs/cpu-128 [--name cpu-128]
+    python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/shipped]
 
-The card's figures are read from the run (its config, logs and dataset manifest), never typed.
+The card's figures are read from the run (its config, logs and dataset manifest) and, when
+given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
+never typed.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 import shutil
 from pathlib import Path
 
 from terrasketch.data.store import DatasetStore
+from terrasketch.kinds import get_kind
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
+
+#: Metrics of the evaluation summary shown on the card, with their labels.
+CARD_METRICS = [("rmse_255", "RMSE, 0..255 scale"), ("rmse_m", "RMSE, metres"),
+                ("slope_err_deg", "slope error, degrees"), ("sketch_f1", "sketch F1"),
+                ("band_agreement", "band agreement"), ("ridge_share_one_band", "ridge obedience"),
+                ("valley_share_one_band", "valley obedience"), ("roughness", "roughness"),
+                ("s1_band_accuracy", "stage 1: pixels decoded to their band"),
+                ("s1_ridge_f1", "stage 1: ridge F1 (2 px)"), ("s1_valley_f1", "stage 1: valley F1 (2 px)")]
+
+
+def _section(cfg: dict, stage: str) -> str:
+    return ", ".join(f"{k} {v}" for k, v in cfg[stage].items() if k not in ("max_steps_per_epoch",))
+
+
+def _results(path: Path | None) -> str:
+    if path is None or not (path / "summary.json").exists():
+        return "Not evaluated yet: `terrasketch evaluate -o results/shipped`."
+    s = json.loads((path / "summary.json").read_text())
+    rows = "\n".join(f"| {label} | {s['metrics'][k]['mean']:.4g} [{s['metrics'][k]['ci_low']:.4g}, "
+                     f"{s['metrics'][k]['ci_high']:.4g}] |" for k, label in CARD_METRICS if k in s["metrics"])
+    return (f"`terrasketch evaluate` on the {s['patches']} held-out {s['split']} patches (means, 95 % "
+            f"bootstrap intervals; definitions in `terrasketch/evaluate/metrics.py`; the whole "
+            f"reading is in `docs/results.md`):\n\n| metric | value |\n|---|---|\n{rows}")
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("run", type=Path)
-    ap.add_argument("--name", default="cpu-128")
+    ap.add_argument("--name", default="spatial-128")
+    ap.add_argument("--results", type=Path, help="an evaluation folder of the shipped model")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
+    kind = get_kind(cfg["kind"])
     info = json.loads((a.run / "model" / "pipeline.json").read_text())
-    import csv
-    logs = {s: list(csv.DictReader(open(a.run / f"{s}_log.csv"))) for s in ("vae", "gan")}
+    logs = {s: list(csv.DictReader(open(a.run / f"{s}_log.csv"))) for s in kind.stages}
     from terrasketch.train.loop import resolve_dataset
     store = DatasetStore(resolve_dataset(cfg["dataset"], cfg["image_size"]))
     m = store.manifest
@@ -38,17 +66,25 @@ def main() -> None:
         text = meta.read_text().replace(json.dumps(str(store.root))[1:-1], cfg["dataset"])
         meta.write_text(text)
     size_mb = sum(f.stat().st_size for f in dest.rglob("*") if f.is_file()) / 1e6
-    hours = sum(float(r["seconds"]) for rows in logs.values() for r in rows) / 3600
-    v, g = logs["vae"][-1], logs["gan"][-1]
-    f = lambda x: f"{float(x):.4f}"
+    hours = {s: sum(float(r["seconds"]) for r in rows) / 3600 for s, rows in logs.items()}
     sources = "\n".join(f"| `{s['name']}` | {s.get('package', s.get('file'))} | `{s['sha256'][:16]}...` | "
                         f"{s.get('resolution', '')} | {s.get('min_relief')} m |" for s in m["sources"])
+    parts = "\n".join(f"- `{p}/`: `{json.loads((dest / p / 'config.json').read_text())['class']}`, "
+                      f"{json.loads((dest / p / 'config.json').read_text())['num_parameters']:,} parameters"
+                      for p in kind.parts)
+    last = {s: rows[-1] for s, rows in logs.items()}
+    losses = "\n".join(f"| {s} | {k} | {float(v):.4g} |" for s, row in last.items() for k, v in row.items()
+                       if k not in ("epoch", "seconds", "lr") and v not in ("", None))
+    stages = "\n".join(f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h ({_section(cfg, s)})" for s in kind.stages)
     card = f"""# Model card: `{a.name}`
 
-The model `TerrainPipeline.from_pretrained()` loads. Stage 1 `TopoVAE` (width {cfg['vae']['width']},
-latent {cfg['vae']['latent_dim']}), stage 2 pix2pix `UNetGenerator` (width {cfg['gan']['width']}) trained
-against a `PatchDiscriminator` (width {cfg['gan']['d_width']}, not shipped), at {cfg['image_size']} px.
+The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
+Trained at {cfg['image_size']} px; it runs on maps of any size at their own scale.
 Folder size {size_mb:.1f} MB.
+
+{parts}
+
+How it works: `src/terrasketch/kinds/{kind.name}.py` (module docstring).
 
 ## Data
 The default dataset (`terrasketch data build`): {m['params']['size']} px patches, stride
@@ -56,54 +92,46 @@ The default dataset (`terrasketch data build`): {m['params']['size']} px patches
 {m['params']['buffer']} px buffer: **{m['counts']['train']} train, {m['counts']['val']} val,
 {m['counts']['test']} test** patches. Rejected: nodata/sea, more than
 {m['params']['max_flat_fraction']:.0%} of pixels at the patch minimum, relief under the threshold below.
+Training maps are redrawn the way people draw on the fly (`terrasketch/data/augment.py`).
 
 | source | package | sha256 | resolution | min relief |
 |---|---|---|---|---|
 {sources}
 
 ## Training
-Config `{cfg['name']}` (`src/terrasketch/configs/{cfg['name']}.json`): VAE {len(logs['vae'])} epochs
-(Adam lr {cfg['vae']['lr']}, x{cfg['vae']['lr_decay']} per epoch, batch {cfg['vae']['batch_size']},
-alpha {cfg['vae']['alpha']}, gamma {cfg['vae']['gamma']}); cGAN {len(logs['gan'])} epochs on the frozen
-VAE's decode(mu) (Adam lr {cfg['gan']['lr']}, betas ({cfg['gan']['beta1']}, {cfg['gan']['beta2']}),
-batch {cfg['gan']['batch_size']}, lambda_L1 {cfg['gan']['l1_weight']}, adversarial weight
-{cfg['gan']['adv_weight']}, the adversarial term training the generator). Seed {cfg['seed']}.
-Wall time {hours:.2f} h on a 2-core CPU (sum of epoch times, validation included; the machine
-was shared with other work part of the time).
+Config `{cfg['name']}` (`src/terrasketch/configs/{cfg['name']}.json`), seed {cfg['seed']}:
 
-## Final losses (per pixel, last epoch)
-| | train | val |
+{stages}
+
+Total {sum(hours.values()):.2f} h on a 2-core CPU (sum of epoch times, validation included).
+
+## Last epoch (per pixel; `val_` on the first {cfg['val_batches']} batches of 16 val patches)
+| stage | quantity | value |
 |---|---|---|
-| VAE total | {f(v['total'])} | {f(v['val_total'])} |
-| VAE BCE bands (G) | {f(v['bce_g'])} | {f(v['val_bce_g'])} |
-| VAE BCE ridges (R) | {f(v['bce_r'])} | {f(v['val_bce_r'])} |
-| VAE BCE valleys (B) | {f(v['bce_b'])} | {f(v['val_bce_b'])} |
-| VAE KL | {f(v['kl'])} | {f(v['val_kl'])} |
-| generator L1 (on -1..1) | {f(g['g_l1'])} | |
-| generator adversarial BCE | {f(g['g_adv'])} | |
-| discriminator BCE | {f(g['d_loss'])} | |
-| DEM L1, 0..1 heights | | {f(g['val_l1'])} |
-| DEM RMSE, 0..1 heights | | {f(g['val_rmse'])} |
+{losses}
 
-Validation uses z = mu and the generator in eval mode, on the first {cfg['val_batches']} batches of 16
-val patches. Every epoch's losses are in the run's `vae_log.csv` / `gan_log.csv`, copied beside this card.
+Every epoch's losses are in `{'`, `'.join(f'{s}_log.csv' for s in kind.stages)}` beside this card.
+
+## Held-out results
+{_results(a.results)}
 
 ## Reproduce
 ```bash
 terrasketch data build
-terrasketch train cpu-128 -o runs/cpu-128
-python scripts/ship_model.py runs/cpu-128
+terrasketch train {cfg['name']} -o runs/{cfg['name']}          # --resume after an interruption
+python scripts/ship_model.py runs/{cfg['name']} --name {a.name}
+terrasketch evaluate -o results/shipped --handdrawn
 ```
 
 ## Known limits
 - Trained mostly on ~1 km GLOBE terrain (plus ~30 m SRTM of one tile): the learned shapes are
-  those of large mountain ranges; heights come out normalised 0..1 and are scaled to metres by
+  those of large mountain ranges. Heights come out normalised 0..1 and are scaled to metres by
   the user's elevation range (default relief {info['dem']['typical_relief_m']:.0f} m, pixel
   {info['dem']['typical_pixel_size_m']:.0f} m: the training data's medians).
-- Quarter width and 128 px, a CPU budget: the paper's model is 256 px at full width (`paper-256`).
+- A CPU budget: the paper's model is 256 px at full width (`paper-256`, for a GPU).
 """
     (dest / "MODEL_CARD.md").write_text(card)
-    for s in ("vae", "gan"):
+    for s in kind.stages:
         shutil.copy(a.run / f"{s}_log.csv", dest / f"{s}_log.csv")
     print(f"shipped {a.run / 'model'} -> {dest} ({size_mb:.1f} MB)")
 

@@ -1,39 +1,114 @@
 """Assemble the figures of ``docs/results.md`` from the files in ``results/`` (never typed).
 
     python scripts/write_results.py > figures.md
+
+Reads ``results/rows/<row>/summary.json`` (each written by ``terrasketch evaluate`` on the
+default dataset's test split; the commands are in ``docs/results.md``), the hand-drawn
+protocol's ``handdrawn.json`` where a row has one, and the budget-0.1 comparison of
+``results/compare/``.
 """
 
 import json
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1] / "results"
-KEYS = ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1", "band_agreement")
+#: The rows of the main table, in order, with labels.
+ROWS = [("spatial", "the default model (`spatial-128`)"),
+        ("tsynthnet", "TSynthNet, pix2pix from the map, same 2-core budget"),
+        ("paper", "the paper's VAE + cGAN (`cpu-128`, the previous default)"),
+        ("contour_strokes", "contour interpolation + strokes burnt in (no training)"),
+        ("contour", "contour interpolation (no training)"),
+        ("band_blur", "band midpoints, blurred (no training)")]
+MAIN = [("rmse_255", "RMSE 0..255", 2), ("rmse_m", "RMSE m", 1), ("slope_err_deg", "slope err deg", 2),
+        ("sketch_f1", "sketch F1", 3), ("band_agreement", "band agreement", 3),
+        ("ridge_share_one_band", "ridge obedience", 3), ("valley_share_one_band", "valley obedience", 3),
+        ("roughness", "roughness", 4)]
+EXTRA = [("ridge_share_all", "ridge obedience, all stroke pixels", 3),
+         ("valley_share_all", "valley obedience, all stroke pixels", 3),
+         ("ridge_contrast_one_band", "ridge contrast (normalised height)", 4),
+         ("valley_contrast_one_band", "valley contrast (normalised height)", 4),
+         ("mse_255", "MSE 0..255", 1), ("mse_paper", "MSE, paper protocol (for comparison only)", 1),
+         ("ssim", "SSIM", 3)]
 
 
 def fmt(s, digits=2):
     return f"{s['mean']:.{digits}f} [{s['ci_low']:.{digits}f}, {s['ci_high']:.{digits}f}]"
 
 
+def load(name):
+    p = ROOT / "rows" / name / "summary.json"
+    return json.loads(p.read_text()) if p.exists() else None
+
+
 def main():
-    shipped = json.loads((ROOT / "shipped" / "summary.json").read_text())
-    print("### The shipped model on the test split\n")
-    print("| subset | patches | " + " | ".join(KEYS) + " |")
-    print("|---|---|" + "---|" * len(KEYS))
-    rows = [("all", shipped["metrics"])] + list(shipped["by_source"].items())
-    for name, m in rows:
-        print(f"| {name} | {m['mse_255']['n']} | " + " | ".join(fmt(m[k], 3 if k in ('ssim', 'sketch_f1', 'band_agreement') else 2) for k in KEYS) + " |")
-    print("\n### Variants (12 test maps, 4 variants each)\n")
-    print("| temperature | diversity (mean pairwise RMSE, 0..1 heights) | sketch F1 |\n|---|---|---|")
-    for v in shipped["variants"]:
-        print(f"| {v['temperature']} | {fmt(v['diversity_rmse01'], 4)} | {fmt(v['sketch_f1'], 3)} |")
-    it = shipped["interpolation"]
-    print(f"\n### Interpolation ({it['pairs']} pairs, {it['steps']} steps)\n")
-    print(f"Largest step over mean step: {fmt(it['max_over_mean_step'], 3)} (1 = perfectly even); "
-          f"largest endpoint difference from decode(mu): {it['endpoint_max_abs_error']:.2e}.\n")
+    rows = [(n, label, load(n)) for n, label in ROWS]
+    rows = [r for r in rows if r[2]]
+    ref = rows[0][2]["metrics"]
+    print(f"### Held-out test split ({rows[0][2]['patches']} patches), means with 95 % bootstrap intervals\n")
+    print("| row | " + " | ".join(h for _, h, _ in MAIN) + " |")
+    print("|---|" + "---|" * len(MAIN))
+    print("| real terrain (the truth, same rules) | 0 | 0 | 0 | 1 | 1 | "
+          f"{fmt(ref['real_ridge_share_one_band'], 3)} | {fmt(ref['real_valley_share_one_band'], 3)} | "
+          f"{fmt(ref['real_roughness'], 4)} |")
+    for name, label, s in rows:
+        m = s["metrics"]
+        print(f"| {label} | " + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in MAIN) + " |")
+    print("\n| row | " + " | ".join(h for _, h, _ in EXTRA) + " |")
+    print("|---|" + "---|" * len(EXTRA))
+    print("| real terrain | " + " | ".join(fmt(ref[f"real_{k}"], d) if f"real_{k}" in ref else ""
+                                          for k, _, d in EXTRA) + " |")
+    for name, label, s in rows:
+        m = s["metrics"]
+        print(f"| {label} | " + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in EXTRA) + " |")
+
+    print("\n### Stage 1: the maps the VAEs decode (z = mu), against the input maps\n")
+    print("| row | pixels in their band | band 1 (lowest) | band 2 | band 3 | band 4 (top) | ridge F1 (2 px) | valley F1 (2 px) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, label, s in rows:
+        if "stage1" in s:
+            st, m = s["stage1"], s["metrics"]
+            print(f"| {label} | {st['band_accuracy']:.4f} | " + " | ".join(f"{x:.4f}" for x in st["per_band_accuracy"])
+                  + f" | {fmt(m['s1_ridge_f1'], 3)} | {fmt(m['s1_valley_f1'], 3)} |")
+
+    for name, label, s in rows:
+        if "variants" not in s:
+            continue
+        print(f"\n### Variants: {label} (12 test maps, {s['variants'][0].get('variants', 4)} variants each)\n")
+        print("| temperature | diversity (mean pairwise RMSE, 0..1 heights) | sketch F1 | band agreement |\n|---|---|---|---|")
+        for v in s["variants"]:
+            band = fmt(v["band_agreement"], 3) if "band_agreement" in v else ""
+            print(f"| {v['temperature']} | {fmt(v['diversity_rmse01'], 4)} | {fmt(v['sketch_f1'], 3)} | {band} |")
+        it = s["interpolation"]
+        mid = f"; decoded strokes half-way over the endpoints' mean: {fmt(it['midway_stroke_ratio'], 3)}" \
+            if "midway_stroke_ratio" in it else ""
+        print(f"\nInterpolation ({it['pairs']} pairs, {it['steps']} steps): largest step over mean step "
+              f"{fmt(it['max_over_mean_step'], 3)} (1 = perfectly even); largest endpoint difference from "
+              f"`generate`: {it['endpoint_max_abs_error']:.2e}{mid}.")
+
+    hd = [(n, label, json.loads((ROOT / "rows" / n / "handdrawn.json").read_text()))
+          for n, label, _ in rows if (ROOT / "rows" / n / "handdrawn.json").exists()]
+    if hd:
+        cases = list(hd[0][2]["cases"])
+        print(f"\n### The hand-drawn protocol ({hd[0][2]['patches']} test maps per case)\n")
+        for key, title, d in (("sketch_f1", "sketch F1", 3), ("obedience", "stroke obedience (mean of ridge and valley, one-band rule)", 3),
+                              ("band_agreement", "band agreement", 3), ("rmse_255", "RMSE 0..255 against the real DEM", 1)):
+            print(f"\n{title}:\n\n| row | " + " | ".join(cases) + " |\n|---|" + "---|" * len(cases))
+            for n, label, h in hd:
+                print(f"| {label} | " + " | ".join(fmt(h["cases"][c][key], d) if h["cases"][c][key]["n"] else "n/a"
+                                                   for c in cases) + " |")
+        print("\nSingle strokes on plain fields (a stroke is continuous when >= 90 % of its pixels stand "
+              "0.03 above / below their ring):\n")
+        print("| row | ridges continuous | ridge pixels passing | ridge contrast | valleys continuous | valley pixels passing | valley contrast |")
+        print("|---|---|---|---|---|---|---|")
+        for n, label, h in hd:
+            r, v = h["single_strokes"]["ridge"], h["single_strokes"]["valley"]
+            print(f"| {label} | {r['continuous']:.3f} | {r['pixels_passing']:.3f} | {r['mean_contrast']:.4f} | "
+                  f"{v['continuous']:.3f} | {v['pixels_passing']:.3f} | {v['mean_contrast']:.4f} |")
+
     cmp_ = ROOT / "compare" / "table.md"
     if cmp_.exists():
         t = json.loads((ROOT / "compare" / "table.json").read_text())
-        print(f"### The comparison (budget {t['budget']} of `{t['base_config']}`, {t['test_patches']} test patches)\n")
+        print(f"\n### The paper's comparison (budget {t['budget']} of `{t['base_config']}`, {t['test_patches']} test patches)\n")
         print(cmp_.read_text())
 
 

@@ -48,3 +48,25 @@ def dataset_128(tmp_path_factory):
 def shipped_pipeline():
     from terrasketch import TerrainPipeline
     return TerrainPipeline.from_pretrained()
+
+
+@pytest.fixture(scope="session")
+def tiny_spatial(tmp_path_factory, tiny_dataset):
+    """The default kind trained for a few steps on real 64 px patches (once per session):
+    (run folder, its pipeline)."""
+    from terrasketch import TerrainPipeline
+    from terrasketch.train import load_config, run
+    cfg = load_config("tiny-spatial")
+    cfg.dataset = str(tiny_dataset)
+    out = tmp_path_factory.mktemp("tiny-spatial") / "run"
+    run(cfg, out, progress=False)
+    return out, TerrainPipeline.from_pretrained(out / "model")
+
+
+@pytest.fixture(scope="session")
+def paper_pipeline():
+    """The paper's two-stage model as shipped beside the default (`weights/cpu-128`): a real
+    trained patch model, for tiling and the paper's code paths."""
+    from terrasketch import TerrainPipeline
+    from terrasketch.pipeline import shipped_model_dir
+    return TerrainPipeline.from_pretrained(shipped_model_dir("cpu-128"))

@@ -184,3 +184,70 @@ def test_summarise_table_over_numeric_keys():
     assert list(table) == ["rmse_m", "f1"]
     assert table["rmse_m"]["mean"] == 2.0 and table["rmse_m"]["n"] == 2
     assert table["f1"]["n"] == 1
+
+
+# ---------------------------------------------------------------- obedience, roughness, stage 1
+
+def _field_with_stroke(kind: str, size: int = 64):
+    """A plain one-band map with a straight stroke down the middle, and a terrain that
+    rises (ridge) or sinks (valley) along it."""
+    from terrasketch.sketch.encoding import encode_map
+    stroke = np.zeros((size, size), bool)
+    stroke[8:-8, size // 2 - 1:size // 2 + 1] = True
+    bands = np.full((size, size), 1, np.int8)
+    empty = np.zeros_like(stroke)
+    topo = encode_map(bands, stroke, empty) if kind == "ridge" else encode_map(bands, empty, stroke)
+    x = np.abs(np.arange(size) - (size / 2 - 0.5))
+    bump = np.exp(-x ** 2 / 18.0)[None, :].repeat(size, 0)
+    return topo, (bump if kind == "ridge" else -bump), stroke
+
+
+@pytest.mark.parametrize("kind", ["ridge", "valley"])
+def test_stroke_obedience_on_a_raised_and_a_sunk_stroke(kind):
+    from terrasketch.evaluate.metrics import stroke_obedience
+    topo, terrain, _ = _field_with_stroke(kind)
+    good = stroke_obedience(terrain, topo)
+    bad = stroke_obedience(-terrain, topo)
+    for rule in ("one_band", "all"):
+        assert good[f"{kind}_share_{rule}"] == 1.0 and good[f"{kind}_contrast_{rule}"] > 0.3
+        assert bad[f"{kind}_share_{rule}"] == 0.0 and bad[f"{kind}_contrast_{rule}"] < -0.3
+    other = "valley" if kind == "ridge" else "ridge"
+    assert math.isnan(good[f"{other}_share_all"])   # no such strokes: the patch does not count
+
+
+def test_one_band_rule_skips_strokes_on_a_band_edge():
+    from terrasketch.evaluate.metrics import one_band_pixels
+    from terrasketch.sketch.encoding import encode_map
+    bands = np.zeros((40, 40), np.int8)
+    bands[:, 20:] = 2
+    keep = one_band_pixels(encode_map(bands, np.zeros((40, 40), bool), np.zeros((40, 40), bool)))
+    assert not keep[:, 14:26].any() and keep[:, :14].all() and keep[:, 26:].all()
+
+
+def test_roughness_of_planes_and_noise(patch):
+    from terrasketch.evaluate.metrics import roughness
+    yy, xx = np.mgrid[:64, :64]
+    assert roughness(0.3 * xx + 0.1 * yy) == pytest.approx(0.0, abs=1e-12)
+    rng = np.random.default_rng(0)
+    assert roughness(rng.random((64, 64))) > 10 * roughness(patch[1])   # noise is rough, terrain is not
+    assert 0 < roughness(patch[1]) < 0.2
+
+
+def test_reconstruction_scores(patch):
+    from terrasketch.evaluate.metrics import reconstruction_scores
+    topo = patch[2]
+    same = reconstruction_scores(topo, topo)
+    assert same["band_accuracy"] == 1.0 and same["ridge_f1"] == 1.0 and same["valley_f1"] == 1.0
+    assert sum(same[f"band_{k}_pixels"] for k in range(4)) == topo.shape[0] * topo.shape[1]
+    shifted = np.roll(topo, 3, axis=1)   # strokes 3 px off: outside the 2 px tolerance
+    worse = reconstruction_scores(shifted, topo)
+    assert worse["band_accuracy"] < 1.0 and worse["ridge_f1"] < 0.9
+
+
+def test_band_agreement_follows_the_bands_drawn():
+    from terrasketch.sketch.encoding import encode_map
+    h = np.linspace(0, 1, 64)[None, :].repeat(8, 0)
+    none = np.zeros(h.shape, bool)
+    two = encode_map(np.where(h < 0.5, 1, 2).astype(np.int8), none, none)   # two adjacent greens
+    assert band_agreement(h, two) == 1.0
+    assert math.isnan(band_agreement(h, encode_map(np.ones(h.shape, np.int8), none, none)))

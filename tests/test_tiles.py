@@ -63,9 +63,9 @@ def big_real_map(srtm_path):
     return extract_map(dem)
 
 
-def test_shipped_model_tiles_a_real_map_seamlessly(shipped_pipeline, big_real_map):
+def test_the_paper_model_tiles_a_real_map_seamlessly(paper_pipeline, big_real_map):
     calls = []
-    r = shipped_pipeline.generate(big_real_map, progress=lambda d, t: calls.append((d, t)))
+    r = paper_pipeline.generate(big_real_map, progress=lambda d, t: calls.append((d, t)))
     h = r.height
     assert h.shape == (384, 384) and h.dtype == np.float32 and h.min() == 0 and h.max() == 1
     assert calls[-1][0] == calls[-1][1] == 25   # 5 x 5 tiles
@@ -75,21 +75,21 @@ def test_shipped_model_tiles_a_real_map_seamlessly(shipped_pipeline, big_real_ma
     means = [h[idx == k].mean() for k in range(4)]
     assert all(a < b for a, b in zip(means, means[1:])), means
     # a seed changes the terrain, reproducibly
-    s1 = shipped_pipeline.generate(big_real_map, seed=5).height
-    assert not np.array_equal(s1, h) and np.array_equal(s1, shipped_pipeline.generate(big_real_map, seed=5).height)
+    s1 = paper_pipeline.generate(big_real_map, seed=5).height
+    assert not np.array_equal(s1, h) and np.array_equal(s1, paper_pipeline.generate(big_real_map, seed=5).height)
 
 
-def test_non_square_and_thin_maps(shipped_pipeline, big_real_map):
-    wide = shipped_pipeline.generate(big_real_map[:160, :])
+def test_non_square_and_thin_maps(paper_pipeline, big_real_map):
+    wide = paper_pipeline.generate(big_real_map[:160, :])
     assert wide.height.shape == (160, 384)
-    thin = shipped_pipeline.generate(big_real_map[:100, :])   # under one patch high: resized whole
+    thin = paper_pipeline.generate(big_real_map[:100, :])   # under one patch high: resized whole
     assert thin.height.shape == (100, 384)
-    whole = shipped_pipeline.generate(big_real_map, tiled=False)
+    whole = paper_pipeline.generate(big_real_map, tiled=False)
     assert whole.height.shape == (384, 384)
 
 
-def test_large_variants_and_interpolation_are_tiled_and_consistent(shipped_pipeline, big_real_map):
-    p = shipped_pipeline
+def test_large_variants_and_interpolation_are_tiled_and_consistent(paper_pipeline, big_real_map):
+    p = paper_pipeline
     m = big_real_map[:256, :256]
     other = np.ascontiguousarray(big_real_map[128:, 128:])
     v = p.samples(m, [3, 4], 1.0)
@@ -102,3 +102,14 @@ def test_large_variants_and_interpolation_are_tiled_and_consistent(shipped_pipel
     assert np.abs(mid - ends[0].height).mean() > 0.01 and np.abs(mid - ends[1].height).mean() > 0.01
     with pytest.raises(Exception, match="same size"):
         p.interpolate(m, big_real_map, [0.5])
+
+
+def test_the_default_model_takes_large_maps_in_one_pass(shipped_pipeline, big_real_map):
+    assert shipped_pipeline.runtime.fully_convolutional and not shipped_pipeline.tiles((384, 384))
+    calls = []
+    h = shipped_pipeline.generate(big_real_map, progress=lambda d, t: calls.append((d, t))).height
+    assert h.shape == (384, 384) and h.min() == 0 and h.max() == 1 and calls == [(1, 1)]
+    idx = np.abs(big_real_map[..., 1][..., None].astype(int) - band_levels(4)).argmin(-1)
+    means = [h[idx == k].mean() for k in range(4)]
+    assert all(a < b for a, b in zip(means, means[1:])), means
+    assert seam_ratio(h, 128, 64) < 1.3   # nothing happens at patch borders: there are none

@@ -140,3 +140,30 @@ def test_bf16_autocast_trains(tiny_dataset, tmp_path):
     history = run(cfg, tmp_path / "bf16", progress=False)
     assert all(torch.isfinite(torch.tensor(v)) for v in history["gan"][0].values())
     assert (tmp_path / "bf16" / "model" / "generator" / "model.safetensors").exists()
+
+
+def test_resume_may_retune_only_stages_not_started(tiny_dataset, tmp_path):
+    cfg = _cfg(tiny_dataset)
+    run(cfg, tmp_path / "r", progress=False, stop_after=("vae", 2))
+    retuned = _cfg(tiny_dataset)
+    retuned.gan.adv_weight = 0.5          # stage 2 has not started: allowed
+    history = run(retuned, tmp_path / "r", resume=True, progress=False)
+    assert len(history["gan"]) == 2
+    changed = _cfg(tiny_dataset)
+    changed.vae.gamma = 0.1               # stage 1 has been trained: refused
+    with pytest.raises(TerrasketchError, match="vae differ"):
+        run(changed, tmp_path / "r", resume=True, progress=False)
+
+
+def test_device_option_cpu_path_and_a_missing_gpu(tiny_dataset, tmp_path):
+    from terrasketch.train.loop import resolve_device
+    assert resolve_device("cpu").type == "cpu" and resolve_device("auto").type in ("cpu", "cuda")
+    cfg = _cfg(tiny_dataset)
+    cfg.vae.epochs = cfg.gan.epochs = 1
+    history = run(cfg, tmp_path / "cpu", progress=False, device="auto" if not torch.cuda.is_available() else "cpu")
+    assert len(history["gan"]) == 1
+    if torch.cuda.is_available():
+        pytest.skip("this machine has a GPU: the missing-GPU message cannot be shown")
+    r = subprocess.run(_train_cmd("tiny", tmp_path / "gpu", "--device", "cuda", "--dataset", tiny_dataset),
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "no CUDA GPU" in r.stderr and len(r.stderr.strip().splitlines()) == 1

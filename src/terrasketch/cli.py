@@ -31,6 +31,11 @@ def _add_dem_options(p: argparse.ArgumentParser) -> None:
                    "(default: its export sidecar's range, else 1)")
 
 
+def _add_device(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--device", default="cpu", choices=["cpu", "cuda", "auto"],
+                   help="where the networks run: cpu (default), cuda, or auto (CUDA when available)")
+
+
 def _parser() -> argparse.ArgumentParser:
     from terrasketch.data.build import BuildParams
     d = BuildParams()
@@ -130,8 +135,12 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--dataset", metavar="DIR", help="override the config's dataset")
     tr.add_argument("--bf16", action="store_true", help="bfloat16 autocast (faster on recent CPUs/GPUs)")
     tr.add_argument("--quiet", action="store_true", help="no progress bars")
+    _add_device(tr)
+
     def model_options(p):
-        p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+        p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), "
+                       "or a classical surface: contour, band_blur")
+        _add_device(p)
         p.add_argument("--min-elevation", type=float, default=0.0, metavar="M",
                        help="elevation of the lowest point, metres (default 0)")
         p.add_argument("--max-elevation", type=float, default=None, metavar="M",
@@ -172,22 +181,34 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     se.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
     se.add_argument("--open", action="store_true", help="open the app in the default web browser")
+    _add_device(se)
     ev = sub.add_parser("evaluate", help="score a model on held-out real terrain, or run the comparison",
                         description="Generate every test patch from its map and compare with the true DEM "
                         "(MSE 0..255, paper-protocol MSE, RMSE/MAE in metres, slope error, SSIM, sketch F1, "
                         "band agreement). --compare trains and evaluates every row of the paper's table.")
     ev.add_argument("-o", "--output", required=True, metavar="DIR")
-    ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), or a "
+                    "classical surface scored like a model: contour, band_blur")
+    _add_device(ev)
     ev.add_argument("--dataset", metavar="DIR", help="dataset (default: the model's training dataset)")
     ev.add_argument("--split", default="test", choices=["train", "val", "test"])
     ev.add_argument("--limit", type=int, default=None, help="evaluate only the first N patches")
     ev.add_argument("--no-studies", action="store_true", help="skip the variant and interpolation studies")
+    ev.add_argument("--handdrawn", action="store_true",
+                    help="also run the hand-drawn protocol (test maps redrawn as people draw, "
+                    "single strokes on plain fields): handdrawn.json and handdrawn.png")
     ev.add_argument("--compare", action="store_true", help="train and evaluate every row of the comparison")
     ev.add_argument("--config", default="cpu-128", help="--compare: the base config (default cpu-128)")
     ev.add_argument("--budget", type=float, default=1.0,
                     help="--compare: fraction of the base config's epochs each row trains (default 1)")
     ev.add_argument("--rows", help="--compare: comma-separated subset of rows")
     return ap
+
+
+#: Metrics ``evaluate`` prints (every metric is in summary.json).
+SHOWN = ("rmse_255", "mse_255", "mse_paper", "rmse_m", "slope_err_deg", "ssim", "sketch_f1", "band_agreement",
+         "ridge_share_one_band", "valley_share_one_band", "roughness", "s1_band_accuracy", "s1_ridge_f1",
+         "s1_valley_f1")
 
 
 def cmd_evaluate(a) -> None:
@@ -211,12 +232,15 @@ def cmd_evaluate(a) -> None:
     from terrasketch.evaluate.run import evaluate_to
     from terrasketch.pipeline import TerrainPipeline
     from terrasketch.train.loop import resolve_dataset
-    pipe = TerrainPipeline.from_pretrained(a.model)
+    pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     dataset = a.dataset or resolve_dataset(pipe.info.get("training", {}).get("dataset", "default"), pipe.size)
-    s = evaluate_to(a.output, pipe, dataset, a.split, studies=not a.no_studies, limit=a.limit)
-    for k in ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1", "band_agreement"):
+    s = evaluate_to(a.output, pipe, dataset, a.split, studies=not a.no_studies, limit=a.limit,
+                    handdrawn=a.handdrawn)
+    for k in SHOWN:
+        if k not in s["metrics"]:
+            continue
         m = s["metrics"][k]
-        print(f"{k:15s} mean {m['mean']:.4g}  median {m['median']:.4g}  95% CI [{m['ci_low']:.4g}, {m['ci_high']:.4g}]")
+        print(f"{k:22s} mean {m['mean']:.4g}  median {m['median']:.4g}  95% CI [{m['ci_low']:.4g}, {m['ci_high']:.4g}]")
     print(f"{s['patches']} patches; {Path(a.output) / 'patches.csv'}, {Path(a.output) / 'summary.json'}")
 
 
@@ -278,7 +302,7 @@ def cmd_generate(a) -> None:
     if problems:
         raise TerrasketchError("; ".join(problems))
     from terrasketch.pipeline import TerrainPipeline
-    pipe = TerrainPipeline.from_pretrained(a.model)
+    pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     for m in a.maps:
         result = pipe.generate(m, seed=a.seed, temperature=a.temperature,
                                tiled=False if a.whole else None, progress=_tile_bar(Path(m).name))
@@ -296,7 +320,7 @@ def cmd_variants(a) -> None:
     if problems:
         raise TerrasketchError("; ".join(problems))
     from terrasketch.pipeline import TerrainPipeline
-    pipe = TerrainPipeline.from_pretrained(a.model)
+    pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     results = pipe.variants(a.map, a.n, a.temperature, a.seed)
     out = Path(a.output)
     for i, r in enumerate(results):
@@ -314,7 +338,7 @@ def cmd_interpolate(a) -> None:
         raise TerrasketchError("; ".join(problems))
     import numpy as np
     from terrasketch.pipeline import TerrainPipeline
-    pipe = TerrainPipeline.from_pretrained(a.model)
+    pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     gammas = np.linspace(1.0, 0.0, a.steps)
     results = pipe.interpolate(a.map_a, a.map_b, gammas)
     out = Path(a.output)
@@ -332,7 +356,7 @@ def cmd_train(a) -> None:
     if a.bf16:
         cfg.bf16 = True
     out = Path(a.out) if a.out else Path("runs") / cfg.name
-    history = run(cfg, out, resume=a.resume, progress=not a.quiet)
+    history = run(cfg, out, resume=a.resume, progress=not a.quiet, device=a.device)
     import os
     if os.environ.get("RANK", "0") != "0":
         return
@@ -456,10 +480,11 @@ def cmd_serve(a) -> None:
     import uvicorn
     from terrasketch.app.server import create_app
     from terrasketch.pipeline import TerrainPipeline
-    pipe = TerrainPipeline.from_pretrained(a.model)
+    pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     app = create_app(pipe)
     url = f"http://{'127.0.0.1' if a.host in ('0.0.0.0', '::') else a.host}:{a.port}/"
-    print(f"terrasketch: serving model {pipe.folder.name} at {url} (Ctrl+C stops)", flush=True)
+    name = pipe.folder.name if pipe.folder else pipe.kind
+    print(f"terrasketch: serving model {name} at {url} (Ctrl+C stops)", flush=True)
     if a.open:
         import threading
         import webbrowser

@@ -16,8 +16,8 @@ equals ``generate(map, seed=s, temperature=T)`` bit for bit, at any map size.
 The model's kind (:mod:`terrasketch.kinds`) supplies the networks behind this; the pipeline
 is the same for all of them. Fully convolutional kinds (the default) run any map in one
 pass at its own scale; patch kinds (the paper's) resize maps up to one patch and tile
-larger ones (:mod:`terrasketch.tiles`). Every terrain comes back min-max normalised to
-exactly 0..1, so ``to_dem`` / ``metres`` give exactly the elevation range asked for.
+larger ones (:mod:`terrasketch.tiles`). Every terrain comes back spanning exactly 0..1
+(the kind's ``finish``), so ``to_dem`` / ``metres`` give exactly the elevation range asked for.
 """
 
 from __future__ import annotations
@@ -45,13 +45,6 @@ SHIPPED = "cpu-128"
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:
     return Path(str(resources.files("terrasketch").joinpath("weights", name)))
-
-
-def normalise01(h: np.ndarray) -> np.ndarray:
-    """Min-max to exactly 0..1 (float32); a flat terrain stays 0."""
-    h = np.asarray(h, np.float64)
-    lo, hi = float(h.min()), float(h.max())
-    return ((h - lo) / (hi - lo) if hi > lo else np.zeros_like(h)).astype(np.float32)
 
 
 @dataclass
@@ -150,7 +143,8 @@ class TerrainPipeline:
         elif h.shape != tuple(shape):
             h = _resize_float(h, *shape)
         zz = None if z is None else np.asarray(z.cpu()).copy()
-        return TerrainResult(normalise01(h), recon, zz, self.default_relief, self.default_pixel_size)
+        return TerrainResult(self.runtime.finish(h, recon), recon, zz, self.default_relief,
+                             self.default_pixel_size)
 
     def tiles(self, shape: tuple[int, int]) -> bool:
         """Whether a map of this shape is made from tiles (patch models only: larger than the
@@ -159,12 +153,20 @@ class TerrainPipeline:
                 and min(shape) >= self.size)
 
     @torch.inference_mode()
-    def heights(self, maps: Sequence[np.ndarray]) -> np.ndarray:
-        """Batch authoring for maps of one size already prepared (``N x H x W x 3`` uint8):
-        heights 0..1 at z = mu, each min-max normalised."""
-        h = self.runtime.heights(list(maps)).cpu().numpy()
+    def heights(self, maps: Sequence[np.ndarray], reconstructions: bool = False):
+        """Batch authoring for prepared maps of one size (``N x H x W x 3`` uint8): heights
+        0..1 at z = mu, each min-max normalised. With ``reconstructions``, also the model's
+        decoded maps (a list with None for models without one)."""
+        maps = list(maps)
         shape = np.asarray(maps[0]).shape[:2]
-        return np.stack([self._result(x, shape).height for x in h])
+        if reconstructions and self.latent:
+            mu, _ = self.runtime.encode(maps)
+            h, recon = self.runtime.decode(mu)
+        else:
+            h, recon = self.runtime.heights(maps), None
+        out = [self._result(h[i], shape, None if recon is None else recon[i]) for i in range(len(maps))]
+        hs = np.stack([r.height for r in out])
+        return (hs, [r.reconstruction for r in out]) if reconstructions else hs
 
     @torch.inference_mode()
     def encode(self, topo) -> tuple[np.ndarray, np.ndarray]:
@@ -284,7 +286,7 @@ class TerrainPipeline:
             g = float(g)
             z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
             with torch.inference_mode():
-                h, recon = self.runtime.decode(z)
+                h, recon = self.runtime.decode(z) if g in (0.0, 1.0) else self.runtime.blend(mu_a, mu_b, g)
             out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0]))
         return out
 
@@ -311,5 +313,5 @@ class TerrainPipeline:
                 return rt.heights([rt.prepare(t[..., :3] if g == 1.0 else t[..., 3:]) for t in tiles]).cpu().numpy()
             mu_a, _ = rt.encode([rt.prepare(t[..., :3]) for t in tiles])
             mu_b, _ = rt.encode([rt.prepare(t[..., 3:]) for t in tiles])
-            return rt.decode(g * mu_a + (1 - g) * mu_b)[0].cpu().numpy()
+            return rt.blend(mu_a, mu_b, g)[0].cpu().numpy()
         return run

@@ -45,8 +45,9 @@ ROWS = [
     ("two_vaes", "Two VAEs (second decoder emits DEMs)", {"kind": "two_vaes"}),
     ("l1_only", "VAE + cGAN, L1-only generator (the authors' code)", {"gan": {"adv_weight": 0.0}}),
 ]
-TABLE_METRICS = ("mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1",
-                 "band_agreement")
+TABLE_METRICS = ("rmse_255", "mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1",
+                 "band_agreement", "ridge_share_one_band", "valley_share_one_band", "roughness",
+                 "s1_band_accuracy", "s1_ridge_f1", "s1_valley_f1")
 
 
 def row_config(base: TrainConfig, overrides: dict, budget: float, name: str) -> TrainConfig:

@@ -9,7 +9,7 @@ Definitions
 * **Min-max normalisation** (per patch): ``(x - min) / (max - min)`` in float64; a constant
   patch normalises to zeros.
 * ``mse_255``: true MSE of the two min-max normalised patches on the 0..255 scale, float64:
-  the paper's unit, done right.
+  the paper's unit, done right; ``rmse_255`` its square root (per patch, then averaged).
 * ``mse_paper_protocol``: the authors' own number, for comparison only (see its docstring:
   uint8 arithmetic that wraps modulo 256, and a 5x5 blur of the prediction).
 * ``rmse`` / ``mae`` in metres: the generated height ``h`` (0..1) is mapped to metres with the
@@ -27,6 +27,17 @@ Definitions
 * ``band_agreement``: share of the map's banded pixels whose generated height falls in the
   band the map's G channel gives them, bands cut exactly as
   :func:`terrasketch.sketch.encoding.band_index` cuts them.
+* **Stroke obedience** (:func:`stroke_obedience`): does the terrain rise along a drawn ridge
+  and sink along a drawn valley? For each stroke pixel, the min-max normalised height is
+  compared with the mean of its ring 3..6 px away (ring pixels inside the map). ``*_share``
+  is the fraction of stroke pixels above (ridges) / below (valleys) their ring mean, and
+  ``*_contrast`` the mean signed difference (normalised height; positive = obeyed). Two
+  neighbourhood rules: ``one_band`` counts only stroke pixels whose 6 px disc lies in one
+  band (a band edge would tilt the ring), ``all`` counts every stroke pixel.
+* ``roughness``: mean absolute Laplacian (5-point) of the min-max normalised height; real
+  terrain has its own value, and the old model's hatching shows up as an excess.
+* Stage 1 (:func:`reconstruction_scores`): share of pixels decoded to their band (overall
+  and per band), and ridge / valley F1 of the decoded strokes (> 0.5) within 2 px.
 * :func:`summarise`: mean, median and a 95 % percentile-bootstrap interval of the mean.
 
 Usage::
@@ -283,10 +294,12 @@ def sketch_fidelity(pred, topo_map, pixel_size=None, tolerance_px: float | None 
 def band_agreement(pred, topo_map, bands: int = DEFAULT_BANDS) -> float:
     """Share of the map's banded pixels whose generated height lies in the map's band.
 
-    The generated height is min-max normalised over those pixels and cut into ``bands``
-    equal intervals by :func:`~terrasketch.sketch.encoding.band_index`; the map's bands come
-    from its G channel by :func:`~terrasketch.sketch.encoding.decode_bands`.  Pixels the map
-    leaves without a band (-1) are ignored; NaN when it has none.
+    The generated height is min-max normalised over those pixels and cut into as many
+    equal intervals as the map's bands span (``bands`` for a full map; 2 for a map drawn
+    in two adjacent greens, since a map's bands are relative to the terrain's range) by
+    :func:`~terrasketch.sketch.encoding.band_index`; the map's bands come from its G channel
+    by :func:`~terrasketch.sketch.encoding.decode_bands`.  Pixels the map leaves without a
+    band (-1) are ignored; NaN when it has none or only one band.
     """
     z = _as_2d(pred, "pred")
     m = _map(topo_map, z.shape)
@@ -294,8 +307,78 @@ def band_agreement(pred, topo_map, bands: int = DEFAULT_BANDS) -> float:
     banded = want >= 0
     if not banded.any():
         return float("nan")
-    got = band_index(np.asarray(z, dtype=np.float64), banded, bands)
+    low, high = int(want[banded].min()), int(want[banded].max())
+    if high == low:
+        return float("nan")
+    got = band_index(np.asarray(z, dtype=np.float64), banded, high - low + 1) + low
     return float(np.mean(got[banded] == want[banded]))
+
+
+#: Ring 3..6 px around a stroke pixel, and the 6 px disc of the one-band rule.
+RING_INNER, RING_OUTER = 3, 6
+_D2 = np.add.outer(np.arange(-RING_OUTER, RING_OUTER + 1) ** 2, np.arange(-RING_OUTER, RING_OUTER + 1) ** 2)
+_RING = ((_D2 >= RING_INNER ** 2) & (_D2 <= RING_OUTER ** 2)).astype(np.float64)
+_DISC6 = _D2 <= RING_OUTER ** 2
+
+
+def ring_difference(height) -> np.ndarray:
+    """Each pixel's normalised height minus the mean of its 3..6 px ring (inside the map)."""
+    h = minmax01(_as_2d(height, "height"))
+    num = ndimage.convolve(h, _RING, mode="constant")
+    den = ndimage.convolve(np.ones_like(h), _RING, mode="constant")
+    return h - num / np.maximum(den, 1e-12)
+
+
+def one_band_pixels(topo_map, bands: int = DEFAULT_BANDS) -> np.ndarray:
+    """Pixels whose 6 px disc lies in a single band of the map."""
+    b = decode_bands(np.asarray(topo_map)[..., BAND], bands)
+    return (ndimage.maximum_filter(b, footprint=_DISC6, mode="nearest")
+            == ndimage.minimum_filter(b, footprint=_DISC6, mode="nearest"))
+
+
+def stroke_obedience(pred, topo_map, bands: int = DEFAULT_BANDS) -> dict:
+    """Ridge and valley obedience of a terrain to a map's strokes (see the module docstring).
+
+    Keys ``{ridge,valley}_{share,contrast}_{one_band,all}``; NaN where the map has no such
+    stroke pixels (so the patch does not count for that number).
+    """
+    z = _as_2d(pred, "pred")
+    m = _map(topo_map, z.shape)
+    diff = ring_difference(z)
+    rules = {"one_band": one_band_pixels(m, bands), "all": np.ones(z.shape, bool)}
+    out = {}
+    for name, ch, sign in (("ridge", RIDGE, 1.0), ("valley", VALLEY, -1.0)):
+        stroke = m[..., ch] > 0
+        for rule, keep in rules.items():
+            sel = stroke & keep
+            c = sign * diff[sel]
+            out[f"{name}_share_{rule}"] = float(np.mean(c > 0)) if sel.any() else float("nan")
+            out[f"{name}_contrast_{rule}"] = float(c.mean()) if sel.any() else float("nan")
+    return out
+
+
+def roughness(height) -> float:
+    """Mean |Laplacian| of the min-max normalised height (5-point stencil, edges repeated)."""
+    return float(np.abs(ndimage.laplace(minmax01(_as_2d(height, "height")), mode="nearest")).mean())
+
+
+def reconstruction_scores(decoded_map, topo_map, bands: int = DEFAULT_BANDS,
+                          tolerance_px: float = 2.0) -> dict:
+    """How well a decoded (reconstructed) map keeps its input: ``band_accuracy`` (share of
+    pixels decoded to their band), ``band_<k>_pixels`` / ``band_<k>_correct`` (counts per
+    band, to pool over patches), and ``ridge_f1`` / ``valley_f1`` of strokes within
+    ``tolerance_px`` (1.0 when neither has strokes)."""
+    rec, m = np.asarray(decoded_map), np.asarray(topo_map)
+    want, got = decode_bands(m[..., BAND], bands), decode_bands(rec[..., BAND], bands)
+    banded = want >= 0
+    out = {"band_accuracy": float(np.mean(got[banded] == want[banded])) if banded.any() else float("nan")}
+    for k in range(bands):
+        sel = want == k
+        out[f"band_{k}_pixels"] = int(sel.sum())
+        out[f"band_{k}_correct"] = int((got[sel] == k).sum())
+    for name, ch in (("ridge", RIDGE), ("valley", VALLEY)):
+        out[f"{name}_f1"] = stroke_scores(rec[..., ch] > 127, m[..., ch] > 0, tolerance_px)["f1"]
+    return out
 
 
 # ----------------------------------------------------------------------------- one patch
@@ -310,8 +393,10 @@ def patch_metrics(pred01, true_m, topo_map, pixel_size, bands: int = DEFAULT_BAN
     pred01, true_m = _pair(pred01, true_m)
     pred_m = pred_in_metres(pred01, true_m)
     fid = sketch_fidelity(pred_m, topo_map, pixel_size, tolerance_px)
+    mse = mse_255(pred01, true_m)
     row = {
-        "mse_255": mse_255(pred01, true_m),
+        "rmse_255": math.sqrt(mse),
+        "mse_255": mse,
         "mse_paper": mse_paper_protocol(pred01, true_m),
         "rmse_m": rmse(pred_m, true_m),
         "mae_m": mae(pred_m, true_m),
@@ -321,6 +406,8 @@ def patch_metrics(pred01, true_m, topo_map, pixel_size, bands: int = DEFAULT_BAN
     row.update({k: v for k, v in fid.items() if k != "f1"})
     row["sketch_f1"] = fid["f1"]
     row["band_agreement"] = band_agreement(pred01, topo_map, bands)
+    row.update(stroke_obedience(pred01, topo_map, bands))
+    row["roughness"] = roughness(pred01)
     return row
 
 

@@ -1,10 +1,13 @@
 """Evaluating one model on a dataset split: per-patch metrics, summaries, and the latent studies.
 
 ``evaluate_model`` generates every patch of the split from its map (z = mu) and scores it
-against the true DEM with :func:`terrasketch.evaluate.metrics.patch_metrics`.
+against the true DEM with :func:`terrasketch.evaluate.metrics.patch_metrics`; for models
+that reconstruct the map (stage 1), the reconstruction is scored against the input too
+(:func:`terrasketch.evaluate.metrics.reconstruction_scores`, prefixed ``s1_``).
 ``variant_study`` measures diversity (mean pairwise RMSE among n variants, in 0..1 heights)
-against fidelity (their sketch F1) for a few temperatures; ``interpolation_study`` measures
-how evenly the terrain changes along g and how well the endpoints match decode(mu).
+against fidelity (their sketch F1 and band agreement) for a few temperatures;
+``interpolation_study`` measures how evenly the terrain changes along g, how well the
+endpoints match ``generate``, and how many decoded strokes survive half-way.
 """
 
 from __future__ import annotations
@@ -20,8 +23,10 @@ from tqdm import tqdm
 from terrasketch.atomic import write_bytes, write_json
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.evaluate.metrics import (minmax01, patch_metrics, sketch_fidelity, summarise,
-                                          summarise_table)
+from terrasketch.evaluate.metrics import (band_agreement, minmax01, patch_metrics,
+                                          reconstruction_scores, roughness, sketch_fidelity,
+                                          stroke_obedience, summarise, summarise_table)
+from terrasketch.sketch.encoding import RIDGE, VALLEY
 
 
 def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list[str] | None = None,
@@ -41,58 +46,82 @@ def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list
         for k in range(0, len(recs), batch):
             chunk = recs[k:k + batch]
             pairs = [store.pair(r) for r in chunk]
-            heights = pipe.heights([m for m, _ in pairs])
-            for rec, (topo, true_m), pred in zip(chunk, pairs, heights):
+            heights, recons = pipe.heights([m for m, _ in pairs], reconstructions=True)
+            for rec, (topo, true_m), pred, recon in zip(chunk, pairs, heights, recons):
                 px = tuple(rec["pixel_size_m"]) if rec.get("pixel_size_m") else (1.0, 1.0)
                 row = dict(source=rec["source"], shard=rec["shard"], index=rec["index"],
                            window=" ".join(map(str, rec["window"])),
                            elevation_min=rec["elevation_min"], elevation_max=rec["elevation_max"])
                 row.update(patch_metrics(pred, true_m, topo, px, bands=bands))
+                # the real terrain under the same rules: what obedience and roughness should be
+                row.update({f"real_{k}": v for k, v in stroke_obedience(true_m, topo, bands).items()
+                            if "_share_" in k})
+                row["real_roughness"] = roughness(true_m)
+                if recon is not None:
+                    row.update({f"s1_{k}": v for k, v in reconstruction_scores(recon, topo, bands).items()})
                 rows.append(row)
                 bar.update(1)
     return rows
 
 
-def variant_study(pipe, dataset, split: str = "test", temperatures=(0.0, 0.5, 1.0, 1.5, 2.0),
-                  n: int = 4, maps: int = 12, seed: int = 0) -> list[dict]:
+def variant_study(pipe, dataset, split: str = "test", temperatures=(0.5, 1.0, 1.5),
+                  n: int = 6, maps: int = 12, seed: int = 0) -> list[dict]:
+    """Per temperature: diversity (mean pairwise RMSE of the ``n`` variants of a map, 0..1
+    heights) and each variant's sketch F1 and band agreement, over ``maps`` test maps."""
     store = DatasetStore(dataset)
     recs = store.records(split)
     pick = np.random.default_rng(seed).choice(len(recs), size=min(maps, len(recs)), replace=False)
     out = []
     for t in temperatures:
-        div, f1 = [], []
+        div, f1, band = [], [], []
         for j, i in enumerate(sorted(pick)):
             topo, _ = store.pair(recs[i])
-            vs = pipe.variants(topo, n, temperature=t, seed=seed + j)
+            vs = pipe.variants(topo, n, temperature=t, seed=seed + 100 * j)
             hs = [minmax01(v.height) for v in vs]
             div.append(np.mean([np.sqrt(np.mean((a - b) ** 2)) for a, b in itertools.combinations(hs, 2)]))
             f1.append(np.mean([sketch_fidelity(h, topo)["f1"] for h in hs]))
-        out.append(dict(temperature=t, diversity_rmse01=summarise(div), sketch_f1=summarise(f1)))
+            band.append(np.mean([band_agreement(h, topo) for h in hs]))
+        out.append(dict(temperature=t, variants=n, diversity_rmse01=summarise(div), sketch_f1=summarise(f1),
+                        band_agreement=summarise(band)))
     return out
+
+
+def _strokes(result) -> int:
+    rec = result.reconstruction
+    return int(((rec[..., RIDGE] > 127) | (rec[..., VALLEY] > 127)).sum()) if rec is not None else -1
 
 
 def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, steps: int = 11,
                         seed: int = 0) -> dict:
     """Per pair: the RMSE (0..1 heights) between consecutive frames along g; evenness is the
-    largest step over the mean step (1 = perfectly even), and the endpoint error is the
-    largest difference between the g=1 / g=0 frames and decode(mu) of A / B."""
+    largest step over the mean step (1 = perfectly even); the endpoint error is the largest
+    difference between the g=1 / g=0 frames and ``generate`` of A / B; the stroke ratio is
+    the decoded stroke pixels (> 0.5) half-way over the endpoints' mean (models that decode
+    a map only)."""
     store = DatasetStore(dataset)
     recs = store.records(split)
     rng = np.random.default_rng(seed)
     gammas = np.linspace(1.0, 0.0, steps)
-    ratios, endpoint = [], []
+    ratios, endpoint, strokes = [], [], []
     for _ in range(pairs):
         i, j = rng.choice(len(recs), size=2, replace=False)
         a, _ = store.pair(recs[i])
         b, _ = store.pair(recs[j])
-        frames = [f.height for f in pipe.interpolate(a, b, gammas)]
+        res = pipe.interpolate(a, b, list(gammas) + [0.5])
+        frames = [f.height for f in res[:-1]]
         stepsz = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
         ratios.append(max(stepsz) / max(np.mean(stepsz), 1e-12))
         ea = np.abs(frames[0] - pipe.generate(a).height).max()
         eb = np.abs(frames[-1] - pipe.generate(b).height).max()
         endpoint.append(max(ea, eb))
-    return dict(steps=steps, pairs=pairs, max_over_mean_step=summarise(ratios),
-                endpoint_max_abs_error=float(max(endpoint)))
+        ends = (_strokes(res[0]) + _strokes(res[-2])) / 2
+        if ends > 0:
+            strokes.append(_strokes(res[-1]) / ends)
+    out = dict(steps=steps, pairs=pairs, max_over_mean_step=summarise(ratios),
+               endpoint_max_abs_error=float(max(endpoint)))
+    if strokes:
+        out["midway_stroke_ratio"] = summarise(strokes)
+    return out
 
 
 def write_rows(path: Path, rows: list[dict]) -> None:
@@ -103,14 +132,29 @@ def write_rows(path: Path, rows: list[dict]) -> None:
     write_bytes(path, buf.getvalue().encode())
 
 
+def stage1_summary(rows: list[dict], bands: int) -> dict | None:
+    """Stage-1 reconstruction pooled over patches: pixel accuracy overall and per band."""
+    if not rows or "s1_band_0_pixels" not in rows[0]:
+        return None
+    pixels = [sum(r[f"s1_band_{k}_pixels"] for r in rows) for k in range(bands)]
+    correct = [sum(r[f"s1_band_{k}_correct"] for r in rows) for k in range(bands)]
+    return {"band_accuracy": sum(correct) / max(sum(pixels), 1),
+            "per_band_accuracy": [c / p if p else None for c, p in zip(correct, pixels)],
+            "band_pixels": pixels}
+
+
 def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bool = True,
-                progress: bool = True, limit: int | None = None) -> dict:
-    """``patches.csv`` and ``summary.json`` (+ the latent studies) in ``out``."""
+                progress: bool = True, limit: int | None = None, handdrawn: bool = False) -> dict:
+    """``patches.csv`` and ``summary.json`` (+ the latent studies, + the hand-drawn
+    protocol's ``handdrawn.json`` and ``handdrawn.png``) in ``out``."""
     out = Path(out)
     rows = evaluate_model(pipe, dataset, split, limit=limit, progress=progress)
     write_rows(out / "patches.csv", rows)
-    summary = {"model": pipe.folder.name if pipe.folder else None, "kind": pipe.kind, "split": split, "patches": len(rows),
-               "metrics": summarise_table(rows)}
+    summary = {"model": pipe.folder.name if pipe.folder else pipe.kind, "kind": pipe.kind, "split": split,
+               "patches": len(rows), "metrics": summarise_table(rows)}
+    s1 = stage1_summary(rows, pipe.bands)
+    if s1:
+        summary["stage1"] = s1
     by_source = {}
     for src in sorted({r["source"] for r in rows}):
         by_source[src] = summarise_table([r for r in rows if r["source"] == src])
@@ -118,5 +162,12 @@ def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bo
     if studies and pipe.latent:  # a latent space to sample and walk
         summary["variants"] = variant_study(pipe, dataset, split)
         summary["interpolation"] = interpolation_study(pipe, dataset, split)
+    if handdrawn:
+        from terrasketch.evaluate.handdrawn import evaluate_handdrawn, protocol_picture
+        hd = evaluate_handdrawn(pipe, dataset, split, limit=limit, progress=progress)
+        write_json(out / "handdrawn.json", hd)
+        protocol_picture(pipe, dataset, out / "handdrawn.png", split)
+        summary["handdrawn"] = {c: {k: v["mean"] for k, v in t.items()} for c, t in hd["cases"].items()}
+        summary["single_strokes"] = hd["single_strokes"]
     write_json(out / "summary.json", summary)
     return summary

@@ -4,21 +4,21 @@
 |---|---|
 | ``spatial`` | the default: spatial-latent VAE + band-placing cGAN (:mod:`.spatial`) |
 | ``vae_cgan``, ``tsynthnet``, ``only_vae``, ``two_vaes`` | the paper's method and rows (:mod:`.paper`) |
-| ``contour``, ``band_blur`` | classical surfaces, no training (:mod:`.classical`) |
+| ``contour``, ``band_blur``, ``contour_strokes`` | classical surfaces, no training (:mod:`.classical`) |
 """
 
 from __future__ import annotations
 
 from terrasketch.errors import TerrasketchError
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig
-from terrasketch.kinds.classical import BandBlur, Contour
+from terrasketch.kinds.classical import BandBlur, Contour, ContourStrokes
 from terrasketch.kinds.paper import OnlyVAE, TSynthNet, TwoVAEs, VAECGAN
 from terrasketch.kinds.spatial import SpatialKind
 
 KINDS: dict[str, type[Kind]] = {k.name: k for k in (SpatialKind, VAECGAN, TSynthNet, OnlyVAE, TwoVAEs,
-                                                   Contour, BandBlur)}
+                                                   Contour, BandBlur, ContourStrokes)}
 #: Kinds that need no weights: ``from_pretrained(name)`` builds them.
-BUILTIN = ("contour", "band_blur")
+BUILTIN = ("contour", "band_blur", "contour_strokes")
 
 
 def get_kind(name: str) -> type[Kind]:

@@ -128,6 +128,17 @@ class Runtime:
         """(heights, reconstructed maps N x H x W x 3 uint8 or None) of latents."""
         raise TerrasketchError(f"this model ({self.info.get('kind')}) has no latent space to decode")
 
+    def blend(self, z_a: torch.Tensor, z_b: torch.Tensor, g: float) -> tuple[torch.Tensor, np.ndarray | None]:
+        """The terrain of ``z = g*z_a + (1-g)*z_b`` (interpolation; kinds may carry more
+        than z along the blend)."""
+        return self.decode(g * z_a + (1 - g) * z_b)
+
+    def finish(self, height: np.ndarray, recon: np.ndarray | None) -> np.ndarray:
+        """A cropped terrain to exactly 0..1 (float32): min-max normalisation by default."""
+        h = np.asarray(height, np.float64)
+        lo, hi = float(h.min()), float(h.max())
+        return ((h - lo) / (hi - lo) if hi > lo else np.zeros_like(h)).astype(np.float32)
+
     def tensor(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
         """Maps as a ``N x 3 x H x W`` float tensor in 0..1 on the model's device."""
         x = torch.from_numpy(np.stack(maps).astype(np.float32) / 255.0).permute(0, 3, 1, 2)

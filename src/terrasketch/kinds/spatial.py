@@ -34,12 +34,12 @@ from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
 from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
-                                               DemEncoderConfig)
+                                               DemEncoderConfig, decoded_band)
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
-from terrasketch.sketch.contour import contour_fraction
-from terrasketch.sketch.drawing import canonical_map
-from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_levels
+from terrasketch.sketch.contour import carve_strokes, contour_fraction
+from terrasketch.sketch.drawing import canonical_map, stroke_width
+from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_levels, decode_bands
 
 #: Maps are padded to a multiple of this before the networks (the generator's 2**levels).
 MULTIPLE = 16
@@ -65,7 +65,7 @@ class SpatialVAEStage(StageConfig):
 
 @dataclass
 class SpatialGANStage(StageConfig):
-    width: int = 16
+    width: int = 8
     levels: int = 4
     z_channels: int = 4
     use_contour: bool = True
@@ -78,9 +78,11 @@ class SpatialGANStage(StageConfig):
     epochs: int = 40
     l1_weight: float = 100.0
     adv_weight: float = 1.0
-    kl_weight: float = 0.02
+    kl_weight: float = 0.002
     #: extra L1 weight on pixels within 2 px of a drawn stroke (1 + stroke_weight there)
-    stroke_weight: float = 1.0
+    stroke_weight: float = 3.0
+    #: how firmly the burnt-in strokes hold against the learned residual (0..1)
+    stroke_lock: float = 1.0
     ema: float = 0.999
     augment: bool = True
 
@@ -94,10 +96,14 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
     return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
 
 
-def fractions(soft: torch.Tensor, bands: int) -> torch.Tensor:
-    """Contour-interpolation fraction of each pixel in its decoded band, ``B x 1 x H x W``."""
+def fractions(soft: torch.Tensor, bands: int, width: float) -> torch.Tensor:
+    """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
+    decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
+    px wide) and the carving's weight."""
     idx = soft[:, :bands].argmax(1).cpu().numpy()
-    out = np.stack([contour_fraction(b, bands) for b in idx])[:, None]
+    strokes = (soft[:, bands:] > 0.5).cpu().numpy()
+    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True))
+                    for b, s in zip(idx, strokes)])
     return torch.from_numpy(out).to(soft.device, soft.dtype)
 
 
@@ -133,7 +139,7 @@ class SpatialKind(Kind):
         c = self.cfg
         g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
                                               width=c.gan.width, levels=c.gan.levels,
-                                              use_contour=c.gan.use_contour))
+                                              use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.vae.factor)),
@@ -229,7 +235,7 @@ class SpatialKind(Kind):
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
-        return soft, fractions(soft, 4)
+        return soft, fractions(soft, 4, stroke_width(self.cfg.image_size))
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
         c = self.cfg.gan
@@ -276,7 +282,7 @@ class SpatialKind(Kind):
             gen = None
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
-                frac = fractions(soft, 4)
+                frac = fractions(soft, 4, stroke_width(self.cfg.image_size))
                 z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels), *latent_shape(soft.shape[-2:], self.cfg.vae.factor),
                                 device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
@@ -358,8 +364,8 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         for p, flag in zip(d.parameters(), flags):
             p.requires_grad_(flag)
     return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
-            "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean()), "g_kl": float(kl),
-            "g_loss": float(g_loss)}
+            "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
+            "g_loss": float(g_loss.detach())}
 
 
 # ---------------------------------------------------------------------- inference
@@ -396,15 +402,69 @@ class SpatialRuntime(Runtime):
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
     @torch.inference_mode()
-    def decode(self, z):
-        """Heights and reconstructed maps of latents, at the padded size (the pipeline crops)."""
+    def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None):
+        """Heights and reconstructed maps of latents, at the padded size (the pipeline crops).
+        ``fraction`` and ``band`` override the decoded map's starting surface and bands
+        (see :meth:`blend`)."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         v = z[:, self.map_channels:] if self.v_channels else None
-        frac = fractions(soft, self.bands) if self.generator.config.use_contour else None
-        h = self.generator(soft, frac, v)[:, 0]
+        if fraction is None and self.generator.config.use_contour:
+            fraction = fractions(soft, self.bands, stroke_width(self.size))
+        h = self.generator(soft, fraction, v, band)[:, 0]
         recon = soft_to_map(soft, self.bands).permute(0, 2, 3, 1).cpu().numpy()
         return h, (recon * 255).round().astype(np.uint8)
 
+    @torch.inference_mode()
+    def blend(self, z_a, z_b, g):
+        """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
+        alongside: taken from the half-way map itself they would jump where a pixel's band
+        flips, and the terrain with them; blended, the frames change evenly. The endpoints
+        are exact (they are ``decode`` of each latent)."""
+        if g in (0.0, 1.0):
+            return self.decode(z_a if g == 1.0 else z_b)
+        ends = []
+        for z in (z_a, z_b):
+            soft = self.vae.decode_map(z[:, :self.map_channels])
+            frac = fractions(soft, self.bands, stroke_width(self.size)) if self.generator.config.use_contour else None
+            ends.append((frac, decoded_band(soft, self.bands)))
+        (f_a, k_a), (f_b, k_b) = ends
+        frac = None if f_a is None else g * f_a + (1 - g) * f_b
+        return self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b)
+
+
+    def finish(self, height, recon):
+        """Band space to exactly 0..1 without moving any pixel out of its band (see
+        :func:`band_space_to_unit`); the bands are those the terrain was placed in."""
+        return band_space_to_unit(height, decode_bands(recon[..., BAND], self.bands), self.bands)
+
 
 SpatialKind.runtime_class = SpatialRuntime
+
+
+def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> np.ndarray:
+    """Heights placed in bands (band k in [k/K, (k+1)/K]) to a terrain spanning exactly 0..1.
+
+    The bands present span the terrain's range, so the span of the lowest to the highest
+    band present is first mapped onto 0..1 (a map drawn in two greens covers the whole
+    range). Then only the lowest and the highest band are stretched, linearly, so that the
+    lowest pixel lands at 0 and the highest at 1: every band edge stays where it was, so no
+    pixel leaves its band (a plain min-max normalisation would move them all).
+    """
+    h = np.asarray(height, np.float64)
+    b = np.asarray(band_idx)
+    lo_b, hi_b = (int(b.min()), int(b.max())) if (b >= 0).any() else (0, bands - 1)
+    n = hi_b - lo_b + 1
+    h = (h - lo_b / bands) * bands / n
+    lo_edge, hi_edge = 1.0 / n, 1.0 - 1.0 / n
+    mn, mx = float(h.min()), float(h.max())
+    out = h.copy()
+    if n == 1:   # one band: the band is the whole range
+        return (((h - mn) / (mx - mn)) if mx > mn else np.zeros_like(h)).astype(np.float32)
+    top, bottom = h > hi_edge, h < lo_edge
+    if mx > hi_edge:
+        out[top] = hi_edge + (h[top] - hi_edge) * (1.0 - hi_edge) / (mx - hi_edge)
+    if mn < lo_edge:
+        out[bottom] = lo_edge - (lo_edge - h[bottom]) * lo_edge / (lo_edge - mn)
+    lo, hi = float(out.min()), float(out.max())   # exact ends (terrains that stay off an end)
+    return ((out - lo) / (hi - lo) if hi > lo else np.zeros_like(out)).astype(np.float32)
 

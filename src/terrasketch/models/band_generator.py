@@ -6,13 +6,19 @@
 ``[k/K, (k+1)/K]`` of the terrain's range. The generator never has to learn that: it
 predicts a logit ``r`` per pixel and the height is
 
-    h = (E[k] + sigmoid(logit(t) + r)) / K
+    h = (k + sigmoid(logit(t) + r)) / K
 
-where ``E[k]`` is the expected band under the decoded band probabilities (the band itself
-for a crisp map; a smooth blend along an interpolation) and ``t`` is the pixel's
-contour-interpolation fraction inside its band (:mod:`terrasketch.sketch.contour`), a
-classical starting surface the network corrects. With ``r = 0`` the generator *is*
-contour interpolation; band edges stay continuous because ``t`` is 0 or 1 there.
+where ``k`` is the pixel's decoded band (the most likely one; an interpolation passes a
+blend of its endpoints' bands instead) and ``t`` its starting position inside the band:
+contour interpolation with the strokes burnt in (:mod:`terrasketch.sketch.contour`), a
+classical surface the network corrects. With ``r = 0`` the generator *is* that surface;
+band edges stay continuous because ``t`` is 0 or 1 there.
+
+**Strokes hold.** Near a drawn stroke the starting surface is the stroke burnt in, and the
+residual is damped there: ``r * (1 - stroke_lock * w)``, ``w`` the carving's weight (1 on
+the stroke, fading over a few pixels). A network trained for L1 alone learns to fill drawn
+valleys back in towards the shallow ones of real terrain, and the drainage then stops
+following the drawing; locked, every drawn valley stays a channel and every ridge a crest.
 
 **Inputs**: the soft map (band probabilities, ridge and valley probabilities), ``t``, and
 the variation latent ``v`` (``z_channels`` per latent cell), upsampled bilinearly. Encoder
@@ -49,9 +55,12 @@ class BandGeneratorConfig:
     width: int = 16             # channels of the outermost level; inner levels 2x, 4x, 8x (capped)
     levels: int = 4
     use_contour: bool = True
+    #: how firmly the carved strokes hold against the residual (0: not at all, 1: fully)
+    stroke_lock: float = 0.0
     leaky_slope: float = 0.2
 
     def __post_init__(self) -> None:
+        require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.levels >= 1, f"levels must be at least 1, not {self.levels}")
         require(self.image_size % 2 ** self.levels == 0,
                 f"image_size {self.image_size} must be a multiple of 2**levels = {2 ** self.levels}")
@@ -76,10 +85,9 @@ def _cbl(cin: int, cout: int, slope: float) -> nn.Sequential:
                          nn.LeakyReLU(slope))
 
 
-def expected_band(soft: torch.Tensor, bands: int) -> torch.Tensor:
-    """``B x 1 x H x W``: the expected band index under the soft map's band probabilities."""
-    k = torch.arange(bands, dtype=soft.dtype, device=soft.device).view(1, bands, 1, 1)
-    return (soft[:, :bands] * k).sum(1, keepdim=True)
+def decoded_band(soft: torch.Tensor, bands: int) -> torch.Tensor:
+    """``B x 1 x H x W``: each pixel's most likely band under the soft map, as a float."""
+    return soft[:, :bands].argmax(1, keepdim=True).to(soft.dtype)
 
 
 class BandGenerator(nn.Module):
@@ -106,7 +114,7 @@ class BandGenerator(nn.Module):
 
     def residual(self, soft: torch.Tensor, fraction: torch.Tensor | None,
                  v: torch.Tensor | None) -> torch.Tensor:
-        """The network's logit ``r`` (``B x 1 x H x W``)."""
+        """The network's logit ``r`` (``B x 1 x H x W``); ``fraction`` is the guide's first channel."""
         c = self.config
         m = 2 ** c.levels
         if soft.ndim != 4 or soft.shape[1] != c.map_channels or soft.shape[-1] % m or soft.shape[-2] % m:
@@ -114,7 +122,7 @@ class BandGenerator(nn.Module):
                              f"and W multiples of {m}, got {tuple(soft.shape)}")
         parts = [soft]
         if c.use_contour:
-            parts.append(fraction)
+            parts.append(fraction[:, :1])
         if c.z_channels:
             parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False))
         h = self.inc(torch.cat(parts, 1))
@@ -127,15 +135,21 @@ class BandGenerator(nn.Module):
             h = self.ups[i](h if i == c.levels - 1 else torch.cat([h, skips[i + 1]], 1))
         return self.out(torch.cat([h, skips[0]], 1))
 
-    def forward(self, soft: torch.Tensor, fraction: torch.Tensor | None = None,
-                v: torch.Tensor | None = None) -> torch.Tensor:
+    def forward(self, soft: torch.Tensor, guide: torch.Tensor | None = None,
+                v: torch.Tensor | None = None, band: torch.Tensor | None = None) -> torch.Tensor:
+        """Heights 0..1 (``B x 1 x H x W``). ``guide``: the starting fraction ``t`` and the
+        strokes' weight ``w`` (``B x 2 x H x W``; ``w`` may be left out); ``band`` overrides
+        the decoded band (``B x 1 x H x W``)."""
         c = self.config
         if c.use_contour:
-            base = torch.logit(fraction.clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
+            base = torch.logit(guide[:, :1].clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
         else:
             base = torch.zeros_like(soft[:, :1])
-        r = self.residual(soft, fraction, v)
-        return (expected_band(soft, c.bands) + torch.sigmoid(base + r)) / c.bands
+        r = self.residual(soft, guide, v)
+        if c.stroke_lock and guide is not None and guide.shape[1] > 1:
+            r = r * (1 - c.stroke_lock * guide[:, 1:2])
+        k = decoded_band(soft, c.bands) if band is None else band
+        return (k + torch.sigmoid(base + r)) / c.bands
 
 
 @dataclass

@@ -10,6 +10,12 @@
 * :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
   interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
   kind ``contour``).
+* :func:`carve_strokes`: the fraction with the drawn strokes burnt in, the way GIS "stream
+  burning" forces drainage along mapped rivers: near a valley stroke the fraction is scaled
+  down towards ``depth`` times itself, near a ridge its distance to the band's top likewise
+  (a Gaussian of the distance to the stroke, sigma ``width`` px). Heights stay inside their
+  band, and a valley still falls along its length as the fraction does. The default
+  model's generator starts from this surface; ``contour_strokes`` scores it alone.
 * :func:`band_blur_surface`: each pixel at its band's midpoint ``(k + 0.5) / K``, blurred
   (Gaussian, sigma ``blur_fraction`` of the map's size): the simplest stroke-blind floor.
 
@@ -69,10 +75,38 @@ def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
     return out
 
 
+#: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke.
+CARVE_DEPTH = 0.3
+
+
+def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
+                  depth: float = CARVE_DEPTH, with_weight: bool = False):
+    """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
+    With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance)."""
+    t = np.asarray(fraction, np.float64)
+    weight = np.zeros(t.shape)
+    if valleys.any():
+        w = np.exp(-ndimage.distance_transform_edt(~valleys) ** 2 / (2.0 * width ** 2))
+        t = t * (1.0 - (1.0 - depth) * w)
+        weight = np.maximum(weight, w)
+    if ridges.any():
+        w = np.exp(-ndimage.distance_transform_edt(~ridges) ** 2 / (2.0 * width ** 2))
+        t = 1.0 - (1.0 - t) * (1.0 - (1.0 - depth) * w)
+        weight = np.maximum(weight, w)
+    return (t.astype(np.float32), weight.astype(np.float32)) if with_weight else t.astype(np.float32)
+
+
 def contour_surface(bands: np.ndarray, k: int) -> np.ndarray:
     """Contour interpolation of a band-index map: heights 0..1, float32."""
     b = fill_unset(np.asarray(bands))
     return ((b + contour_fraction(b, k)) / k).astype(np.float32)
+
+
+def carved_surface(bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
+                   width: float) -> np.ndarray:
+    """Contour interpolation with the strokes burnt in: heights 0..1, float32."""
+    b = fill_unset(np.asarray(bands))
+    return ((b + carve_strokes(contour_fraction(b, k), ridges, valleys, width)) / k).astype(np.float32)
 
 
 def band_blur_surface(bands: np.ndarray, k: int, blur_fraction: float = BLUR_FRACTION) -> np.ndarray:

@@ -99,9 +99,13 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
     return out
 
 
+def stroke_width(patch: int, params: LineParams = LineParams()) -> int:
+    """Pixels a stroke is wide in a training patch of ``patch`` px (2 at 128)."""
+    return max(1, round(params.stroke_fraction * patch))
+
+
 def canonical_map(topo: np.ndarray, patch: int, bands: int = DEFAULT_BANDS,
                   params: LineParams = LineParams()) -> np.ndarray:
     """The map at its own size and scale, as a model trained on ``patch`` px patches reads
     it: bands snapped, strokes redrawn at the width they have in a training patch."""
-    return resize_map(topo, topo.shape[:2], bands, params,
-                      stroke_width=max(1, round(params.stroke_fraction * patch)))
+    return resize_map(topo, topo.shape[:2], bands, params, stroke_width=stroke_width(patch, params))

@@ -190,9 +190,7 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
         history = {s: [] for s in kind.stages}
         if resume:
             state = load_state(run_dir)
-            if state["config"] != cfg.to_dict():
-                raise TerrasketchError(f"{run_dir} was started with another config; resume with "
-                                       "the same config or use another --out")
+            _check_resumable(state, cfg, kind.stages, run_dir)
             for name, mod in nets.items():
                 mod.load_state_dict(state["models"][name])
             for name in opts:
@@ -269,6 +267,20 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
     finally:
         if started_dist:
             dist.destroy_process_group()
+
+
+def _check_resumable(state: dict, cfg: TrainConfig, stages, run_dir: Path) -> None:
+    """A run resumes with the config it was started with; only the sections of stages that
+    have not started yet may differ (so stage 2 can still be tuned while stage 1 trains)."""
+    old, new = dict(state["config"]), cfg.to_dict()
+    for s in stages:
+        if not state["history"].get(s):
+            old.pop(s, None)
+            new.pop(s, None)
+    if old != new:
+        keys = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k))
+        raise TerrasketchError(f"{run_dir} was started with another config ({', '.join(keys)} differ); "
+                               "resume with the same config or use another --out")
 
 
 def _cpu(obj):

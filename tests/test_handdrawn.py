@@ -1,0 +1,138 @@
+"""Classical surfaces, hand-drawn perturbations, augmentation and the hand-drawn protocol."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from terrasketch.data.augment import AugmentParams, SketchDataset, augment_pair
+from terrasketch.data.store import DatasetStore
+from terrasketch.evaluate.metrics import band_agreement, minmax01
+from terrasketch.sketch import handdrawn as hd
+from terrasketch.sketch.contour import (band_blur_surface, carve_strokes, carved_surface,
+                                        contour_fraction, contour_surface)
+from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_index, decode_bands
+
+
+@pytest.fixture(scope="module")
+def real(tiny_dataset):
+    store = DatasetStore(tiny_dataset)
+    topo, elev = store.pair(store.records("train")[0])
+    return topo, minmax01(elev).astype(np.float32)
+
+
+def test_contour_surface_keeps_every_pixel_in_its_band(real):
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    for surface in (contour_surface(b, 4),
+                    carved_surface(b, topo[..., RIDGE] > 0, topo[..., VALLEY] > 0, 4, 2.0)):
+        assert surface.dtype == np.float32
+        assert ((surface >= b / 4 - 1e-6) & (surface <= (b + 1) / 4 + 1e-6)).all()
+    f = contour_fraction(b, 4)
+    assert f.min() >= 0 and f.max() <= 1 and f.std() > 0.1
+    assert (contour_fraction(np.full((16, 16), 2, np.int8), 4) == 0.5).all()   # one band: mid-band
+
+
+def test_contour_fraction_of_a_ramp_is_linear():
+    b = np.repeat((np.arange(40)[None, :] // 10).astype(np.int8), 5, 0)   # four 10 px bands
+    h = contour_surface(b, 4)[2]
+    inner = h[10:30]   # the two middle bands interpolate between their edges
+    assert np.all(np.diff(inner) > 0)
+
+
+def test_carving_lowers_valleys_and_raises_ridges():
+    t = np.full((32, 32), 0.5, np.float32)
+    v = np.zeros((32, 32), bool)
+    v[:, 10] = True
+    r = np.zeros((32, 32), bool)
+    r[:, 22] = True
+    c = carve_strokes(t, r, v, 2.0)
+    assert c[:, 10].max() < 0.2 and c[:, 22].min() > 0.8 and abs(c[0, 16] - 0.5) < 0.05
+    assert c.min() >= 0 and c.max() <= 1
+
+
+def test_band_blur_is_stroke_blind_and_smooth(real):
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    s = band_blur_surface(b, 4)
+    assert np.abs(np.diff(s, axis=1)).max() < 0.1
+
+
+def test_rebanding_describes_the_same_dem(real):
+    topo, dem01 = real
+    for count, offset in ((1, 2), (2, 1), (3, 0), (4, 0)):
+        b = hd.reband(dem01, 4, count, offset)
+        assert b.min() >= offset and b.max() <= offset + count - 1
+        target = hd.band_space(dem01, 4, count, offset)
+        np.testing.assert_allclose(minmax01(target), dem01, atol=1e-5)
+        assert ((target >= b / 4 - 1e-6) & (target <= (b + 1) / 4 + 1e-6)).all()   # in band
+    np.testing.assert_array_equal(hd.reband(dem01, 4, 4, 0), band_index(dem01, np.ones(dem01.shape, bool)))
+
+
+def test_perturbations_change_what_they_say(real):
+    topo, _ = real
+    rng = np.random.default_rng(0)
+    r = topo[..., RIDGE] > 0
+    b = decode_bands(topo[..., BAND])
+    assert hd.thin(r).sum() < r.sum() and hd.thicken(r, 5).sum() > r.sum()
+    _, n = ndimage.label(r, np.ones((3, 3)))
+    _, n_dropped = ndimage.label(hd.drop_strokes(r, 1.0, rng), np.ones((3, 3)))
+    assert n > 0 and n_dropped == 0
+    one_r, one_v = hd.keep_one_stroke(r, topo[..., VALLEY] > 0, rng)
+    assert ndimage.label(one_r | one_v, np.ones((3, 3)))[1] == 1
+    moved = hd.jitter(r, 2.0, rng)
+    assert moved.any() and not np.array_equal(moved, r)
+    blob = hd.blob_bands(b, 4, 3.0)
+    assert set(np.unique(blob)) <= set(np.unique(b)) and (blob != b).mean() < 0.3
+
+
+def test_augmented_pairs_are_valid_and_repeatable(tiny_dataset):
+    ds = SketchDataset(tiny_dataset, "train", AugmentParams(p_reband=0.5, p_single=0.2, p_blob=0.5, p_drop=0.5))
+    ds.reseed(3)
+    a = [ds[i] for i in range(len(ds))]
+    ds.reseed(3)
+    b = [ds[i] for i in range(len(ds))]
+    assert all(all(np.array_equal(x, y) for x, y in zip(p, q)) for p, q in zip(a, b))
+    weights = {float(w) for _, _, w in a}
+    assert 1.0 in weights and len(weights) > 1   # some maps were rebanded
+    for m, d, w in a:
+        bands = decode_bands((m[BAND].numpy() * 255).round().astype(np.uint8))
+        assert (bands >= 0).all()
+        assert 0 <= float(d.min()) and float(d.max()) <= 1 + 1e-6
+    val = SketchDataset(tiny_dataset, "val")
+    m, d, w = val[0]
+    assert float(w) == 1.0 and float(d.min()) == 0.0 and float(d.max()) == pytest.approx(1.0)
+
+
+def test_augment_pair_single_stroke_case(real):
+    topo, dem01 = real
+    out, target, weight = augment_pair(topo, dem01, 4, AugmentParams(p_single=1.0, p_drop=0.0),
+                                       np.random.default_rng(1))
+    bands = decode_bands(out[..., BAND])
+    assert len(np.unique(bands)) == 1 and weight == 4.0
+    strokes = (out[..., RIDGE] > 0) | (out[..., VALLEY] > 0)
+    assert ndimage.label(strokes, np.ones((3, 3)))[1] <= 1
+
+
+def test_protocol_cases_and_single_strokes(tiny_spatial, tiny_dataset):
+    from terrasketch.evaluate.handdrawn import (CASES, evaluate_handdrawn, redraw, single_stroke_map,
+                                                stroke_continuity)
+    _, pipe = tiny_spatial
+    store = DatasetStore(tiny_dataset)
+    topo, elev = store.pair(store.records("test")[0])
+    for case in CASES:
+        drawn = redraw(topo, minmax01(elev), case, np.random.default_rng(0))
+        assert drawn.shape == topo.shape and (decode_bands(drawn[..., BAND]) >= 0).all()
+    m = single_stroke_map(64, "ridge", np.random.default_rng(0))
+    stroke = m[..., RIDGE] > 0
+    assert ndimage.label(stroke, np.ones((3, 3)))[1] == 1 and stroke.sum() > 60
+    assert len(np.unique(decode_bands(m[..., BAND]))) == 1
+    yy, xx = np.mgrid[:64, :64]
+    ridge_terrain = -ndimage.distance_transform_edt(~stroke)
+    assert stroke_continuity(ridge_terrain, stroke, "ridge") > 0.9
+    assert stroke_continuity(-ridge_terrain, stroke, "ridge") == 0.0
+    out = evaluate_handdrawn(pipe, tiny_dataset, "test", limit=1, single_strokes=2, progress=False)
+    assert set(out["cases"]) == set(CASES)
+    assert 0 <= out["cases"]["thin"]["sketch_f1"]["mean"] <= 1
+    assert set(out["single_strokes"]) == {"ridge", "valley"}

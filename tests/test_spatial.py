@@ -1,0 +1,168 @@
+"""The default model kind on tiny configs: networks, band placement, training, sampling."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from safetensors.torch import load_file
+
+from terrasketch.data.store import DatasetStore
+from terrasketch.models import load_model, save_model
+from terrasketch.models.band_generator import BandGenerator, BandGeneratorConfig, DemEncoder, DemEncoderConfig
+from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
+from terrasketch.sketch.contour import contour_fraction, contour_surface
+from terrasketch.sketch.encoding import BAND, band_levels, decode_bands
+
+
+def _vae():
+    return SpatialVAE(SpatialVAEConfig(image_size=64, width=8, inner_width=8, latent_channels=4))
+
+
+def _gen(**kw):
+    return BandGenerator(BandGeneratorConfig(image_size=64, width=4, z_channels=2, **kw))
+
+
+def _soft(bands: torch.Tensor, k: int = 4) -> torch.Tensor:
+    onehot = torch.nn.functional.one_hot(bands, k).permute(0, 3, 1, 2).float()
+    return torch.cat([onehot, torch.zeros(bands.shape[0], 2, *bands.shape[1:])], 1)
+
+
+def _bands(n=2, size=64, seed=0):
+    g = torch.Generator().manual_seed(seed)
+    ramp = torch.linspace(0, 1, size).view(1, size, 1) + 0.3 * torch.rand(n, 1, size, generator=g)
+    return torch.clamp((ramp.expand(n, size, size) * 4).long(), 0, 3)
+
+
+def test_spatial_vae_is_fully_convolutional_with_a_grid_latent():
+    vae = _vae().eval()
+    for h, w in ((64, 64), (96, 160)):
+        b = _bands(1, 64)[:, :1].expand(1, h, 64)[..., :1].expand(1, h, w).contiguous()
+        x = vae.features(b, torch.zeros(1, h, w), torch.zeros(1, h, w))
+        mu, logvar = vae.encode(x)
+        assert mu.shape == logvar.shape == (1, 4, h // 8, w // 8)
+        soft = vae.decode_map(mu)
+        assert soft.shape == (1, 6, h, w)
+        assert torch.allclose(soft[:, :4].sum(1), torch.ones(1, h, w), atol=1e-5)
+
+
+def test_generator_heights_stay_inside_the_drawn_band():
+    torch.manual_seed(0)
+    g = _gen().train()
+    with torch.no_grad():   # random weights, so the residual is far from zero
+        for p in g.parameters():
+            p.normal_(0, 0.5)
+    g.eval()
+    bands = _bands(2)
+    soft = _soft(bands)
+    frac = torch.from_numpy(np.stack([contour_fraction(b.numpy(), 4) for b in bands]))[:, None]
+    h = g(soft, frac, torch.randn(2, 2, 8, 8))[:, 0]
+    lo, hi = bands.float() / 4, (bands.float() + 1) / 4
+    assert ((h >= lo - 1e-6) & (h <= hi + 1e-6)).all()
+    assert h.std() > 0.05
+
+
+def test_an_untrained_generator_is_contour_interpolation():
+    g = _gen().eval()   # the output layer starts at zero: r = 0
+    bands = _bands(1)
+    frac = torch.from_numpy(contour_fraction(bands[0].numpy(), 4))[None, None]
+    h = g(_soft(bands), frac, torch.zeros(1, 2, 8, 8))[0, 0].detach().numpy()
+    expected = contour_surface(bands[0].numpy(), 4)
+    clamped = (bands[0].numpy() + np.clip(frac[0, 0].numpy(), 0.02, 0.98)) / 4
+    np.testing.assert_allclose(h, clamped, atol=1e-5)
+    assert np.abs(h - expected).max() <= 0.02 / 4 + 1e-6
+
+
+@pytest.mark.parametrize("make", [_vae, _gen, lambda: DemEncoder(DemEncoderConfig(z_channels=2, width=4))])
+def test_save_load_gives_identical_outputs(make, tmp_path):
+    torch.manual_seed(0)
+    model = make().eval()
+    save_model(model, tmp_path / "m")
+    loaded = load_model(tmp_path / "m")
+    bands = _bands(1)
+    soft = _soft(bands)
+    if isinstance(model, SpatialVAE):
+        x = model.features(bands, torch.zeros(1, 64, 64), torch.zeros(1, 64, 64))
+        a, b = model.encode(x)[0], loaded.encode(x)[0]
+    elif isinstance(model, BandGenerator):
+        f = torch.rand(1, 1, 64, 64)
+        v = torch.randn(1, 2, 8, 8)
+        a, b = model(soft, f, v), loaded(soft, f, v)
+    else:
+        d = torch.rand(1, 1, 64, 64)
+        a, b = model(soft, d)[0], loaded(soft, d)[0]
+    assert torch.equal(a, b)
+
+
+def test_tiny_training_writes_a_complete_spatial_model(tiny_spatial):
+    run_dir, pipe = tiny_spatial
+    assert pipe.kind == "spatial" and pipe.latent and pipe.runtime.fully_convolutional
+    for part in ("vae", "generator"):
+        assert (run_dir / "model" / part / "model.safetensors").exists()
+    import csv
+    rows = list(csv.DictReader(open(run_dir / "gan_log.csv")))
+    assert {"g_l1", "g_adv", "g_kl", "d_loss", "val_l1", "val_band_accuracy"} <= set(rows[0])
+    assert (run_dir / "val" / "gan-epoch-002.png").exists()
+
+
+def test_spatial_resume_is_exact(tiny_dataset, tmp_path):
+    from terrasketch.train import load_config, run
+    cfg = load_config("tiny-spatial")
+    cfg.dataset = str(tiny_dataset)
+    cfg.vae.epochs = cfg.gan.epochs = 2
+    run(cfg, tmp_path / "straight", progress=False)
+    run(cfg, tmp_path / "stopped", progress=False, stop_after=("gan", 1))
+    run(cfg, tmp_path / "stopped", progress=False, resume=True)
+    for part in ("vae", "generator"):
+        a = load_file(tmp_path / "straight" / "model" / part / "model.safetensors")
+        b = load_file(tmp_path / "stopped" / "model" / part / "model.safetensors")
+        assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a), part
+
+
+@pytest.fixture(scope="module")
+def val_map(tiny_dataset):
+    store = DatasetStore(tiny_dataset)
+    return store.pair(store.records("val")[0])[0]
+
+
+def test_one_sampling_rule_at_every_size(tiny_spatial, val_map):
+    _, pipe = tiny_spatial
+    big = np.kron(val_map, np.ones((3, 3, 1), np.uint8))[:150, :170]   # not a multiple of 16
+    for m in (val_map, big):
+        many = pipe.samples(m, [4, 5, 6], temperature=0.8)
+        assert [r.height.shape for r in many] == [m.shape[:2]] * 3
+        for s, r in zip((4, 5, 6), many):
+            assert np.array_equal(r.height, pipe.generate(m, seed=s, temperature=0.8).height)
+        v = pipe.variants(m, 3, temperature=0.8, seed=4)
+        assert all(np.array_equal(a.height, b.height) for a, b in zip(v, many))
+        assert np.abs(many[0].height - many[1].height).mean() > 1e-4
+        cold = pipe.generate(m, seed=9, temperature=0.0)
+        assert np.allclose(cold.height, pipe.generate(m).height, atol=1e-5)
+
+
+def test_interpolation_endpoints_and_mismatched_sizes(tiny_spatial, val_map):
+    _, pipe = tiny_spatial
+    other = val_map[::-1].copy()
+    frames = pipe.interpolate(val_map, other, [1.0, 0.5, 0.0])
+    assert np.array_equal(frames[0].height, pipe.generate(val_map).height)
+    assert np.array_equal(frames[2].height, pipe.generate(other).height)
+    wide = np.kron(other, np.ones((2, 2, 1), np.uint8))
+    assert pipe.interpolate(val_map, wide, [0.5])[0].height.shape == val_map.shape[:2]
+
+
+@pytest.mark.parametrize("size", [40, 64, 150])
+def test_the_elevation_range_asked_for_is_exact(tiny_spatial, val_map, size):
+    from PIL import Image
+    _, pipe = tiny_spatial
+    m = np.asarray(Image.fromarray(val_map).resize((size, size), Image.NEAREST))
+    dem = pipe.generate(m).to_dem(0, 2500, 30)
+    assert dem.elevation.min() == pytest.approx(0, abs=1e-3)
+    assert dem.elevation.max() == pytest.approx(2500, abs=1e-2)
+
+
+def test_reconstruction_is_a_valid_map(tiny_spatial, val_map):
+    _, pipe = tiny_spatial
+    rec = pipe.generate(val_map).reconstruction
+    assert rec.shape == val_map.shape and rec.dtype == np.uint8
+    assert set(np.unique(rec[..., BAND])) <= set(band_levels(4).tolist())
+    assert (decode_bands(rec[..., BAND]) >= 0).all()
