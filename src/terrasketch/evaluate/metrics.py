@@ -34,7 +34,7 @@ Definitions
   ``*_contrast`` the mean signed difference (normalised height; positive = obeyed). Two
   neighbourhood rules: ``one_band`` counts only stroke pixels whose 6 px disc lies in one
   band (a band edge would tilt the ring), ``all`` counts every stroke pixel.
-* ``roughness``: mean absolute Laplacian (5-point) of the min-max normalised height; real
+* ``roughness``: mean absolute Laplacian (5-point, interior pixels) of the min-max normalised height; real
   terrain has its own value, and the old model's hatching shows up as an excess.
 * Stage 1 (:func:`reconstruction_scores`): share of pixels decoded to their band (overall
   and per band), and ridge / valley F1 of the decoded strokes (> 0.5) within 2 px.
@@ -358,8 +358,10 @@ def stroke_obedience(pred, topo_map, bands: int = DEFAULT_BANDS) -> dict:
 
 
 def roughness(height) -> float:
-    """Mean |Laplacian| of the min-max normalised height (5-point stencil, edges repeated)."""
-    return float(np.abs(ndimage.laplace(minmax01(_as_2d(height, "height")), mode="nearest")).mean())
+    """Mean |Laplacian| of the min-max normalised height (5-point stencil) over the pixels
+    that have all four neighbours (a plane scores 0)."""
+    lap = ndimage.laplace(minmax01(_as_2d(height, "height")))
+    return float(np.abs(lap[1:-1, 1:-1]).mean())
 
 
 def reconstruction_scores(decoded_map, topo_map, bands: int = DEFAULT_BANDS,

@@ -48,7 +48,7 @@ MULTIPLE = 16
 @dataclass
 class SpatialVAEStage(StageConfig):
     latent_channels: int = 8
-    factor: int = 8
+    factor: int = 4
     width: int = 48
     inner_width: int = 64
     alpha: float = 5.0
@@ -68,6 +68,8 @@ class SpatialGANStage(StageConfig):
     width: int = 8
     levels: int = 4
     z_channels: int = 4
+    #: the variation latent's cell, in pixels (a multiple of the map latent's factor)
+    z_factor: int = 8
     use_contour: bool = True
     d_width: float = 0.25
     lr: float = 2e-4
@@ -127,6 +129,10 @@ class SpatialKind(Kind):
             problems.append("vae.band_weights must give one weight per band (4)")
         if cfg.image_size % MULTIPLE:
             problems.append(f"image_size must be a multiple of {MULTIPLE}")
+        r = cfg.gan.z_factor // cfg.vae.factor
+        if cfg.gan.z_factor % cfg.vae.factor or cfg.gan.z_channels % (r * r) or cfg.gan.z_factor > MULTIPLE:
+            problems.append(f"gan.z_factor ({cfg.gan.z_factor}) must be vae.factor ({cfg.vae.factor}) times "
+                            f"r, at most {MULTIPLE}, with gan.z_channels a multiple of r*r")
         return problems
 
     # ------------------------------------------------------------------ building
@@ -142,7 +148,7 @@ class SpatialKind(Kind):
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
-                                                 factor=c.vae.factor)),
+                                                 factor=c.gan.z_factor)),
                 "d": PatchDiscriminator(PatchConfig(image_size=c.image_size, in_channels=g.config.map_channels,
                                                     width=c.gan.d_width))}
         nets["g_ema"] = copy.deepcopy(g)
@@ -283,8 +289,8 @@ class SpatialKind(Kind):
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
                 frac = fractions(soft, 4, stroke_width(self.cfg.image_size))
-                z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels), *latent_shape(soft.shape[-2:], self.cfg.vae.factor),
-                                device=soft.device)
+                z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels),
+                                *latent_shape(soft.shape[-2:], self.cfg.gan.z_factor), device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
                 err = gen - target
                 row["val_l1"] = float(err.abs().mean())
@@ -297,9 +303,12 @@ class SpatialKind(Kind):
 
     def folder_extra(self) -> dict:
         c = self.cfg
-        return {"latent": {"layout": "channels: stage-1 grid, then the variation latent v",
+        r = c.gan.z_factor // c.vae.factor
+        return {"latent": {"layout": "channels: the stage-1 grid, then the variation latent v packed "
+                                     "onto the same grid (depth-to-space)",
                            "map_channels": c.vae.latent_channels, "variation_channels": c.gan.z_channels,
-                           "factor": c.vae.factor, "multiple": MULTIPLE}}
+                           "packed_variation_channels": c.gan.z_channels // (r * r),
+                           "factor": c.vae.factor, "variation_factor": c.gan.z_factor, "multiple": MULTIPLE}}
 
 
 def latent_shape(hw, factor: int) -> tuple[int, int]:
@@ -383,6 +392,11 @@ class SpatialRuntime(Runtime):
         self.map_channels = self.vae.config.latent_channels
         self.v_channels = self.generator.config.z_channels
         self.factor = self.vae.config.factor
+        lat = info.get("latent", {})
+        # v lives on a coarser grid than the map latent; it travels packed onto the map's
+        # grid (depth-to-space), which keeps eps i.i.d. per coarse cell when sampling
+        self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
+        self.v_packed = self.v_channels // (self.pack * self.pack)
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -398,7 +412,7 @@ class SpatialRuntime(Runtime):
     def encode(self, maps):
         x = self._padded(maps)
         mu, logvar = self.vae.encode(self.vae.features(*split_map(x, self.bands)))
-        zeros = torch.zeros(mu.shape[0], self.v_channels, *mu.shape[-2:], dtype=mu.dtype, device=mu.device)
+        zeros = torch.zeros(mu.shape[0], self.v_packed, *mu.shape[-2:], dtype=mu.dtype, device=mu.device)
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
     @torch.inference_mode()
@@ -407,7 +421,7 @@ class SpatialRuntime(Runtime):
         ``fraction`` and ``band`` override the decoded map's starting surface and bands
         (see :meth:`blend`)."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
-        v = z[:, self.map_channels:] if self.v_channels else None
+        v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         if fraction is None and self.generator.config.use_contour:
             fraction = fractions(soft, self.bands, stroke_width(self.size))
         h = self.generator(soft, fraction, v, band)[:, 0]

@@ -20,12 +20,16 @@
   (Gaussian, sigma ``blur_fraction`` of the map's size): the simplest stroke-blind floor.
 
 Unset pixels (band -1) take the nearest set pixel's band first.
+
+Distances are exact Euclidean distance transforms from the ``edt`` package (float32, several
+times faster than scipy's on large maps; the interactive path computes eight of them).
 """
 
 from __future__ import annotations
 
 import math
 
+import edt
 import numpy as np
 from scipy import ndimage
 
@@ -42,14 +46,19 @@ def fill_unset(bands: np.ndarray) -> np.ndarray:
     return bands[iy, ix].astype(np.int8)
 
 
+def distance_to(mask: np.ndarray) -> np.ndarray:
+    """Euclidean distance of every pixel to the nearest pixel of ``mask`` (float32; 0 on it)."""
+    return edt.edt(np.ascontiguousarray(~mask), black_border=False, parallel=1)
+
+
 def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
     """For each pixel of ``region``, the distance still to go to its connected component's
     largest ``d`` (the far end of the band region)."""
     labels, n = ndimage.label(region)
-    if n == 0:
-        return np.zeros_like(d)
-    peak = ndimage.maximum(d, labels, index=np.arange(1, n + 1))
-    top = np.concatenate([[0.0], np.asarray(peak, np.float64)])[labels]
+    top = np.zeros(d.shape, np.float64)
+    for i, box in enumerate(ndimage.find_objects(labels), start=1):   # per component, in its box
+        inside = labels[box] == i
+        top[box][inside] = d[box][inside].max()
     return np.maximum(top - d, 0.0)
 
 
@@ -63,8 +72,8 @@ def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
     for band in present:
         region = b == band
         lower, higher = b < band, b > band
-        d_lo = ndimage.distance_transform_edt(~lower) if lower.any() else None
-        d_hi = ndimage.distance_transform_edt(~higher) if higher.any() else None
+        d_lo = distance_to(lower) if lower.any() else None
+        d_hi = distance_to(higher) if higher.any() else None
         if d_lo is None:
             d_lo = _to_far_end(d_hi, region)
         if d_hi is None:
@@ -86,11 +95,11 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
     t = np.asarray(fraction, np.float64)
     weight = np.zeros(t.shape)
     if valleys.any():
-        w = np.exp(-ndimage.distance_transform_edt(~valleys) ** 2 / (2.0 * width ** 2))
+        w = np.exp(-distance_to(valleys).astype(np.float64) ** 2 / (2.0 * width ** 2))
         t = t * (1.0 - (1.0 - depth) * w)
         weight = np.maximum(weight, w)
     if ridges.any():
-        w = np.exp(-ndimage.distance_transform_edt(~ridges) ** 2 / (2.0 * width ** 2))
+        w = np.exp(-distance_to(ridges).astype(np.float64) ** 2 / (2.0 * width ** 2))
         t = 1.0 - (1.0 - t) * (1.0 - (1.0 - depth) * w)
         weight = np.maximum(weight, w)
     return (t.astype(np.float32), weight.astype(np.float32)) if with_weight else t.astype(np.float32)
