@@ -1,9 +1,12 @@
-"""Terrains larger than the model's patch: time, seams and memory of tiled generation.
+"""Terrains larger than the model's patch: time, seams and memory of large-map generation.
 
     python bench/tiled.py [--sizes 1024x1024 2048x2048 1024x2048] [--repeats 3] [--figure PNG]
+                          [--model DIR]
 
+The shipped model takes a large map in one pass (fully convolutional); a patch model
+(``--model`` the paper's ``src/terrasketch/weights/cpu-128``) tiles it.
 Maps are the topographic maps of real GLOBE terrain (Himalaya, 900 m pixels), extracted at
-each size. For each: the median time of ``TerrainPipeline.generate`` (shipped model), the
+each size. For each: the median time of ``TerrainPipeline.generate``, the
 peak of array memory during one more (untimed) run, traced by ``tracemalloc`` (numpy
 reports its buffers there; torch's per-batch activations are not included), and the
 **seam ratio** (mean gradient on tile
@@ -46,13 +49,16 @@ def main() -> None:
     ap.add_argument("--sizes", nargs="+", default=["1024x1024", "2048x2048", "1024x2048"])
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--figure", metavar="PNG", help="save map | tiled | naive for the first size")
+    ap.add_argument("--model", help="model folder (default: the shipped model)")
     a = ap.parse_args()
     globe = resolve_dem("globe")
-    pipe = TerrainPipeline.from_pretrained()
+    pipe = TerrainPipeline.from_pretrained(a.model)
     pipe.generate(np.zeros((256, 256, 3), np.uint8) + 63)   # warm-up
     S = pipe.size
     ov = int(round(TileParams().overlap_fraction * S))
-    print(f"model {pipe.folder.name}, {S} px tiles, overlap {ov} px; seam ratio 1.0 = no visible borders")
+    one_pass = pipe.runtime.fully_convolutional
+    print(f"model {pipe.folder.name} ({pipe.kind}), " + ("one pass at any size" if one_pass else
+          f"{S} px tiles, overlap {ov} px") + "; seam ratio (on the patch grid) 1.0 = no visible borders")
     print(f"{'map (HxW)':>11} {'tiles':>6} {'time median':>12} {'px/s':>10} {'seam ratio':>11} "
           f"{'naive tiling':>13} {'array peak':>11} {'output':>8}")
     for spec in a.sizes:
@@ -65,7 +71,7 @@ def main() -> None:
             t0 = time.perf_counter()
             result = pipe.generate(topo)
             times.append(time.perf_counter() - t0)
-        n_tiles = len(range(0, h - S, S - ov)) + 1, len(range(0, w - S, S - ov)) + 1
+        n_tiles = (1, 1) if one_pass else (len(range(0, h - S, S - ov)) + 1, len(range(0, w - S, S - ov)) + 1)
         tracemalloc.start()
         pipe.generate(topo)
         peak = tracemalloc.get_traced_memory()[1] / 2**20

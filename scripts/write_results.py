@@ -14,7 +14,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1] / "results"
 #: The rows of the main table, in order, with labels.
 ROWS = [("spatial", "the default model (`spatial-128`)"),
-        ("tsynthnet", "TSynthNet, pix2pix from the map, same 2-core budget"),
+        ("tsynthnet", "TSynthNet, pix2pix straight from the map"),
         ("paper", "the paper's VAE + cGAN (`cpu-128`, the previous default)"),
         ("contour_strokes", "contour interpolation + strokes burnt in (no training)"),
         ("contour", "contour interpolation (no training)"),
@@ -37,12 +37,24 @@ def fmt(s, digits=2):
 
 def load(name):
     p = ROOT / "rows" / name / "summary.json"
-    return json.loads(p.read_text()) if p.exists() else None
+    if p.exists():
+        return json.loads(p.read_text())
+    old = ROOT / "compare" / name / "patches.csv"
+    if name == "tsynthnet" and old.exists():
+        # no same-budget TSynthNet run yet: the comparison's 0.1-budget row, RMSE from its MSE
+        import csv
+        from terrasketch.evaluate.metrics import summarise
+        rows = list(csv.DictReader(old.open()))
+        s = json.loads((ROOT / "compare" / name / "summary.json").read_text())
+        s["metrics"]["rmse_255"] = summarise(float(r["mse_255"]) ** 0.5 for r in rows)
+        s["budget_note"] = f"{s['train_seconds'] / 60:.0f} min of training (budget 0.1 of cpu-128)"
+        return s
+    return None
 
 
 def main():
     rows = [(n, label, load(n)) for n, label in ROWS]
-    rows = [r for r in rows if r[2]]
+    rows = [(n, label + (f", {s['budget_note']}" if "budget_note" in s else ""), s) for n, label, s in rows if s]
     ref = rows[0][2]["metrics"]
     print(f"### Held-out test split ({rows[0][2]['patches']} patches), means with 95 % bootstrap intervals\n")
     print("| row | " + " | ".join(h for _, h, _ in MAIN) + " |")
@@ -105,11 +117,90 @@ def main():
             print(f"| {label} | {r['continuous']:.3f} | {r['pixels_passing']:.3f} | {r['mean_contrast']:.4f} | "
                   f"{v['continuous']:.3f} | {v['pixels_passing']:.3f} | {v['mean_contrast']:.4f} |")
 
+    targets(rows, hd)
+
     cmp_ = ROOT / "compare" / "table.md"
     if cmp_.exists():
         t = json.loads((ROOT / "compare" / "table.json").read_text())
         print(f"\n### The paper's comparison (budget {t['budget']} of `{t['base_config']}`, {t['test_patches']} test patches)\n")
         print(cmp_.read_text())
+
+
+def targets(rows, hd) -> None:
+    """The issue's targets, each checked against the measured figures of the first row."""
+    name, label, s = rows[0]
+    m = s["metrics"]
+    by = {n: r for n, _, r in rows}
+    h = dict((n, x) for n, _, x in hd).get(name)
+    out = []
+
+    def check(what, value, ok, goal):
+        out.append((what, value, goal, "met" if ok else "**not met**"))
+
+    st = s.get("stage1")
+    if st:
+        check("stage 1: pixels decoded to their band", f"{st['band_accuracy']:.4f}", st["band_accuracy"] >= 0.97, ">= 0.97")
+        low = min(st["per_band_accuracy"])
+        check("stage 1: the worst band", f"{low:.4f}", low >= 0.90, ">= 0.90")
+        f1 = min(m["s1_ridge_f1"]["mean"], m["s1_valley_f1"]["mean"])
+        check("stage 1: ridge and valley F1 (2 px), the lower", f"{f1:.3f}", f1 >= 0.90, ">= 0.90")
+    check("RMSE 0..255", f"{m['rmse_255']['mean']:.2f}", m["rmse_255"]["mean"] <= 13, "<= 13")
+    check("sketch F1", f"{m['sketch_f1']['mean']:.3f}", m["sketch_f1"]["mean"] >= 0.80, ">= 0.80")
+    check("band agreement", f"{m['band_agreement']['mean']:.3f}", m["band_agreement"]["mean"] >= 0.95, ">= 0.95")
+    if by.get("paper"):
+        ref = by["paper"]["metrics"]["slope_err_deg"]["mean"]
+        check("slope error, degrees", f"{m['slope_err_deg']['mean']:.2f}", m["slope_err_deg"]["mean"] <= ref,
+              f"<= {ref:.2f} (the paper's model)")
+    for stroke in ("ridge", "valley"):
+        for rule in ("one_band", "all"):
+            k = f"{stroke}_share_{rule}"
+            real = m[f"real_{k}"]["mean"]
+            check(f"{stroke} obedience ({rule.replace('_', '-')} rule)", f"{m[k]['mean']:.3f}",
+                  m[k]["mean"] >= real - 0.03, f">= {real - 0.03:.3f} (real terrain - 0.03)")
+    for other, metrics in (("band_blur", ("rmse_255",)), ("contour", ("rmse_255", "sketch_f1", "ridge_share_one_band",
+                                                                        "valley_share_one_band")),
+                           ("tsynthnet", ("rmse_255", "sketch_f1", "band_agreement"))):
+        if not by.get(other):
+            check(f"ahead of {other}", "not measured", False, "a row of this table")
+            continue
+        for k in metrics:
+            a, b = m[k]["mean"], by[other]["metrics"][k]["mean"]
+            note = f" ({by[other]['budget_note']}, not the same budget)" if "budget_note" in by[other] else ""
+            check(f"{k} ahead of {other}{note}", f"{a:.3f} vs {b:.3f}", a < b if k.startswith("rmse") else a > b,
+                  "lower" if k.startswith("rmse") else "higher")
+    real = m["real_roughness"]["mean"]
+    check("roughness", f"{m['roughness']['mean']:.4f}", abs(m["roughness"]["mean"] / real - 1) <= 0.25,
+          f"{0.75 * real:.4f} .. {1.25 * real:.4f} (real +- 25 %)")
+    if h:
+        worst_f1 = min(h["cases"].items(), key=lambda kv: kv[1]["sketch_f1"]["mean"])
+        worst_ob = min(h["cases"].items(), key=lambda kv: kv[1]["obedience"]["mean"])
+        check(f"hand-drawn sketch F1, worst case ({worst_f1[0]})", f"{worst_f1[1]['sketch_f1']['mean']:.3f}",
+              worst_f1[1]["sketch_f1"]["mean"] >= 0.70, ">= 0.70")
+        check(f"hand-drawn obedience, worst case ({worst_ob[0]})", f"{worst_ob[1]['obedience']['mean']:.3f}",
+              worst_ob[1]["obedience"]["mean"] >= 0.85, ">= 0.85")
+        for kind in ("ridge", "valley"):
+            one = h["single_strokes"][kind]
+            check(f"single {kind}s: pixels passing / contrast", f"{one['pixels_passing']:.3f} / {one['mean_contrast']:.4f}",
+                  one["pixels_passing"] >= 0.9 and one["mean_contrast"] >= 0.03, ">= 0.90 / >= 0.03")
+    var = [v for v in s.get("variants", []) if v["temperature"] == 1.0]
+    if var:
+        v = var[0]
+        check("variants at T = 1: diversity", f"{v['diversity_rmse01']['mean']:.4f}", v["diversity_rmse01"]["mean"] >= 0.05, ">= 0.05")
+        check("variants at T = 1: sketch F1", f"{v['sketch_f1']['mean']:.3f}", v["sketch_f1"]["mean"] >= 0.75, ">= 0.75")
+        if "band_agreement" in v:
+            check("variants at T = 1: band agreement", f"{v['band_agreement']['mean']:.3f}", v["band_agreement"]["mean"] >= 0.9, ">= 0.9")
+    it = s.get("interpolation")
+    if it:
+        check("interpolation: largest step / mean step", f"{it['max_over_mean_step']['mean']:.3f}",
+              it["max_over_mean_step"]["mean"] <= 1.5, "<= 1.5")
+        check("interpolation: endpoints exact", f"{it['endpoint_max_abs_error']:.1e}", it["endpoint_max_abs_error"] < 1e-4, "< 1e-4")
+        if "midway_stroke_ratio" in it:
+            check("interpolation: strokes at g = 0.5 / endpoints' mean", f"{it['midway_stroke_ratio']['mean']:.3f}",
+                  it["midway_stroke_ratio"]["mean"] >= 0.5, ">= 0.5")
+    print(f"\n### The targets of the issue, checked against {label}\n")
+    print("| target | measured | goal | |\n|---|---|---|---|")
+    for row in out:
+        print("| " + " | ".join(row) + " |")
 
 
 if __name__ == "__main__":

@@ -98,7 +98,7 @@ def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_p
         z = src.read(1)
         assert src.dtypes[0] == "float32" and z.shape == val_maps[0].shape[:2]
         assert src.transform.a == 30 and src.transform.e == -30
-    assert 100 - 1e-3 <= z.min() and z.max() <= 1900 + 1e-3 and z.max() - z.min() > 100
+    assert abs(z.min() - 100) < 1e-3 and abs(z.max() - 1900) < 1e-3   # the range asked for, exactly
     assert (tmp_path / "a.png").exists()
     r = _run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
     assert r.returncode == 0, r.stderr

@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 from terrasketch import __version__
+from terrasketch.configs import shipped_configs
 from terrasketch.errors import TerrasketchError
 
 
@@ -129,7 +130,7 @@ def _parser() -> argparse.ArgumentParser:
                         description="Train stage 1 (VAE on maps) then stage 2 (pix2pix on the frozen "
                         "VAE's reconstructions). Checkpoints every epoch; --resume goes on after a kill. "
                         "Under torchrun, trains with DDP.")
-    tr.add_argument("config", metavar="CONFIG", help="a config JSON file, or a shipped one: tiny, cpu-128, paper-256")
+    tr.add_argument("config", metavar="CONFIG", help="a config JSON file, or a shipped one: " + ", ".join(shipped_configs()))
     tr.add_argument("-o", "--out", metavar="DIR", help="run folder (default: runs/<config name>)")
     tr.add_argument("--resume", action="store_true", help="go on from the run folder's last checkpoint")
     tr.add_argument("--dataset", metavar="DIR", help="override the config's dataset")
@@ -139,7 +140,7 @@ def _parser() -> argparse.ArgumentParser:
 
     def model_options(p):
         p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), "
-                       "or a classical surface: contour, band_blur")
+                       "or a classical surface: contour, contour_strokes, band_blur")
         _add_device(p)
         p.add_argument("--min-elevation", type=float, default=0.0, metavar="M",
                        help="elevation of the lowest point, metres (default 0)")
@@ -188,7 +189,7 @@ def _parser() -> argparse.ArgumentParser:
                         "band agreement). --compare trains and evaluates every row of the paper's table.")
     ev.add_argument("-o", "--output", required=True, metavar="DIR")
     ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), or a "
-                    "classical surface scored like a model: contour, band_blur")
+                    "classical surface scored like a model: contour, contour_strokes, band_blur")
     _add_device(ev)
     ev.add_argument("--dataset", metavar="DIR", help="dataset (default: the model's training dataset)")
     ev.add_argument("--split", default="test", choices=["train", "val", "test"])

@@ -13,6 +13,7 @@ from dataclasses import fields
 from importlib import resources
 from pathlib import Path
 
+from terrasketch.configs import shipped_configs
 from terrasketch.errors import TerrasketchError
 from terrasketch.kinds import get_kind
 from terrasketch.kinds.base import TrainConfig, parse_section
@@ -49,11 +50,6 @@ def config_from_dict(raw: dict, origin: str = "config") -> TrainConfig:
     if problems:
         raise TerrasketchError(f"{origin}: " + "; ".join(problems))
     return cfg
-
-
-def shipped_configs() -> list[str]:
-    return sorted(p.name[:-5] for p in resources.files("terrasketch.configs").iterdir()
-                  if p.name.endswith(".json"))
 
 
 def load_config(spec: str) -> TrainConfig:
