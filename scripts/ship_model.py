@@ -1,6 +1,6 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
-    python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/shipped]
+    python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -35,7 +35,7 @@ def _section(cfg: dict, stage: str) -> str:
 
 def _results(path: Path | None) -> str:
     if path is None or not (path / "summary.json").exists():
-        return "Not evaluated yet: `terrasketch evaluate -o results/shipped`."
+        return "Not evaluated yet: `terrasketch evaluate -o results/rows/spatial`."
     s = json.loads((path / "summary.json").read_text())
     rows = "\n".join(f"| {label} | {s['metrics'][k]['mean']:.4g} [{s['metrics'][k]['ci_low']:.4g}, "
                      f"{s['metrics'][k]['ci_high']:.4g}] |" for k, label in CARD_METRICS if k in s["metrics"])
@@ -120,7 +120,7 @@ Every epoch's losses are in `{'`, `'.join(f'{s}_log.csv' for s in kind.stages)}`
 terrasketch data build
 terrasketch train {cfg['name']} -o runs/{cfg['name']}          # --resume after an interruption
 python scripts/ship_model.py runs/{cfg['name']} --name {a.name}
-terrasketch evaluate -o results/shipped --handdrawn
+terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or 'results/rows/' + a.name} --handdrawn
 ```
 
 ## Known limits
@@ -129,6 +129,8 @@ terrasketch evaluate -o results/shipped --handdrawn
   the user's elevation range (default relief {info['dem']['typical_relief_m']:.0f} m, pixel
   {info['dem']['typical_pixel_size_m']:.0f} m: the training data's medians).
 - A CPU budget: the paper's model is 256 px at full width (`paper-256`, for a GPU).
+- Which of the project's targets this model meets, checked figure by figure against the held-out
+  results: `docs/results.md`.
 """
     (dest / "MODEL_CARD.md").write_text(card)
     for s in kind.stages:

@@ -13,6 +13,7 @@ from PIL import Image
 
 from terrasketch.app.server import Samples, create_app
 from terrasketch.geo import read_dem, read_dem_bytes
+from terrasketch.pipeline import SHIPPED
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +48,7 @@ def detail(resp) -> str:
 
 def test_info_and_page(client):
     info = client.get("/api/info").json()
-    assert info["model"] == "cpu-128" and info["size"] == 128 and info["band_levels"] == [63, 127, 191, 255]
+    assert info["model"] == SHIPPED and info["size"] == 128 and info["band_levels"] == [63, 127, 191, 255]
     assert info["latent"] and info["samples"] == len(Samples())
     page = client.get("/")
     assert page.status_code == 200 and '<canvas id="map"' in page.text
@@ -291,8 +292,8 @@ def test_serve_command_starts_and_refuses_a_taken_port(capsys):
             except OSError:
                 assert time.time() < deadline, "serve did not come up"
                 time.sleep(0.2)
-        assert info["model"] == "cpu-128"
+        assert info["model"] == SHIPPED
     finally:
         proc.terminate()
         proc.wait(10)
-    assert b"serving model cpu-128 at http://127.0.0.1:" in proc.stdout.read()
+    assert f"serving model {SHIPPED} at http://127.0.0.1:".encode() in proc.stdout.read()

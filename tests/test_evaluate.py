@@ -47,7 +47,7 @@ def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pi
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     s = json.loads((tmp_path / "ev" / "summary.json").read_text())
-    assert s["patches"] >= 2 and s["kind"] == "vae_cgan"
+    assert s["patches"] >= 2 and s["kind"] == shipped_pipeline.kind
     assert 0 <= s["metrics"]["band_agreement"]["mean"] <= 1
     assert s["metrics"]["rmse_m"]["mean"] > 0
     assert "rmse_m" in r.stdout and (tmp_path / "ev" / "patches.csv").exists()

@@ -71,7 +71,7 @@ def bad(tmp_path_factory, srtm_path_module):
     w.write_bytes(w.read_bytes()[:1000])
     cfg = models / "mismatch" / "vae" / "config.json"
     c = json.loads(cfg.read_text())
-    c["config"]["latent_dim"] *= 2
+    c["config"]["width"] *= 2   # the weights no longer fit the network the config builds
     cfg.write_text(json.dumps(c))
     return d
 

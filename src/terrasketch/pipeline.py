@@ -40,7 +40,7 @@ from terrasketch.models.io import read_pipeline_info
 from terrasketch.sketch.drawing import _resize_float, load_map, resize_map
 from terrasketch.tiles import TileParams, band_anchor, blend_anchor, generate_tiled
 
-SHIPPED = "cpu-128"
+SHIPPED = "spatial-128"
 
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:

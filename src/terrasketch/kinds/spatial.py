@@ -445,7 +445,6 @@ class SpatialRuntime(Runtime):
         frac = None if f_a is None else g * f_a + (1 - g) * f_b
         return self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b)
 
-
     def finish(self, height, recon):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
         :func:`band_space_to_unit`); the bands are those the terrain was placed in."""
