@@ -34,7 +34,7 @@ from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
 from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
-                                               DemEncoderConfig, decoded_band)
+                                               DemEncoderConfig, band_argmax, decoded_band)
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import carve_strokes, contour_fraction
@@ -102,7 +102,7 @@ def fractions(soft: torch.Tensor, bands: int, width: float) -> torch.Tensor:
     """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
     decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
     px wide) and the carving's weight."""
-    idx = soft[:, :bands].argmax(1).cpu().numpy()
+    idx = band_argmax(soft, bands).cpu().numpy()
     strokes = (soft[:, bands:] > 0.5).cpu().numpy()
     out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True))
                     for b, s in zip(idx, strokes)])
@@ -319,7 +319,7 @@ def soft_to_map(soft: torch.Tensor, bands: int) -> torch.Tensor:
     """A soft map as a ``B x 3 x H x W`` map in the usual encoding (argmax band, strokes > 0.5)."""
     levels = torch.as_tensor(band_levels(bands), dtype=soft.dtype, device=soft.device) / 255.0
     out = torch.zeros(soft.shape[0], 3, *soft.shape[-2:], dtype=soft.dtype, device=soft.device)
-    out[:, BAND] = levels[soft[:, :bands].argmax(1)]
+    out[:, BAND] = levels[band_argmax(soft, bands)]
     out[:, RIDGE] = (soft[:, bands] > 0.5).to(soft.dtype)
     out[:, VALLEY] = (soft[:, bands + 1] > 0.5).to(soft.dtype)
     return out

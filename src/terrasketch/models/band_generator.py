@@ -85,9 +85,16 @@ def _cbl(cin: int, cout: int, slope: float) -> nn.Sequential:
                          nn.LeakyReLU(slope))
 
 
+def band_argmax(soft: torch.Tensor, bands: int) -> torch.Tensor:
+    """``B x H x W`` (long): each pixel's most likely band under the soft map. The same as
+    ``soft[:, :bands].argmax(1)``, reduced over a contiguous last axis: 15-20x faster on
+    the CPU (a strided channel reduction costs ~3 ms at 128 px, ~200 ms at 1024 px)."""
+    return soft[:, :bands].permute(0, 2, 3, 1).contiguous().argmax(-1)
+
+
 def decoded_band(soft: torch.Tensor, bands: int) -> torch.Tensor:
     """``B x 1 x H x W``: each pixel's most likely band under the soft map, as a float."""
-    return soft[:, :bands].argmax(1, keepdim=True).to(soft.dtype)
+    return band_argmax(soft, bands)[:, None].to(soft.dtype)
 
 
 class BandGenerator(nn.Module):
