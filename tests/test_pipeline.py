@@ -31,6 +31,17 @@ def test_generate_is_deterministic_and_sized_like_the_input(shipped_pipeline, va
     assert metres.dtype == np.float32 and metres.min() >= 500 - 1e-3 and metres.max() <= 2500 + 1e-3
 
 
+def test_batch_heights_are_the_terrains_of_generate(shipped_pipeline, val_maps):
+    p = shipped_pipeline
+    maps = [p.runtime.prepare(m) for m in val_maps]
+    hs = p.heights(maps)
+    hs2, recons = p.heights(maps, reconstructions=True)
+    assert hs.shape == (len(maps), *val_maps[0].shape[:2]) and np.array_equal(hs, hs2)
+    assert len(recons) == len(maps) and recons[0].shape == val_maps[0].shape
+    for m, h in zip(val_maps, hs):
+        assert np.allclose(h, p.generate(m).height, atol=1e-5)
+
+
 def test_seeds_repeat_and_differ(shipped_pipeline, val_maps):
     p = shipped_pipeline
     v1 = p.variants(val_maps[0], 3, seed=5)

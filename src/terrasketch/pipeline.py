@@ -159,7 +159,7 @@ class TerrainPipeline:
         decoded maps (a list with None for models without one)."""
         maps = list(maps)
         shape = np.asarray(maps[0]).shape[:2]
-        if reconstructions and self.latent:
+        if self.latent:   # the decoded map too: finishing a terrain may need its bands
             mu, _ = self.runtime.encode(maps)
             h, recon = self.runtime.decode(mu)
         else:
