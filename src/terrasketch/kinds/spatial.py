@@ -98,11 +98,11 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
     return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
 
 
-def fractions(soft: torch.Tensor, bands: int, width: float) -> torch.Tensor:
+def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | None = None) -> torch.Tensor:
     """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
     decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
-    px wide) and the carving's weight."""
-    idx = band_argmax(soft, bands).cpu().numpy()
+    px wide) and the carving's weight. ``idx``: the decoded bands, when already known."""
+    idx = (band_argmax(soft, bands) if idx is None else idx).cpu().numpy()
     strokes = (soft[:, bands:] > 0.5).cpu().numpy()
     out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True))
                     for b, s in zip(idx, strokes)])
@@ -315,11 +315,12 @@ def latent_shape(hw, factor: int) -> tuple[int, int]:
     return hw[0] // factor, hw[1] // factor
 
 
-def soft_to_map(soft: torch.Tensor, bands: int) -> torch.Tensor:
-    """A soft map as a ``B x 3 x H x W`` map in the usual encoding (argmax band, strokes > 0.5)."""
+def soft_to_map(soft: torch.Tensor, bands: int, idx: torch.Tensor | None = None) -> torch.Tensor:
+    """A soft map as a ``B x 3 x H x W`` map in the usual encoding (argmax band, strokes > 0.5);
+    ``idx``: the argmax bands, when already known."""
     levels = torch.as_tensor(band_levels(bands), dtype=soft.dtype, device=soft.device) / 255.0
     out = torch.zeros(soft.shape[0], 3, *soft.shape[-2:], dtype=soft.dtype, device=soft.device)
-    out[:, BAND] = levels[band_argmax(soft, bands)]
+    out[:, BAND] = levels[band_argmax(soft, bands) if idx is None else idx]
     out[:, RIDGE] = (soft[:, bands] > 0.5).to(soft.dtype)
     out[:, VALLEY] = (soft[:, bands + 1] > 0.5).to(soft.dtype)
     return out
@@ -422,10 +423,12 @@ class SpatialRuntime(Runtime):
         (see :meth:`blend`)."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
+        idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
-            fraction = fractions(soft, self.bands, stroke_width(self.size))
+            fraction = fractions(soft, self.bands, stroke_width(self.size), idx)
+        band = idx[:, None].to(soft.dtype) if band is None else band
         h = self.generator(soft, fraction, v, band)[:, 0]
-        recon = soft_to_map(soft, self.bands).permute(0, 2, 3, 1).cpu().numpy()
+        recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
         return h, (recon * 255).round().astype(np.uint8)
 
     @torch.inference_mode()
