@@ -150,6 +150,17 @@ def test_interpolation_endpoints_and_mismatched_sizes(tiny_spatial, val_map):
     assert pipe.interpolate(val_map, wide, [0.5])[0].height.shape == val_map.shape[:2]
 
 
+def test_half_way_maps_keep_the_strokes_of_both_ends(shipped_pipeline, val_map):
+    from terrasketch.sketch.encoding import RIDGE, VALLEY
+    other = np.ascontiguousarray(val_map[::-1, ::-1])
+    a, mid, b = shipped_pipeline.interpolate(val_map, other, [1.0, 0.5, 0.0])
+
+    def strokes(r):
+        return int((r.reconstruction[..., RIDGE] > 127).sum() + (r.reconstruction[..., VALLEY] > 127).sum())
+    assert strokes(a) > 0 and strokes(b) > 0
+    assert strokes(mid) >= 0.5 * (strokes(a) + strokes(b)) / 2   # averaged latents alone lose most
+
+
 @pytest.mark.parametrize("size", [40, 64, 150])
 def test_the_elevation_range_asked_for_is_exact(tiny_spatial, val_map, size):
     from PIL import Image

@@ -417,11 +417,14 @@ class SpatialRuntime(Runtime):
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
     @torch.inference_mode()
-    def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None):
+    def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None,
+               strokes: torch.Tensor | None = None):
         """Heights and reconstructed maps of latents, at the padded size (the pipeline crops).
-        ``fraction`` and ``band`` override the decoded map's starting surface and bands
-        (see :meth:`blend`)."""
+        ``fraction``, ``band`` and ``strokes`` override the decoded map's starting surface,
+        bands and stroke probabilities (see :meth:`blend`)."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
+        if strokes is not None:
+            soft = torch.cat([soft[:, :self.bands], strokes], 1)
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
@@ -435,18 +438,24 @@ class SpatialRuntime(Runtime):
     def blend(self, z_a, z_b, g):
         """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
         alongside: taken from the half-way map itself they would jump where a pixel's band
-        flips, and the terrain with them; blended, the frames change evenly. The endpoints
-        are exact (they are ``decode`` of each latent)."""
+        flips, and the terrain with them; blended, the frames change evenly. Strokes are not
+        averaged (half of each endpoint's stroke probability falls under 0.5, and both sets
+        would vanish half-way): each endpoint's strokes keep full strength over its half of
+        the way and fade out over the other, ``max(min(1, 2g) p_a, min(1, 2(1-g)) p_b)``, so
+        the half-way map holds the strokes of both. The endpoints are exact (they are
+        ``decode`` of each latent)."""
         if g in (0.0, 1.0):
             return self.decode(z_a if g == 1.0 else z_b)
         ends = []
         for z in (z_a, z_b):
             soft = self.vae.decode_map(z[:, :self.map_channels])
             frac = fractions(soft, self.bands, stroke_width(self.size)) if self.generator.config.use_contour else None
-            ends.append((frac, decoded_band(soft, self.bands)))
-        (f_a, k_a), (f_b, k_b) = ends
+            ends.append((frac, decoded_band(soft, self.bands), soft[:, self.bands:]))
+        (f_a, k_a, s_a), (f_b, k_b, s_b) = ends
         frac = None if f_a is None else g * f_a + (1 - g) * f_b
-        return self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b)
+        strokes = torch.maximum(min(1.0, 2 * g) * s_a, min(1.0, 2 * (1 - g)) * s_b)
+        return self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b,
+                           strokes=strokes)
 
     def finish(self, height, recon):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
