@@ -113,3 +113,24 @@ def test_the_default_model_takes_large_maps_in_one_pass(shipped_pipeline, big_re
     means = [h[idx == k].mean() for k in range(4)]
     assert all(a < b for a, b in zip(means, means[1:])), means
     assert seam_ratio(h, 128, 64) < 1.3   # nothing happens at patch borders: there are none
+
+
+def _edge_over_inside(h: np.ndarray, band: int = 6) -> float:
+    """Mean |Laplacian| of the outer ``band`` px (the outermost pixel left out) over the inside's."""
+    from scipy import ndimage
+    lap = np.abs(ndimage.laplace(h.astype(np.float64)))
+    inside = np.zeros(h.shape, bool)
+    inside[band:-band, band:-band] = True
+    edge = ~inside
+    edge[[0, -1]] = False
+    edge[:, [0, -1]] = False
+    return float(lap[edge].mean() / lap[inside].mean())
+
+
+def test_no_frame_along_the_map_border(shipped_pipeline, big_real_map):
+    # the networks see mirrored context beyond the border; without it (margin 0) the
+    # generator drew a frame there: on these crops the border came out ~3.9x as rough as the
+    # inside (the real terrain's own ratio here is ~1.0); with it ~1.5
+    crops = [big_real_map[y:y + 128, x:x + 128] for y in (0, 128, 256) for x in (0, 128, 256)]
+    ratios = [_edge_over_inside(shipped_pipeline.generate(c).height) for c in crops]
+    assert np.median(ratios) < 2.0, ratios

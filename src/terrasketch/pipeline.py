@@ -136,10 +136,11 @@ class TerrainPipeline:
     def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None) -> TerrainResult:
         """A result at the map's shape: cropped (one-pass models pad) or resized (patch models)."""
         h = np.asarray(h.cpu() if torch.is_tensor(h) else h, np.float32)
+        m = self.runtime.margin
         if recon is not None:
-            recon = recon[:shape[0], :shape[1]] if self.runtime.fully_convolutional else recon
+            recon = recon[m:m + shape[0], m:m + shape[1]] if self.runtime.fully_convolutional else recon
         if self.runtime.fully_convolutional:
-            h = h[:shape[0], :shape[1]]
+            h = h[m:m + shape[0], m:m + shape[1]]
         elif h.shape != tuple(shape):
             h = _resize_float(h, *shape)
         zz = None if z is None else np.asarray(z.cpu()).copy()

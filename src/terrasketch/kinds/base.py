@@ -91,6 +91,9 @@ class Runtime:
     latent: ClassVar[bool] = False
     #: Whether one pass covers a map of any size at its own scale (else: patches and tiles).
     fully_convolutional: ClassVar[bool] = False
+    #: Pixels of context a one-pass model adds on each side of a map (its outputs are
+    #: ``margin`` px larger on each side; the pipeline crops them).
+    margin: ClassVar[int] = 0
 
     def __init__(self, parts: dict[str, nn.Module], info: dict):
         self.parts = {k: m.eval() for k, m in parts.items()}

@@ -385,6 +385,7 @@ class SpatialRuntime(Runtime):
 
     latent = True
     fully_convolutional = True
+    margin = MULTIPLE
 
     def __init__(self, parts, info):
         super().__init__(parts, info)
@@ -404,8 +405,12 @@ class SpatialRuntime(Runtime):
         return canonical_map(topo, self.size, self.bands)
 
     def _padded(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
-        """Maps as a tensor, padded (edge pixels repeated) to a multiple of 16 px."""
+        """Maps as a tensor with ``margin`` px of mirrored context on every side (the networks
+        see no border inside the map: without it the generator drew a frame along the edges),
+        then edge pixels repeated up to a multiple of 16 px."""
         x = self.tensor(maps)
+        m = self.margin
+        x = F.pad(x, (m, m, m, m), mode="reflect" if min(x.shape[-2:]) > m else "replicate")
         ph, pw = (-x.shape[-2]) % MULTIPLE, (-x.shape[-1]) % MULTIPLE
         return F.pad(x, (0, pw, 0, ph), mode="replicate") if ph or pw else x
 
