@@ -156,7 +156,7 @@ class TerrainPipeline:
     @torch.inference_mode()
     def heights(self, maps: Sequence[np.ndarray], reconstructions: bool = False):
         """Batch authoring for prepared maps of one size (``N x H x W x 3`` uint8): heights
-        0..1 at z = mu, each min-max normalised. With ``reconstructions``, also the model's
+        at z = mu, each spanning exactly 0..1 (the kind's ``finish``). With ``reconstructions``, also the model's
         decoded maps (a list with None for models without one)."""
         maps = list(maps)
         shape = np.asarray(maps[0]).shape[:2]
@@ -283,12 +283,11 @@ class TerrainPipeline:
             mu_a, _ = self.runtime.encode([self.runtime.prepare(a)])
             mu_b, _ = self.runtime.encode([self.runtime.prepare(b)])
         out = []
-        for g in gammas:   # one at a time, so the endpoints equal generate() exactly
-            g = float(g)
-            z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
-            with torch.inference_mode():
-                h, recon = self.runtime.decode(z) if g in (0.0, 1.0) else self.runtime.blend(mu_a, mu_b, g)
-            out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0]))
+        gs = [float(g) for g in gammas]   # one frame at a time, so the endpoints equal generate() exactly
+        with torch.inference_mode():
+            for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
+                z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
+                out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0]))
         return out
 
     def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray) -> list[TerrainResult]:
@@ -314,5 +313,5 @@ class TerrainPipeline:
                 return rt.heights([rt.prepare(t[..., :3] if g == 1.0 else t[..., 3:]) for t in tiles]).cpu().numpy()
             mu_a, _ = rt.encode([rt.prepare(t[..., :3]) for t in tiles])
             mu_b, _ = rt.encode([rt.prepare(t[..., 3:]) for t in tiles])
-            return rt.blend(mu_a, mu_b, g)[0].cpu().numpy()
+            return next(rt.blend(mu_a, mu_b, [g]))[0].cpu().numpy()
         return run

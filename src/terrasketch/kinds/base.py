@@ -131,10 +131,12 @@ class Runtime:
         """(heights, reconstructed maps N x H x W x 3 uint8 or None) of latents."""
         raise TerrasketchError(f"this model ({self.info.get('kind')}) has no latent space to decode")
 
-    def blend(self, z_a: torch.Tensor, z_b: torch.Tensor, g: float) -> tuple[torch.Tensor, np.ndarray | None]:
-        """The terrain of ``z = g*z_a + (1-g)*z_b`` (interpolation; kinds may carry more
-        than z along the blend)."""
-        return self.decode(g * z_a + (1 - g) * z_b)
+    def blend(self, z_a: torch.Tensor, z_b: torch.Tensor, gammas: Sequence[float]):
+        """Yields, for each g, the terrain of ``z = g*z_a + (1-g)*z_b`` as ``decode`` gives it
+        (interpolation; kinds may carry more than z along the blend). g = 1 and g = 0 are
+        exactly ``decode(z_a)`` and ``decode(z_b)``."""
+        for g in gammas:
+            yield self.decode(z_a if g == 1.0 else z_b if g == 0.0 else g * z_a + (1 - g) * z_b)
 
     def finish(self, height: np.ndarray, recon: np.ndarray | None) -> np.ndarray:
         """A cropped terrain to exactly 0..1 (float32): min-max normalisation by default."""

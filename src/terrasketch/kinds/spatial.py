@@ -34,7 +34,7 @@ from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
 from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
-                                               DemEncoderConfig, band_argmax, decoded_band)
+                                               DemEncoderConfig, band_argmax)
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import carve_strokes, contour_fraction
@@ -440,7 +440,7 @@ class SpatialRuntime(Runtime):
         return h, (recon * 255).round().astype(np.uint8)
 
     @torch.inference_mode()
-    def blend(self, z_a, z_b, g):
+    def blend(self, z_a, z_b, gammas):
         """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
         alongside: taken from the half-way map itself they would jump where a pixel's band
         flips, and the terrain with them; blended, the frames change evenly. Strokes are not
@@ -448,19 +448,27 @@ class SpatialRuntime(Runtime):
         would vanish half-way): each endpoint's strokes keep full strength over its half of
         the way and fade out over the other, ``max(min(1, 2g) p_a, min(1, 2(1-g)) p_b)``, so
         the half-way map holds the strokes of both. The endpoints are exact (they are
-        ``decode`` of each latent)."""
-        if g in (0.0, 1.0):
-            return self.decode(z_a if g == 1.0 else z_b)
-        ends = []
-        for z in (z_a, z_b):
-            soft = self.vae.decode_map(z[:, :self.map_channels])
-            frac = fractions(soft, self.bands, stroke_width(self.size)) if self.generator.config.use_contour else None
-            ends.append((frac, decoded_band(soft, self.bands), soft[:, self.bands:]))
-        (f_a, k_a, s_a), (f_b, k_b, s_b) = ends
-        frac = None if f_a is None else g * f_a + (1 - g) * f_b
-        strokes = torch.maximum(min(1.0, 2 * g) * s_a, min(1.0, 2 * (1 - g)) * s_b)
-        return self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b,
-                           strokes=strokes)
+        ``decode`` of each latent); the endpoints' maps and guides are made once for all g."""
+        ends = None
+        for g in gammas:
+            if g in (0.0, 1.0):
+                yield self.decode(z_a if g == 1.0 else z_b)
+                continue
+            if ends is None:
+                ends = [self._guide(z) for z in (z_a, z_b)]
+            (f_a, k_a, s_a), (f_b, k_b, s_b) = ends
+            frac = None if f_a is None else g * f_a + (1 - g) * f_b
+            strokes = torch.maximum(min(1.0, 2 * g) * s_a, min(1.0, 2 * (1 - g)) * s_b)
+            yield self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b,
+                              strokes=strokes)
+
+    def _guide(self, z):
+        """A latent's starting surface (or None), decoded band and stroke probabilities."""
+        soft = self.vae.decode_map(z[:, :self.map_channels])
+        idx = band_argmax(soft, self.bands)
+        frac = (fractions(soft, self.bands, stroke_width(self.size), idx)
+                if self.generator.config.use_contour else None)
+        return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
     def finish(self, height, recon):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
