@@ -167,3 +167,39 @@ def test_device_option_cpu_path_and_a_missing_gpu(tiny_dataset, tmp_path):
     r = subprocess.run(_train_cmd("tiny", tmp_path / "gpu", "--device", "cuda", "--dataset", tiny_dataset),
                        capture_output=True, text=True)
     assert r.returncode == 2 and "no CUDA GPU" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
+    import json
+    import numpy as np
+    from terrasketch.kinds import get_kind
+    from terrasketch.train.loop import selected_epoch
+    run_dir, _ = tiny_spatial
+    rows = list(csv.DictReader(open(run_dir / "gan_log.csv")))
+    best = int(np.argmin([float(r["val_l1"]) for r in rows])) + 1
+    info = json.loads((run_dir / "model" / "pipeline.json").read_text())
+    assert info["selected"] == {"gan": {"epoch": best, "by": "val_l1"}}
+    kind = get_kind("spatial")
+    assert selected_epoch(kind, "gan", [{"val_l1": 0.3}, {"val_l1": 0.1}, {"val_l1": 0.2}]) == 2
+    assert selected_epoch(kind, "vae", [{"val_total": 3}, {"val_total": 4}]) == 2   # not selected: last
+    exported = load_file(run_dir / "model" / "generator" / "model.safetensors")
+    last = load_state(run_dir)["models"]["g_ema"]
+    same = all(torch.equal(exported[k], last[k]) for k in exported)
+    assert same == (best == len(rows))
+
+
+def test_stage1_from_a_model_folder_retrains_only_stage2_exactly(tiny_spatial, tiny_dataset, tmp_path):
+    src, _ = tiny_spatial
+    r = subprocess.run(_train_cmd("tiny-spatial", tmp_path / "again", "--dataset", tiny_dataset,
+                                  "--stage1-from", src / "model"), capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    new, old = load_state(tmp_path / "again"), load_state(src)
+    assert len(new["history"]["vae"]) == 2 and len(new["history"]["gan"]) == 2
+    for net in ("vae", "g_ema", "d"):   # stage 1 as given; stage 2 as the uninterrupted run trained it
+        assert all(torch.equal(new["models"][net][k], old["models"][net][k]) for k in old["models"][net])
+    assert (tmp_path / "again" / "vae_log.csv").exists()
+    # a stage 1 of another architecture: one line, nothing written
+    r = subprocess.run(_train_cmd("spatial-128", tmp_path / "wrong", "--stage1-from", src / "model"),
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "does not match" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "wrong" / "checkpoint.pt").exists()

@@ -133,6 +133,9 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("config", metavar="CONFIG", help="a config JSON file, or a shipped one: " + ", ".join(shipped_configs()))
     tr.add_argument("-o", "--out", metavar="DIR", help="run folder (default: runs/<config name>)")
     tr.add_argument("--resume", action="store_true", help="go on from the run folder's last checkpoint")
+    tr.add_argument("--stage1-from", metavar="MODEL",
+                    help="skip stage 1: take it from a model folder (e.g. a shipped model's) whose stage 1 "
+                         "matches the config, and train the later stages from scratch")
     tr.add_argument("--dataset", metavar="DIR", help="override the config's dataset")
     tr.add_argument("--bf16", action="store_true", help="bfloat16 autocast (faster on recent CPUs/GPUs)")
     tr.add_argument("--quiet", action="store_true", help="no progress bars")
@@ -357,7 +360,18 @@ def cmd_train(a) -> None:
     if a.bf16:
         cfg.bf16 = True
     out = Path(a.out) if a.out else Path("runs") / cfg.name
-    history = run(cfg, out, resume=a.resume, progress=not a.quiet, device=a.device)
+    resume = a.resume
+    if a.stage1_from:
+        if a.resume:
+            raise TerrasketchError("--stage1-from starts a new run; leave out --resume (resume it later with --resume)")
+        from terrasketch.pipeline import shipped_model_dir
+        from terrasketch.train.loop import seed_from_model
+        folder = Path(a.stage1_from)
+        if not folder.exists() and shipped_model_dir(a.stage1_from).is_dir():
+            folder = shipped_model_dir(a.stage1_from)   # a shipped model by name
+        seed_from_model(out, cfg, folder)
+        resume = True
+    history = run(cfg, out, resume=resume, progress=not a.quiet, device=a.device)
     import os
     if os.environ.get("RANK", "0") != "0":
         return

@@ -22,17 +22,16 @@ import time
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from terrasketch.atomic import write_bytes, write_json
 from terrasketch.data.store import DatasetStore
 from terrasketch.evaluate.metrics import summarise_table
 from terrasketch.evaluate.run import evaluate_model, write_rows
 from terrasketch.render import grid, hillshade, save_png
-from terrasketch.train.checkpoint import load_state, save_state
+from terrasketch.train.checkpoint import load_state
 from terrasketch.kinds import get_kind
 from terrasketch.train.config import TrainConfig, config_from_dict, load_config
-from terrasketch.train.loop import resolve_dataset, run
+from terrasketch.train.loop import resolve_dataset, run, seed_first_stage
 
 #: The rows, as data: (name, label, overrides of the base config). ``kind`` picks the model
 #: family; the rest overrides config sections.
@@ -76,20 +75,8 @@ def _stage1_key(cfg: TrainConfig) -> str | None:
 def _seed_from_stage1(row_dir: Path, shared: Path, cfg: TrainConfig) -> None:
     """Start ``row_dir`` at the end of an identical stage 1 (see the module docstring)."""
     state = load_state(shared)
-    torch.manual_seed(cfg.seed)
-    kind = get_kind(cfg.kind)(cfg)
-    nets = kind.build()
-    opts, scheds = kind.optimisers(nets)
-    models = {k: m.state_dict() for k, m in nets.items()}
-    models["vae"] = state["models"]["vae"]
-    optimisers = {k: o.state_dict() for k, o in opts.items()}
-    schedulers = {k: s.state_dict() for k, s in scheds.items()}
-    optimisers["vae"] = state["optimisers"]["vae"]
-    schedulers["vae"] = state["schedulers"]["vae"]
-    row_dir.mkdir(parents=True, exist_ok=True)
-    save_state(row_dir, {"config": cfg.to_dict(),
-                         "history": {s: state["history"]["vae"] if s == "vae" else [] for s in kind.stages},
-                         "models": models, "optimisers": optimisers, "schedulers": schedulers})
+    seed_first_stage(row_dir, cfg, state["models"]["vae"], state["history"]["vae"],
+                     state["optimisers"]["vae"], state["schedulers"]["vae"])
 
 
 def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: list[str] | None = None,

@@ -162,6 +162,9 @@ class Kind:
     #: Subfolders of the model folder, in the order they are trained.
     parts: ClassVar[tuple[str, ...]] = ()
     runtime_class: ClassVar[type[Runtime]] = Runtime
+    #: Stages whose exported networks are those of their best epoch by a validation metric
+    #: (lower is better), not their last: ``{stage: metric}``.
+    selection: ClassVar[dict[str, str]] = {}
 
     def __init__(self, cfg: TrainConfig, device: torch.device | str = "cpu"):
         self.cfg = cfg

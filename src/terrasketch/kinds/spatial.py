@@ -71,6 +71,10 @@ class SpatialGANStage(StageConfig):
     #: the variation latent's cell, in pixels (a multiple of the map latent's factor)
     z_factor: int = 8
     use_contour: bool = True
+    #: sigma (px) of the strokes burnt into the starting surface; 0: the training stroke
+    #: width (2 px at 128). Wider than the stroke, so a whole drawn stroke stands out, not
+    #: only the decoded line's pixels (chosen on the validation split: docs/results.md)
+    carve_width: float = 0.0
     d_width: float = 0.25
     lr: float = 2e-4
     beta1: float = 0.5
@@ -81,6 +85,9 @@ class SpatialGANStage(StageConfig):
     l1_weight: float = 100.0
     adv_weight: float = 1.0
     kl_weight: float = 0.002
+    #: L1 of the height's x and y differences against the truth's (local slope; hatching the
+    #: truth lacks costs here, where the adversarial term rewards it)
+    grad_weight: float = 0.0
     #: extra L1 weight on pixels within 2 px of a drawn stroke (1 + stroke_weight there)
     stroke_weight: float = 3.0
     #: how firmly the burnt-in strokes hold against the learned residual (0..1)
@@ -121,6 +128,8 @@ class SpatialKind(Kind):
     stages = ("vae", "gan")
     stage_configs = {"vae": SpatialVAEStage, "gan": SpatialGANStage}
     parts = ("vae", "generator")
+    #: stage 2 exports its best epoch by validation L1 of the EMA generator, not its last
+    selection = {"gan": "val_l1"}
 
     @classmethod
     def check(cls, cfg: TrainConfig) -> list[str]:
@@ -135,6 +144,11 @@ class SpatialKind(Kind):
                             f"r, at most {MULTIPLE}, with gan.z_channels a multiple of r*r")
         return problems
 
+    @property
+    def carve(self) -> float:
+        """Sigma (px) of the strokes burnt into stage 2's starting surface."""
+        return self.cfg.gan.carve_width or stroke_width(self.cfg.image_size)
+
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
         c = self.cfg
@@ -145,7 +159,8 @@ class SpatialKind(Kind):
         c = self.cfg
         g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
                                               width=c.gan.width, levels=c.gan.levels,
-                                              use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock))
+                                              use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
+                                              carve_width=c.gan.carve_width))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.gan.z_factor)),
@@ -241,7 +256,7 @@ class SpatialKind(Kind):
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
-        return soft, fractions(soft, 4, stroke_width(self.cfg.image_size))
+        return soft, fractions(soft, 4, self.carve)
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
         c = self.cfg.gan
@@ -256,7 +271,8 @@ class SpatialKind(Kind):
                 losses = cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target,
                                        weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight),
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
-                                       kl_weight=c.kl_weight, use_latent=c.z_channels > 0)
+                                       kl_weight=c.kl_weight, grad_weight=c.grad_weight,
+                                       use_latent=c.z_channels > 0)
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
@@ -288,7 +304,7 @@ class SpatialKind(Kind):
             gen = None
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
-                frac = fractions(soft, 4, stroke_width(self.cfg.image_size))
+                frac = fractions(soft, 4, self.carve)
                 z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels),
                                 *latent_shape(soft.shape[-2:], self.cfg.gan.z_factor), device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
@@ -335,13 +351,21 @@ def ema_update(ema: torch.nn.Module, model: torch.nn.Module, decay: float) -> No
         be.copy_(bm)
 
 
+def gradient_l1(fake: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """Mean |d/dx (fake - target)| + mean |d/dy (fake - target)| (forward differences)."""
+    err = fake - target
+    return (err[..., :, 1:] - err[..., :, :-1]).abs().mean() + (err[..., 1:, :] - err[..., :-1, :]).abs().mean()
+
+
 def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
-                  adv_weight: float, kl_weight: float, use_latent: bool = True) -> dict[str, float]:
+                  adv_weight: float, kl_weight: float, grad_weight: float = 0.0,
+                  use_latent: bool = True) -> dict[str, float]:
     """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
 
     G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
     ``l1_weight * mean(pixel_weight * |G - dem|) + adv_weight * BCE(D(map, G), real)
-    + kl_weight * KL(q || N(0, I))`` (KL summed over the latent, averaged over the batch).
+    + kl_weight * KL(q || N(0, I)) + grad_weight * gradient_l1(G, dem)`` (KL summed over the
+    latent, averaged over the batch).
     D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D is restored
     whatever happens.
     """
@@ -367,7 +391,8 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         opt_g.zero_grad(set_to_none=True)
         g_adv = adversarial_loss(d(soft, fake * 2 - 1), real=True)
         g_l1 = ((fake - target).abs() * pixel_weight).mean()
-        g_loss = l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl
+        g_grad = gradient_l1(fake, target) if grad_weight else torch.zeros((), device=fake.device)
+        g_loss = l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
         g_loss.backward()
         opt_g.step()
     finally:
@@ -375,6 +400,7 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
             p.requires_grad_(flag)
     return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
+            "g_grad": float(g_grad.detach()),
             "g_loss": float(g_loss.detach())}
 
 
@@ -399,6 +425,7 @@ class SpatialRuntime(Runtime):
         # grid (depth-to-space), which keeps eps i.i.d. per coarse cell when sampling
         self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
         self.v_packed = self.v_channels // (self.pack * self.pack)
+        self.carve = self.generator.config.carve_width or stroke_width(self.size)
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -433,7 +460,7 @@ class SpatialRuntime(Runtime):
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
-            fraction = fractions(soft, self.bands, stroke_width(self.size), idx)
+            fraction = fractions(soft, self.bands, self.carve, idx)
         band = idx[:, None].to(soft.dtype) if band is None else band
         h = self.generator(soft, fraction, v, band)[:, 0]
         recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
@@ -466,7 +493,7 @@ class SpatialRuntime(Runtime):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         idx = band_argmax(soft, self.bands)
-        frac = (fractions(soft, self.bands, stroke_width(self.size), idx)
+        frac = (fractions(soft, self.bands, self.carve, idx)
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 

@@ -57,9 +57,13 @@ class BandGeneratorConfig:
     use_contour: bool = True
     #: how firmly the carved strokes hold against the residual (0: not at all, 1: fully)
     stroke_lock: float = 0.0
+    #: sigma (px) of the strokes burnt into the starting surface it was trained on
+    #: (0: the training stroke width); the caller builds the guide with it
+    carve_width: float = 0.0
     leaky_slope: float = 0.2
 
     def __post_init__(self) -> None:
+        require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.levels >= 1, f"levels must be at least 1, not {self.levels}")
         require(self.image_size % 2 ** self.levels == 0,

@@ -6,8 +6,14 @@ bit-identical to an uninterrupted one), checkpointing, logging and exporting.
 
 A run folder holds ``config.json``, ``checkpoint.pt`` (every epoch, atomic),
 ``vae_log.csv`` / ``gan_log.csv`` (every loss, every epoch), ``val/*.png`` grids
-(map | reconstruction | generated | truth, hillshaded) and ``model/``, the current
-self-describing model folder (updated every epoch, so the newest model is always usable).
+(map | reconstruction | generated | truth, hillshaded) and ``model/``, the self-describing
+model folder, updated every epoch so a usable model is always there. A stage the kind
+selects by a validation metric (``Kind.selection``) updates it only on a new best epoch:
+the folder holds the best epoch's networks, and ``pipeline.json`` says which epoch
+(``selected``); the checkpoint always holds the last, to resume from.
+
+``seed_first_stage`` starts a run at the end of a first stage trained elsewhere (another
+run's checkpoint, or a model folder's part), so stage 2 can be retrained on its own.
 
 ``device`` moves the networks and every batch (``cpu``, ``cuda``, ``auto``); bf16 autocast
 follows it. Multi-process training uses PyTorch's DDP when started by ``torchrun`` (gloo on
@@ -136,6 +142,16 @@ def pipeline_extra(cfg: TrainConfig, store: DatasetStore) -> dict:
     }
 
 
+def selected_epoch(kind: Kind, stage: str, rows: list[dict]) -> int:
+    """The epoch (1-based) a stage exports: its best by ``kind.selection`` (the first of
+    equals), or its last."""
+    metric = kind.selection.get(stage)
+    values = [r.get(metric) for r in rows] if metric else []
+    if not values or any(v is None for v in values):
+        return len(rows)
+    return int(np.argmin(values)) + 1
+
+
 def export_model(run_dir: Path, kind: Kind, nets: dict, extra: dict, history: dict) -> Path:
     """The self-describing model folder: the parts trained so far, and ``pipeline.json``."""
     folder = run_dir / "model"
@@ -144,9 +160,78 @@ def export_model(run_dir: Path, kind: Kind, nets: dict, extra: dict, history: di
     for part, module in parts.items():
         save_model(unwrap(module), folder / part, extra=extra)
     done = [p for p in kind.parts if p in parts]
+    selected = {s: selected_epoch(kind, s, history[s]) for s in trained if s in kind.selection}
     write_pipeline_info(folder, kind.name, done, complete=done == list(kind.parts),
-                        epochs={k: len(v) for k, v in history.items()}, **extra)
+                        epochs={k: len(v) for k, v in history.items()},
+                        **({"selected": {s: {"epoch": e, "by": kind.selection[s]} for s, e in selected.items()}}
+                           if selected else {}), **extra)
     return folder
+
+
+def seed_first_stage(run_dir: Path, cfg: TrainConfig, state: dict, history: list[dict],
+                     optimiser: dict | None = None, scheduler: dict | None = None) -> None:
+    """Write ``run_dir``'s checkpoint as if its first stage had just finished with the
+    first stage network's ``state`` (and ``history``, its log rows): every other network
+    and optimiser is freshly initialised from the config's seed, exactly as ``run`` builds
+    them, so resuming trains the later stages as an uninterrupted run would. ``optimiser``
+    and ``scheduler``: the first stage's own states, when known (stage 2 does not use them)."""
+    if (run_dir / "checkpoint.pt").exists():
+        raise TerrasketchError(f"{run_dir} already holds a run; choose another --out")
+    kind = get_kind(cfg.kind)(cfg)
+    first = kind.stages[0]
+    if len(history) != cfg.section(first).epochs:
+        raise TerrasketchError(f"the first stage was trained {len(history)} epochs, the config "
+                               f"says {cfg.section(first).epochs}")
+    torch.manual_seed(cfg.seed)
+    nets = kind.build()
+    opts, scheds = kind.optimisers(nets)
+    try:
+        nets[first].load_state_dict(state, strict=True)
+    except RuntimeError as e:
+        raise TerrasketchError(f"the given {first} does not match the config's: "
+                               f"{str(e).strip().splitlines()[-1].strip()}") from None
+    optimisers = {k: o.state_dict() for k, o in opts.items()}
+    schedulers = {k: s.state_dict() for k, s in scheds.items()}
+    if optimiser is not None:
+        optimisers[first] = optimiser
+    if scheduler is not None:
+        schedulers[first] = scheduler
+    run_dir.mkdir(parents=True, exist_ok=True)
+    save_state(run_dir, {"config": cfg.to_dict(),
+                         "history": {s: list(history) if s == first else [] for s in kind.stages},
+                         "models": {k: m.state_dict() for k, m in nets.items()},
+                         "optimisers": optimisers, "schedulers": schedulers})
+    _write_csv(run_dir / f"{first}_log.csv", list(history))
+
+
+def seed_from_model(run_dir: Path, cfg: TrainConfig, model_folder: Path) -> None:
+    """``seed_first_stage`` from a model folder's first part (e.g. a shipped model's VAE)
+    and its ``<stage>_log.csv`` when the folder has one."""
+    from terrasketch.models import load_model
+    kind = get_kind(cfg.kind)(cfg)
+    first, part = kind.stages[0], kind.parts[0]
+    if not (model_folder / part).is_dir():
+        raise TerrasketchError(f"{model_folder} has no {part}/ to start stage 2 from")
+    state = load_model(model_folder / part).state_dict()
+    log = model_folder / f"{first}_log.csv"
+    if log.exists():
+        with open(log, newline="") as f:
+            history = [{k: _number(v) for k, v in r.items()} for r in csv.DictReader(f)]
+    else:
+        history = [{"epoch": e + 1} for e in range(cfg.section(first).epochs)]
+    for r in history:
+        r["seeded_from"] = str(model_folder)
+    seed_first_stage(run_dir, cfg, state, history)
+
+
+def _number(text: str):
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text
 
 
 def _write_csv(path: Path, rows: list[dict]) -> None:
@@ -254,7 +339,8 @@ def run(cfg: TrainConfig, run_dir: str | Path, resume: bool = False, progress: b
                         "schedulers": {k: sc.state_dict() for k, sc in scheds.items()}})
                     _write_csv(run_dir / f"{stage}_log.csv", history[stage])
                     save_png(run_dir / "val" / f"{stage}-epoch-{epoch + 1:03d}.png", val_picture(pics))
-                    export_model(run_dir, kind, nets, extra, history)
+                    if selected_epoch(kind, stage, history[stage]) == epoch + 1:
+                        export_model(run_dir, kind, nets, extra, history)
                     if progress:
                         shown = ", ".join(f"{k} {v:.4g}" for k, v in row.items()
                                           if k in ("total", "kl", "val_total", "g_l1", "g_adv",
