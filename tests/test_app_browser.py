@@ -87,15 +87,24 @@ def terrain(page) -> np.ndarray:
     return np.asarray(t["h"], np.float32).reshape(t["n"], t["w"])
 
 
-def map_pixels(page) -> np.ndarray:
-    url = page.evaluate("document.getElementById('map').toDataURL()")
+def _png(url) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",")[1]))).convert("RGB"))
 
 
-def draw(page, points):
-    """A mouse stroke through ``points`` given in map pixels (0..128)."""
+def map_pixels(page) -> np.ndarray:
+    """The map as the page sends it to the server (the encoding: R ridges, G band, B valleys)."""
+    return _png(page.evaluate("window.terrasketch.mapDataURL()"))
+
+
+def shown_pixels(page) -> np.ndarray:
+    """The map canvas as the user sees it (display colours)."""
+    return _png(page.evaluate("document.getElementById('map').toDataURL()"))
+
+
+def draw(page, points, size=128):
+    """A mouse stroke through ``points`` given in map pixels (0..size)."""
     box = page.locator("#map").bounding_box()
-    scale = box["width"] / 128
+    scale = box["width"] / size
     xy = [(box["x"] + x * scale, box["y"] + y * scale) for x, y in points]
     page.mouse.move(*xy[0])
     page.mouse.down()
@@ -283,3 +292,192 @@ def test_eraser_brush_size_and_save_map(page, tmp_path):
     dl.value.save_as(tmp_path / "map.png")
     saved = np.asarray(Image.open(tmp_path / "map.png").convert("RGB"))
     np.testing.assert_array_equal(saved, map_pixels(page))
+
+
+# ---------------------------------------------------------------------- behaviour artists rely on
+
+def _active(page, selector) -> bool:
+    return "active" in (page.get_attribute(selector, "class") or "")
+
+
+def test_shortcut_keys_in_a_focused_dropdown_are_shortcuts(page):
+    """A focused dropdown used to take the key: "2" made the canvas 256 px (wiping the undo
+    history), "R" picked RAW, "1" picked 12 variants."""
+    stroke_and_wait(page, [(20, 20), (60, 60)])          # something to undo
+    for sel, key, tool in (("#canvas-size", "2", "[data-tool=band][data-band='1']"),
+                           ("#format", "r", "[data-tool=ridge]"),
+                           ("#variant-count", "1", "[data-tool=band][data-band='0']")):
+        before = page.input_value(sel)
+        page.focus(sel)
+        page.keyboard.press(key)
+        assert page.input_value(sel) == before, f"{sel} took the key {key!r}"
+        assert _active(page, tool), f"{key!r} in {sel} did not pick its tool"
+    assert page.evaluate("document.getElementById('map').width") == 128
+    assert page.is_enabled("#undo")
+    page.focus("#format")                                 # the dropdown's own keys still work
+    page.keyboard.press("ArrowDown")
+    assert page.input_value("#format") == "png16"
+
+
+def test_shortcuts_wait_while_the_help_is_open(page):
+    caption, n = page.text_content("#real-info"), generation(page)
+    page.keyboard.press("?")
+    assert page.evaluate("document.getElementById('help').open")
+    page.keyboard.press("t")                              # would load a random patch behind it
+    page.keyboard.press("r")
+    page.wait_for_timeout(400)
+    assert generation(page) == n and page.text_content("#real-info") == caption
+    assert not _active(page, "[data-tool=ridge]")
+    page.keyboard.press("Escape")
+    assert not page.evaluate("document.getElementById('help').open")
+    page.keyboard.press("r")
+    assert _active(page, "[data-tool=ridge]")
+
+
+def test_variant_thumbnails_belong_to_the_map_they_were_made_for(page):
+    thumbs = "document.querySelectorAll('#variant-thumbs canvas').length"
+    page.click("#show-variants")
+    page.wait_for_function(f"{thumbs} === 6")
+    stroke_and_wait(page, [(30, 30), (90, 90)])
+    assert page.evaluate(thumbs) == 0, "a stroke left the old map's variants on show"
+    page.click("#show-variants")
+    page.wait_for_function(f"{thumbs} === 6")
+    n = generation(page)
+    page.click("#random-real")
+    wait_generation(page, n + 1)
+    assert page.evaluate(thumbs) == 0, "a new patch left the old map's variants on show"
+
+
+def _units(page):
+    return tuple(page.input_value(s) for s in ("#min-elev", "#max-elev", "#pixel-size", "#exaggeration"))
+
+
+def test_undo_brings_back_the_units_and_caption_of_the_map(page):
+    before, caption = _units(page), page.text_content("#real-info")
+    for _ in range(6):                                    # a patch other than the opening one
+        n = generation(page)
+        page.click("#random-real")
+        wait_generation(page, n + 1)
+        if page.text_content("#real-info") != caption:
+            break
+    after, new_caption = _units(page), page.text_content("#real-info")
+    assert new_caption != caption and after != before
+    n = generation(page)
+    page.click("#undo")
+    wait_generation(page, n + 1)
+    assert _units(page) == before and page.text_content("#real-info") == caption
+    n = generation(page)
+    page.click("#redo")
+    wait_generation(page, n + 1)
+    assert _units(page) == after and page.text_content("#real-info") == new_caption
+
+
+def test_undo_stops_at_the_opening_map_and_the_buttons_say_so(page):
+    assert page.is_disabled("#undo") and page.is_disabled("#redo")
+    opening = map_pixels(page)
+    stroke_and_wait(page, [(20, 64), (108, 64)])
+    assert page.is_enabled("#undo") and page.is_disabled("#redo")
+    n = generation(page)
+    page.click("#undo")
+    wait_generation(page, n + 1)
+    np.testing.assert_array_equal(map_pixels(page), opening)   # the patch, not a blank map
+    assert page.is_disabled("#undo") and page.is_enabled("#redo")
+    page.keyboard.press("Control+z")                      # nothing left to undo: nothing happens
+    page.wait_for_timeout(300)
+    np.testing.assert_array_equal(map_pixels(page), opening)
+
+
+def test_a_canvas_size_change_empties_the_interpolation_slots(page):
+    page.click("#a-from-canvas")
+    page.click("#b-from-canvas")
+    assert page.is_enabled("#gamma")
+    page.select_option("#canvas-size", "256")
+    page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 256", timeout=30000)
+    assert page.evaluate("window.terrasketch.slots") == {"a": None, "b": None}
+    assert page.is_disabled("#gamma") and page.is_disabled("#anim-gif")
+    page.click("#a-from-canvas")                          # a 256 px slot A, B still to fill
+    assert page.is_disabled("#gamma")
+
+
+@pytest.mark.parametrize("size", ["128", "256"])
+def test_an_uploaded_dem_exports_in_the_range_its_fields_show(page, tmp_path, srtm_path, size):
+    if size != "128":
+        page.select_option("#canvas-size", size)
+        page.wait_for_function(f"window.terrasketch.terrain && window.terrasketch.terrain.w === {size}",
+                               timeout=30000)
+    n = generation(page)
+    page.set_input_files("#load-dem", str(srtm_path))
+    wait_generation(page, n + 1)
+    lo, hi = float(page.input_value("#min-elev")), float(page.input_value("#max-elev"))
+    real = read_dem(srtm_path).elevation
+    assert abs(lo - np.nanmin(real)) < 0.05 * (hi - lo) and abs(hi - np.nanmax(real)) < 0.05 * (hi - lo)
+    page.select_option("#format", "geotiff")
+    with page.expect_download() as dl:
+        page.click("#download")
+    dl.value.save_as(tmp_path / "t.tif")
+    dem = read_dem(tmp_path / "t.tif")
+    assert dem.shape == (int(size), int(size))
+    assert abs(float(dem.elevation.min()) - lo) < 0.01 and abs(float(dem.elevation.max()) - hi) < 0.01
+
+
+def test_strokes_show_red_and_blue_on_every_band_with_even_edges(page):
+    n = generation(page)
+    page.click("#clear")
+    wait_generation(page, n + 1)
+    page.keyboard.press("4")                              # the highest band under everything
+    for _ in range(20):
+        page.keyboard.press("]")
+    stroke_and_wait(page, [(0, 30), (128, 30)])
+    stroke_and_wait(page, [(0, 70), (128, 70)])
+    page.keyboard.press("r")                              # a 2 px ridge at a fractional height
+    stroke_and_wait(page, [(5, 30.5), (123, 30.5)])
+    page.keyboard.press("v")
+    stroke_and_wait(page, [(5, 60.25), (123, 80.75)])     # a slanted 2 px valley
+    enc, shown = map_pixels(page), shown_pixels(page)
+    ridge, valley = enc[..., 0] == 255, enc[..., 2] == 255
+    assert (enc[ridge, 1] == 255).all()                   # the encoding is untouched: R + band G
+    assert (shown[ridge] == [255, 48, 48]).all(), "a ridge on a high band shows orange/yellow"
+    assert (shown[valley] == [48, 112, 255]).all()
+    rows = ridge[:, 15:113].sum(0)
+    assert (rows == 2).all(), f"the 2 px ridge is {sorted(set(rows.tolist()))} px thick by turns"
+    cols = np.arange(15, 113)
+    top = np.array([np.flatnonzero(valley[:, c]).min() for c in cols])
+    bottom = np.array([np.flatnonzero(valley[:, c]).max() for c in cols])
+    assert (np.diff(top) >= 0).all() and (np.diff(bottom) >= 0).all(), "notched valley edges"
+    assert set((bottom - top + 1).tolist()) <= {2, 3}
+    shot(page, "11-stroke-colours")
+
+
+def test_the_default_exaggeration_keeps_real_proportions(page, srtm_path):
+    def check():
+        lo, hi, px, ex = (float(v) for v in _units(page))
+        relief, extent = hi - lo, px * page.evaluate("document.getElementById('map').width")
+        assert 1 <= ex <= 10, f"default exaggeration {ex}x"
+        assert ex == 1 or ex * relief / extent <= 1 / 12 + 0.5 * relief / extent   # within a slider step
+        return ex
+    check()                                               # the opening real patch
+    n = generation(page)
+    page.set_input_files("#load-dem", str(srtm_path))     # 30 m SRTM hills: near true scale
+    wait_generation(page, n + 1)
+    assert check() <= 2
+
+
+@pytest.mark.parametrize("width,height", [(900, 800), (1920, 1080)])
+def test_the_layout_fits_the_window(browser, server, width, height):
+    ctx = browser.new_context(viewport={"width": width, "height": height})
+    pg = ctx.new_page()
+    pg.goto(server)
+    wait_generation(pg, 1)
+    try:
+        assert pg.evaluate("document.documentElement.scrollWidth") <= width, "the page scrolls sideways"
+        for sel in ("#tools", "#map", "#variants", "#view3d", "#export", "#interp"):
+            box = pg.locator(sel).bounding_box()
+            assert box and box["width"] > 100 and box["x"] >= 0 and box["x"] + box["width"] <= width + 1, sel
+        if width >= 1920:
+            assert pg.locator("#map").bounding_box()["width"] >= 700, "the canvas stays small on a large screen"
+            right = max(pg.locator(s).bounding_box()["x"] + pg.locator(s).bounding_box()["width"]
+                        for s in ("#view3d", "#interp"))
+            assert right >= width - 60, "the right of the screen is left empty"
+        shot(pg, f"12-layout-{width}")
+    finally:
+        ctx.close()

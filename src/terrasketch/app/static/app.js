@@ -5,6 +5,8 @@ import { TerrainView } from "./view3d.js";
 
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 40;
+// keys that are shortcuts (see the help dialog), digits up to the number of bands
+const SHORTCUT_KEYS = new Set(["1", "2", "3", "4", "5", "6", "7", "8", "9", "r", "v", "e", "[", "]", "t", "s", "d", "?"]);
 
 // What the page knows, also readable by tests and from the console as window.terrasketch.
 const state = {
@@ -61,16 +63,20 @@ function setUnits(min, max, px) {
   $("pixel-size").value = +px.toPrecision(4);
   autoExaggeration();
 }
-// A readable vertical exaggeration for the units: relief shown as at least a sixth of the
-// terrain's width (never flattened), like the Python previews.
+// The vertical exaggeration for the units: true scale (1x) unless the relief is under a
+// twelfth of the terrain's width, then just enough to show it at a twelfth, at most 10x.
+// (Relief forced to a large share of the width, as before, made every plain a mountain range.)
+const MAX_AUTO_EXAGGERATION = 10, SHOWN_RELIEF = 1 / 12;
 function autoExaggeration() {
   let u;
   try { u = units(); } catch (_) { return; }
   const extent = u.pixel_size * (canvas ? canvas.size : state.info.size), relief = u.max_elevation - u.min_elevation;
-  const x = Math.min(50, Math.max(1, extent / 6 / relief));
+  setExaggeration(Math.min(MAX_AUTO_EXAGGERATION, Math.max(1, (SHOWN_RELIEF * extent) / relief)));
+}
+function setExaggeration(x) {
   $("exaggeration").value = x.toFixed(1);
-  $("exaggeration-out").textContent = x.toFixed(1);
-  if (view) view.exaggeration = x;
+  $("exaggeration-out").textContent = (+$("exaggeration").value).toFixed(1);
+  if (view) view.exaggeration = +$("exaggeration").value;
 }
 
 // ------------------------------------------------------------------ the terrain
@@ -170,19 +176,39 @@ function leaveBlend() {
 
 async function realPatch(seed) {
   const r = await call(`/api/samples/random${seed === undefined ? "" : `?seed=${seed}`}`);
-  applyReal(r.map, r.meta, `held-out test patch #${r.index} (${r.meta.source})`);
+  await applyReal(r.map, r.meta, `held-out test patch #${r.index} (${r.meta.source})`);
 }
 function applyReal(map, meta, label) {
   leaveBlend();
   // a real patch fills the canvas: a larger canvas shows it with finer pixels
   const scale = meta.size ? meta.size / canvas.size : state.info.size / canvas.size;
   const px = meta.pixel_size_m ? ((meta.pixel_size_m[0] + meta.pixel_size_m[1]) / 2) * scale : parseFloat($("pixel-size").value);
-  setUnits(meta.elevation_min_m, meta.elevation_max_m, px);
-  $("real-info").textContent = `${label}: ${Math.round(meta.elevation_min_m)}–${Math.round(meta.elevation_max_m)} m, ${px.toFixed(0)} m pixels`;
-  return canvas.load(map);
+  // the units and caption change with the map, after its undo checkpoint: undo restores them
+  return canvas.load(map, () => {
+    setUnits(meta.elevation_min_m, meta.elevation_max_m, px);
+    $("real-info").textContent = `${label}: ${Math.round(meta.elevation_min_m)}–${Math.round(meta.elevation_max_m)} m, ${px.toFixed(0)} m pixels`;
+  });
+}
+
+// What an undo brings back besides the map: the units, exaggeration and caption of the time.
+function pageExtras() {
+  return { min: $("min-elev").value, max: $("max-elev").value, px: $("pixel-size").value,
+           exaggeration: $("exaggeration").value, caption: $("real-info").textContent };
+}
+function restoreExtras(x) {
+  $("min-elev").value = x.min; $("max-elev").value = x.max; $("pixel-size").value = x.px;
+  setExaggeration(+x.exaggeration);
+  $("real-info").textContent = x.caption;
 }
 
 // ------------------------------------------------------------------ variants
+// Thumbnails belong to the map, seed range and temperature they were made for: any change
+// removes them, so a click never adopts a seed for a map it was not made from.
+function dropVariants() {
+  const box = $("variant-thumbs");
+  if (box.childElementCount) box.replaceChildren();
+}
+
 async function showVariants() {
   const n = parseInt($("variant-count").value, 10), seed = parseInt($("seed").value || "0", 10);
   const body = { map: canvas.dataURL(), n, seed, temperature: parseFloat($("temperature").value) };
@@ -190,6 +216,10 @@ async function showVariants() {
   status(`making ${n} variants…`);
   const t0 = performance.now();
   const r = await call("/api/variants", body);
+  if (body.map !== canvas.dataURL() || body.temperature !== parseFloat($("temperature").value)) {
+    status("the map changed while variants were made: press S again for this map");
+    return;
+  }
   box.replaceChildren();
   const u = units();
   for (const v of r.variants) {
@@ -211,6 +241,10 @@ async function showVariants() {
 }
 
 // ------------------------------------------------------------------ interpolation
+function clearSlots() {
+  for (const w of ["a", "b"]) { state.slots[w] = null; $(`slot-${w}`).removeAttribute("src"); }
+  $("gamma").disabled = $("anim-gif").disabled = $("anim-zip").disabled = true;
+}
 function setSlot(which, url) {
   state.slots[which] = url;
   $(`slot-${which}`).src = url;
@@ -269,7 +303,12 @@ async function main() {
 
   canvas = new MapCanvas($("map"), info.size, info.band_levels);
   canvas.diameter = () => sizes[canvas.tool.kind];
-  canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); regenerate(); };
+  canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); dropVariants(); regenerate(); };
+  canvas.extra = pageExtras;
+  canvas.onrestore = restoreExtras;
+  canvas.onhistory = () => { $("undo").disabled = !canvas.canUndo; $("redo").disabled = !canvas.canRedo; };
+  canvas.onhistory();
+  state.mapDataURL = () => canvas.dataURL();
   view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
 
@@ -284,17 +323,20 @@ async function main() {
     for (const t of Object.keys(sizes)) sizes[t] = Math.max(1, Math.min(48 * (n / info.size), Math.round(sizes[t] * k)));
     $("brush-size").max = 48 * (n / info.size);
     leaveBlend();
+    // the slots hold maps of the old size: interpolating them with this one would squeeze one
+    const hadSlots = !!(state.slots.a || state.slots.b);
+    clearSlots();
     canvas.rescale(n);
     autoExaggeration();
     selectTool(canvas.tool);
-    status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh)`);
+    status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh${hadSlots ? "; interpolation slots emptied" : ""})`);
   };
   tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
   $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
   $("undo").onclick = () => canvas.undo();
   $("redo").onclick = () => canvas.redo();
   $("clear").onclick = () => canvas.clear();
-  $("save-map").onclick = () => $("map").toBlob((b) => download(b, "map.png"), "image/png");
+  $("save-map").onclick = () => canvas.toBlob((b) => download(b, "map.png"));
   $("load-map").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
     if (!f) return;
@@ -313,10 +355,10 @@ async function main() {
 
   $("sample").onchange = () => { leaveBlend(); regenerate(); };
   $("seed").onchange = () => { if ($("sample").checked) { leaveBlend(); regenerate(); } };
-  $("temperature").oninput = (e) => { $("temperature-out").textContent = (+e.target.value).toFixed(2); if ($("sample").checked && state.mode === "map") regenerate(); };
+  $("temperature").oninput = (e) => { $("temperature-out").textContent = (+e.target.value).toFixed(2); dropVariants(); if ($("sample").checked && state.mode === "map") regenerate(); };
   $("show-variants").onclick = () => showVariants().catch(report);
 
-  $("exaggeration").oninput = (e) => { $("exaggeration-out").textContent = (+e.target.value).toFixed(1); view.exaggeration = +e.target.value; paint(); };
+  $("exaggeration").oninput = (e) => { setExaggeration(+e.target.value); paint(); };
   $("sun").oninput = (e) => { $("sun-out").textContent = `${e.target.value}°`; view.setSun(+e.target.value); paint(); };
   $("reset-view").onclick = () => view.resetCamera();
   for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status("units updated"); } catch (e) { report(e); } };
@@ -338,8 +380,15 @@ async function main() {
   $("help-button").onclick = () => $("help").showModal();
 
   document.addEventListener("keydown", (e) => {
-    if (e.target.matches("input[type=number], input[type=text], select")) return;
+    if ($("help").open) return;   // the help dialog has the keyboard (Esc closes it)
+    if (e.target.matches("input[type=number], input[type=text]")) return;
     const k = e.key.toLowerCase();
+    // a focused dropdown keeps its own keys (arrows, Enter, space, Home/End); a shortcut
+    // key is the shortcut, not a jump to the option starting with that letter
+    if (e.target.matches("select")) {
+      if (!(SHORTCUT_KEYS.has(k) || ((e.ctrlKey || e.metaKey) && "zy".includes(k)))) return;
+      e.preventDefault();
+    }
     if ((e.ctrlKey || e.metaKey) && k === "z") { e.preventDefault(); e.shiftKey ? canvas.redo() : canvas.undo(); return; }
     if ((e.ctrlKey || e.metaKey) && k === "y") { e.preventDefault(); canvas.redo(); return; }
     if (e.ctrlKey || e.metaKey || e.altKey) return;
@@ -358,6 +407,7 @@ async function main() {
 
   selectTool({ kind: "band", band: 0 });
   await realPatch(0);   // open on a real held-out patch, so there is terrain to look at at once
+  canvas.forget();      // ... which is where undo stops (not at the blank canvas before it)
 }
 
 main().catch(report);

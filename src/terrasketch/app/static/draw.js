@@ -1,9 +1,13 @@
 // The map being drawn: three layers at the model's size, painted with brushes, with undo.
 //
 // bands: the elevation band index of every pixel (0 = lowest); ridges, valleys: 0/1 strokes.
-// The map image is the authors' encoding: R = ridges, G = the band's level, B = valleys.
+// The map image (dataURL, toBlob) is the authors' encoding: R = ridges, G = the band's level,
+// B = valleys. The visible canvas shows the same layers in display colours instead, so a
+// ridge is red and a valley blue on every band (encoded, a ridge on a high band is R + G:
+// yellow).
 
 const UNDO_LIMIT = 100;
+const RIDGE_RGB = [255, 48, 48], VALLEY_RGB = [48, 112, 255];
 
 export class MapCanvas {
   constructor(canvas, size, levels) {
@@ -12,6 +16,11 @@ export class MapCanvas {
     this.undoStack = [];
     this.redoStack = [];
     this.onchange = () => {};        // called after every finished edit
+    this.onhistory = () => {};       // called whenever undo or redo become (un)available
+    // what else an edit may change and undo must bring back (units, caption...): the page
+    // supplies it; snapshots carry it and restoring hands it back
+    this.extra = () => null;
+    this.onrestore = () => {};
     this.resize(size);
     this.#listen();
   }
@@ -21,6 +30,10 @@ export class MapCanvas {
     this.canvas.width = this.canvas.height = size;
     this.ctx = this.canvas.getContext("2d");
     this.image = this.ctx.createImageData(size, size);
+    this.encoded = document.createElement("canvas");   // the map in its encoding, never shown
+    this.encoded.width = this.encoded.height = size;
+    this.encodedCtx = this.encoded.getContext("2d");
+    this.encodedImage = this.encodedCtx.createImageData(size, size);
     this.bands = new Uint8Array(size * size);
     this.ridges = new Uint8Array(size * size);
     this.valleys = new Uint8Array(size * size);
@@ -39,29 +52,39 @@ export class MapCanvas {
         this.bands[p] = old.bands[q]; this.ridges[p] = old.ridges[q]; this.valleys[p] = old.valleys[q];
       }
     }
-    this.undoStack.length = 0;
-    this.redoStack.length = 0;
+    this.forget();
     this.render();
     this.onchange("rescale");
   }
 
   // ------------------------------------------------------------------ state and undo
   snapshot() {
-    return { bands: this.bands.slice(), ridges: this.ridges.slice(), valleys: this.valleys.slice() };
+    return { bands: this.bands.slice(), ridges: this.ridges.slice(), valleys: this.valleys.slice(),
+             extra: this.extra() };
   }
   restore(s) {
     this.bands.set(s.bands); this.ridges.set(s.ridges); this.valleys.set(s.valleys);
     this.render();
+    if (s.extra !== null) this.onrestore(s.extra);
   }
   checkpoint() {                      // call before an edit, so it can be undone
     this.undoStack.push(this.snapshot());
     if (this.undoStack.length > UNDO_LIMIT) this.undoStack.shift();
     this.redoStack.length = 0;
+    this.onhistory();
   }
+  forget() {                          // the current map becomes the start: nothing to undo
+    this.undoStack.length = 0;
+    this.redoStack.length = 0;
+    this.onhistory();
+  }
+  get canUndo() { return this.undoStack.length > 0; }
+  get canRedo() { return this.redoStack.length > 0; }
   undo() {
     if (!this.undoStack.length) return false;
     this.redoStack.push(this.snapshot());
     this.restore(this.undoStack.pop());
+    this.onhistory();
     this.onchange("undo");
     return true;
   }
@@ -69,6 +92,7 @@ export class MapCanvas {
     if (!this.redoStack.length) return false;
     this.undoStack.push(this.snapshot());
     this.restore(this.redoStack.pop());
+    this.onhistory();
     this.onchange("redo");
     return true;
   }
@@ -83,14 +107,27 @@ export class MapCanvas {
   render() {
     const d = this.image.data, n = this.size * this.size;
     for (let i = 0; i < n; i++) {
+      const c = this.ridges[i] ? RIDGE_RGB : this.valleys[i] ? VALLEY_RGB : null;
+      d[4 * i] = c ? c[0] : 0;
+      d[4 * i + 1] = c ? c[1] : this.levels[this.bands[i]];
+      d[4 * i + 2] = c ? c[2] : 0;
+      d[4 * i + 3] = 255;
+    }
+    this.ctx.putImageData(this.image, 0, 0);
+  }
+  #encode() {
+    const d = this.encodedImage.data, n = this.size * this.size;
+    for (let i = 0; i < n; i++) {
       d[4 * i] = this.ridges[i] ? 255 : 0;
       d[4 * i + 1] = this.levels[this.bands[i]];
       d[4 * i + 2] = this.valleys[i] ? 255 : 0;
       d[4 * i + 3] = 255;
     }
-    this.ctx.putImageData(this.image, 0, 0);
+    this.encodedCtx.putImageData(this.encodedImage, 0, 0);
+    return this.encoded;
   }
-  dataURL() { return this.canvas.toDataURL("image/png"); }
+  dataURL() { return this.#encode().toDataURL("image/png"); }
+  toBlob(callback) { this.#encode().toBlob(callback, "image/png"); }
 
   // Set the layers from an RGB(A) pixel array of this size (a decoded map image).
   setPixels(rgba) {
@@ -105,7 +142,9 @@ export class MapCanvas {
     }
     this.render();
   }
-  async load(url) {                   // an image URL (data URL) at this size, undoable
+  // An image URL (data URL) at this size, undoable; ``alongside`` runs after the undo
+  // checkpoint, for what changes with the map (units, caption), so undo restores it too.
+  async load(url, alongside = null) {
     const img = new Image();
     img.src = url;
     await img.decode();
@@ -114,12 +153,20 @@ export class MapCanvas {
     cx.drawImage(img, 0, 0, this.size, this.size);
     this.checkpoint();
     this.setPixels(cx.getImageData(0, 0, this.size, this.size).data);
+    if (alongside) alongside();
     this.onchange("load");
   }
 
   // ------------------------------------------------------------------ painting
   // tool: {kind: "band", band: k} | {kind: "ridge"} | {kind: "valley"} | {kind: "eraser"}
+  // The brush is centred on the pixel grid the way its diameter fits (odd: a pixel centre,
+  // even: a pixel corner), so its footprint is the same pixel mask wherever it lands and a
+  // stroke keeps one width along its length (unsnapped, a 2 px pen is 2 or 3 px wide by
+  // turns: notched edges).
   stamp(x, y, diameter, tool) {
+    const odd = Math.max(1, Math.round(diameter)) % 2 === 1;
+    x = odd ? Math.floor(x) + 0.5 : Math.round(x);
+    y = odd ? Math.floor(y) + 0.5 : Math.round(y);
     const r = diameter / 2, s = this.size;
     const x0 = Math.max(0, Math.floor(x - r)), x1 = Math.min(s - 1, Math.ceil(x + r));
     const y0 = Math.max(0, Math.floor(y - r)), y1 = Math.min(s - 1, Math.ceil(y + r));
