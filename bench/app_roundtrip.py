@@ -1,16 +1,17 @@
-"""Round trip of the app at the model's size: a stroke on the canvas -> the new terrain drawn.
+"""Round trip of the app: a stroke on the canvas -> the new terrain drawn, at several canvas sizes.
 
-    python bench/app_roundtrip.py [--strokes 40] [--requests 50]
+    python bench/app_roundtrip.py [--sizes 128 1024 2048] [--strokes 30] [--requests 50]
 
 Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then measures:
 
-* HTTP: POST /api/generate with a real held-out map, from Python (server + transport);
-* browser: Debian's chromium (headless, Playwright) draws strokes on the canvas with the
-  mouse; the page records, per stroke, the round trip of its request (map encoded as PNG,
-  sent, heights decoded, 2D hillshade and 3D mesh updated) and the time from the end of the
-  stroke to the terrain on screen (this adds the 40 ms debounce).
+* HTTP: POST /api/generate with a real held-out map at 128 px, from Python (server + transport);
+* browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws strokes
+  with the mouse; the page records the time from pointerup to the new terrain drawn (2D
+  hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
+  takes to paint and redraw the canvas (the pen's lag).
 
-Prints medians and 90th percentiles.  The target is a round trip of at most 150 ms.
+Prints medians and 90th percentiles. Targets (issue 11): pointerup -> terrain <= 60 ms at
+128 px, <= 400 ms at 1024 px, <= 1.5 s at 2048 px; a pointer move <= 4 ms at 2048 px.
 """
 
 from __future__ import annotations
@@ -30,12 +31,13 @@ ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-net
 
 def stats(xs) -> str:
     xs = np.asarray(xs)
-    return f"median {np.median(xs):6.1f} ms   p90 {np.percentile(xs, 90):6.1f} ms   (n={len(xs)})"
+    return f"median {np.median(xs):7.1f} ms   p90 {np.percentile(xs, 90):7.1f} ms   (n={len(xs)})"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--strokes", type=int, default=40)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[128, 1024, 2048])
+    ap.add_argument("--strokes", type=int, default=30)
     ap.add_argument("--requests", type=int, default=50)
     a = ap.parse_args()
     with serving() as (url, _):
@@ -59,26 +61,35 @@ def main() -> None:
             page = b.new_page(viewport={"width": 1280, "height": 800})
             page.goto(url)
             page.wait_for_function("window.terrasketch && window.terrasketch.generation >= 1", timeout=30000)
-            page.evaluate("window.terrasketch.timings.length = 0")
-            box = page.locator("#map").bounding_box()
-            rng = np.random.default_rng(0)
-            for k in range(a.strokes):
-                page.keyboard.press(["1", "2", "3", "4", "r", "v"][k % 6])
-                n = page.evaluate("window.terrasketch.generation")
-                x0, y0, x1, y1 = rng.uniform(0.1, 0.9, 4) * box["width"]
-                page.mouse.move(box["x"] + x0, box["y"] + y0)
-                page.mouse.down()
-                for t in np.linspace(0, 1, 10)[1:]:
-                    page.mouse.move(box["x"] + x0 + (x1 - x0) * t, box["y"] + y0 + (y1 - y0) * t)
-                page.mouse.up()
-                page.wait_for_function(f"window.terrasketch.generation > {n}", timeout=30000)
-                time.sleep(0.05)
-            rt = page.evaluate("window.terrasketch.timings")
-            e2t = page.evaluate("window.terrasketch.editToTerrain")
+            for size in a.sizes:
+                if size != 128:
+                    page.select_option("#canvas-size", str(size))
+                    page.wait_for_function(f"window.terrasketch.terrain && window.terrasketch.terrain.w === {size}",
+                                           timeout=120000)
+                page.wait_for_timeout(500)
+                page.evaluate("window.terrasketch.timings.length = 0; window.terrasketch.editToTerrain.length = 0;"
+                              "window.terrasketch.moveMs.length = 0")
+                box = page.locator("#map").bounding_box()
+                rng = np.random.default_rng(0)
+                strokes = a.strokes if size <= 256 else max(5, a.strokes // 4)
+                for k in range(strokes):
+                    page.keyboard.press(["1", "2", "3", "4", "r", "v"][k % 6])
+                    n = page.evaluate("window.terrasketch.generation")
+                    x0, y0, x1, y1 = rng.uniform(0.1, 0.9, 4) * box["width"]
+                    page.mouse.move(box["x"] + x0, box["y"] + y0)
+                    page.mouse.down()
+                    for t in np.linspace(0, 1, 20)[1:]:
+                        page.mouse.move(box["x"] + x0 + (x1 - x0) * t, box["y"] + y0 + (y1 - y0) * t)
+                    page.mouse.up()
+                    page.wait_for_function(f"window.terrasketch.generation > {n}", timeout=120000)
+                    time.sleep(0.05)
+                rt = page.evaluate("window.terrasketch.timings")
+                e2t = page.evaluate("window.terrasketch.editToTerrain")
+                moves = page.evaluate("window.terrasketch.moveMs")
+                print(f"browser {size:4d} px: pointerup -> terrain drawn:   {stats(e2t)}")
+                print(f"               request round trip:         {stats(rt)}")
+                print(f"               pointer move (paint+redraw): {stats(moves)}")
             b.close()
-        print(f"browser: request round trip (encode, send, draw 2D+3D): {stats(rt)}")
-        print(f"browser: end of stroke -> terrain drawn (incl. 40 ms debounce): {stats(e2t)}")
-
 
 if __name__ == "__main__":
     main()

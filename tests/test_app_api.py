@@ -297,3 +297,48 @@ def test_serve_command_starts_and_refuses_a_taken_port(capsys):
         proc.terminate()
         proc.wait(10)
     assert f"serving model {SHIPPED} at http://127.0.0.1:".encode() in proc.stdout.read()
+
+
+def test_a_request_whose_client_left_is_dropped_before_the_model(shipped_pipeline, real_maps):
+    """Latest wins on the server: model calls queue one at a time, and a queued request
+    whose client has disconnected (the page aborts superseded terrain requests) is skipped."""
+    import socket
+    import threading
+    import time
+    import urllib.request
+
+    import uvicorn
+    from terrasketch.sketch.drawing import resize_map
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    srv = uvicorn.Server(uvicorn.Config(create_app(shipped_pipeline), host="127.0.0.1", port=port,
+                                        log_level="warning"))
+    t = threading.Thread(target=srv.run, daemon=True)
+    t.start()
+    while not srv.started:
+        time.sleep(0.05)
+    url = f"http://127.0.0.1:{port}"
+    big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()
+    try:
+        def post(out):
+            req = urllib.request.Request(url + "/api/generate", big, {"Content-Type": "application/json"})
+            out.append(json.load(urllib.request.urlopen(req, timeout=120)))
+        first = []
+        a = threading.Thread(target=post, args=(first,))
+        a.start()                                           # a slow 1024 px terrain takes the model
+        time.sleep(0.3)
+        stale = socket.create_connection(("127.0.0.1", port))   # a request that is then abandoned
+        stale.sendall(b"POST /api/generate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                      + f"Content-Length: {len(big)}\r\n\r\n".encode() + big)
+        time.sleep(0.2)
+        stale.close()
+        latest = []
+        post(latest)                                        # the newest request is answered
+        a.join()
+        assert first and latest and heights(latest[0]).shape == (1024, 1024)
+        stats = json.load(urllib.request.urlopen(url + "/api/stats"))
+        assert stats == {"model_calls": 2, "dropped": 1}
+    finally:
+        srv.should_exit = True
+        t.join(10)

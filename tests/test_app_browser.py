@@ -481,3 +481,17 @@ def test_the_layout_fits_the_window(browser, server, width, height):
         shot(pg, f"12-layout-{width}")
     finally:
         ctx.close()
+
+
+def test_a_stroke_drawn_while_a_terrain_generates_supersedes_it(page):
+    page.select_option("#canvas-size", "1024")
+    page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 1024", timeout=60000)
+    page.wait_for_function("!document.getElementById('statusline').textContent.includes('…')", timeout=60000)
+    n, superseded = generation(page), page.evaluate("window.terrasketch.superseded")
+    page.keyboard.press("4")
+    draw(page, [(100, 500), (900, 520)], size=1024)        # its terrain takes about a second ...
+    draw(page, [(100, 200), (900, 220)], size=1024)        # ... and this stroke replaces it
+    wait_generation(page, n + 1, timeout=60000)
+    page.wait_for_timeout(2500)
+    assert generation(page) == n + 1, "the superseded terrain was shown too"
+    assert page.evaluate("window.terrasketch.superseded") == superseded + 1

@@ -1,6 +1,9 @@
 """The authoring app's HTTP layer: thin FastAPI endpoints over :class:`TerrainPipeline`.
 
 ``create_app(pipeline)`` returns the app; ``terrasketch serve`` runs it with uvicorn.
+Model calls run one at a time, off the event loop (:class:`ModelGate`): a request whose
+client has gone by its turn (the page aborts a terrain request a newer stroke supersedes)
+is dropped without touching the model, so stale work never queues behind the latest.
 Requests carry maps as PNG data URLs and get heights back as base64 float32 (0..1, row
 major, little-endian), so the page can shade and mesh them itself.  Uploads are checked in
 memory (:mod:`terrasketch.app.uploads`); nothing a request sends is written to disk, and
@@ -9,6 +12,7 @@ files leave only as explicit downloads.  ``docs/api.md`` documents every endpoin
 
 from __future__ import annotations
 
+import asyncio
 import base64
 import io
 import json
@@ -23,6 +27,7 @@ from fastapi import FastAPI, Query, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+from starlette.concurrency import run_in_threadpool
 from PIL import Image
 from pydantic import BaseModel, Field
 
@@ -88,6 +93,58 @@ class AnimationRequest(Units):
 
 # ---------------------------------------------------------------------------- the app
 
+class BodyLimit:
+    """Refuses POSTs without a Content-Length or over the upload limit before reading them.
+    Plain ASGI (not Starlette's BaseHTTPMiddleware, whose wrapped ``receive`` hides a client's
+    disconnect from the endpoint, which :class:`ModelGate` relies on)."""
+
+    def __init__(self, app):
+        self.app = app
+
+    async def __call__(self, scope, receive, send):
+        if scope["type"] == "http" and scope["method"] == "POST":
+            length = dict(scope["headers"]).get(b"content-length")
+            problem = None
+            if length is None:
+                problem = ("send a Content-Length header", 411)
+            elif not length.isdigit() or int(length) > MAX_BYTES * 4 // 3 + 65536:
+                problem = (f"the request is over {MAX_BYTES // 2**20} MB; the limit is "
+                           f"{MAX_BYTES // 2**20} MB", 413)
+            if problem:
+                await JSONResponse({"detail": problem[0]}, status_code=problem[1])(scope, receive, send)
+                return
+        await self.app(scope, receive, send)
+
+
+class ClientGone(Exception):
+    """The client closed its request before the model got to it."""
+
+
+class ModelGate:
+    """One model call at a time, in a worker thread, in arrival order. When a request's
+    turn comes and its client has disconnected, the call is skipped (``dropped``): a page
+    that aborted a superseded request leaves no stale work on the server."""
+
+    def __init__(self):
+        self.lock = asyncio.Lock()
+        self.calls = 0
+        self.dropped = 0
+
+    async def run(self, request: Request, fn, *args):
+        # asked once on arrival too: besides catching a client already gone, it lets the
+        # server read the connection again (it stops reading after a large body), so a
+        # disconnect while waiting is seen by the time the request's turn comes
+        if await request.is_disconnected():
+            self.dropped += 1
+            raise ClientGone
+        async with self.lock:
+            if await request.is_disconnected():
+                self.dropped += 1
+                raise ClientGone
+            self.calls += 1
+            return await run_in_threadpool(fn, *args)
+
+
 class Samples:
     """Held-out real test patches shipped with the package (``scripts/make_samples.py``)."""
 
@@ -127,6 +184,12 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                   description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "
                               "Request and response formats: docs/api.md.")
     model_name = pipe.folder.name if pipe.folder else "model"
+    gate = ModelGate()
+    app.state.gate = gate
+
+    @app.exception_handler(ClientGone)
+    async def _gone(request: Request, e: ClientGone):
+        return Response(status_code=499)   # nobody is listening; the status is for logs
 
     @app.exception_handler(TerrasketchError)
     async def _user_error(request: Request, e: TerrasketchError):
@@ -136,16 +199,7 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
     async def _bad_request(request: Request, e: RequestValidationError):
         return JSONResponse({"detail": _one_line(e)}, status_code=422)
 
-    @app.middleware("http")
-    async def _limit_body(request: Request, call_next):
-        if request.method == "POST":
-            length = request.headers.get("content-length")
-            if length is None:
-                return JSONResponse({"detail": "send a Content-Length header"}, status_code=411)
-            if not length.isdigit() or int(length) > MAX_BYTES * 4 // 3 + 65536:
-                return JSONResponse({"detail": f"the request is over {MAX_BYTES // 2**20} MB; "
-                                               f"the limit is {MAX_BYTES // 2**20} MB"}, status_code=413)
-        return await call_next(request)
+    app.add_middleware(BodyLimit)
 
     def the_map(text: str, what: str = "map") -> np.ndarray:
         return map_array(open_png(data_url_bytes(text, what), what), what)
@@ -175,24 +229,34 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                 "samples": len(real), "max_upload_bytes": MAX_BYTES, "max_side": MAX_SIDE,
                 "max_variants": MAX_VARIANTS, "max_canvas": MAX_CANVAS}
 
+    @app.get("/api/stats")
+    def stats():
+        """Model calls made, and requests dropped because their client left before their turn."""
+        return {"model_calls": gate.calls, "dropped": gate.dropped}
+
     @app.post("/api/generate")
-    def generate(t: Terrain):
+    async def generate(t: Terrain, request: Request):
         """Heights (0..1) of a map, a seeded sample of it, or an A/B blend."""
-        t0 = time.perf_counter()
-        out = _heights(terrain(t))
-        out["ms"] = round((time.perf_counter() - t0) * 1e3, 2)
-        return out
+        def work():
+            t0 = time.perf_counter()
+            out = _heights(terrain(t))
+            out["ms"] = round((time.perf_counter() - t0) * 1e3, 2)
+            return out
+        return await gate.run(request, work)
 
     @app.post("/api/variants")
-    def variants(v: VariantsRequest):
+    async def variants(v: VariantsRequest, request: Request):
         """``n`` samples; variant k is exactly /api/generate with seed + k."""
         seeds = [v.seed + k for k in range(v.n)]
-        results = pipe.samples(the_map(v.map), seeds, v.temperature)
+        results = await gate.run(request, lambda: pipe.samples(the_map(v.map), seeds, v.temperature))
         return {"variants": [dict(_heights(r), seed=s) for r, s in zip(results, seeds)]}
 
     @app.post("/api/export")
-    def export(x: ExportRequest):
+    async def export(x: ExportRequest, request: Request):
         """The terrain as a file in metres: GeoTIFF, 16-bit PNG, RAW 16-bit, .glb, OBJ or STL."""
+        return await gate.run(request, export_file, x)
+
+    def export_file(x: ExportRequest) -> Response:
         from terrasketch.export import encode
         dem = terrain(x).to_dem(x.min_elevation, x.max_elevation, x.pixel_size, name=x.name)
         suffix, media = DOWNLOADS[x.format]
@@ -211,8 +275,11 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         return Response(body, media_type=media, headers=headers)
 
     @app.post("/api/animation")
-    def animation(x: AnimationRequest):
+    async def animation(x: AnimationRequest, request: Request):
         """Hillshaded frames from A (g = 1) to B (g = 0): an animated GIF or a ZIP of PNGs."""
+        return await gate.run(request, animation_file, x)
+
+    def animation_file(x: AnimationRequest) -> Response:
         from terrasketch.render import hillshade
         a, b = the_map(x.map), the_map(x.map_b, "map_b")
         gammas = np.linspace(1.0, 0.0, x.frames)

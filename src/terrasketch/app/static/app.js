@@ -18,6 +18,7 @@ const state = {
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
   editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
   editAt: null,
+  superseded: 0,          // requests aborted because a newer edit replaced them
   lastError: null,
 };
 window.terrasketch = state;
@@ -30,13 +31,15 @@ function status(text, error = false) {
   if (error) state.lastError = text;
 }
 
-async function call(path, body, { raw = false, file = null } = {}) {
+async function call(path, body, { raw = false, file = null, signal = undefined } = {}) {
   const opts = file ? { method: "POST", headers: { "Content-Type": "application/octet-stream" }, body: file }
     : body === undefined ? {} : { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) };
+  opts.signal = signal;
   let res;
   try {
     res = await fetch(path, opts);
   } catch (e) {
+    if (e.name === "AbortError") throw e;   // superseded or cancelled: not a failure
     throw new Error("the terrasketch server is not answering; is `terrasketch serve` still running?");
   }
   if (!res.ok) {
@@ -81,7 +84,7 @@ function setExaggeration(x) {
 
 // ------------------------------------------------------------------ the terrain
 let view = null;
-let inFlight = false, pending = false, timer = null;
+let timer = null, current = null;   // the debounce timer; the AbortController of the request in flight
 
 function spec() {   // what the current terrain is, as the API describes it
   if (state.mode === "blend") {
@@ -109,27 +112,34 @@ function paint() {                  // draw the current terrain in both views
   view.setTerrain(heights, w, h, opts);
 }
 
-function regenerate() {       // debounced; one request in flight, the latest edit wins
+// A new terrain for the current spec. Slider drags are debounced; a finished edit (``now``)
+// goes at once. The latest wins: a request still in flight is aborted, so its terrain is
+// never shown, and the server drops it unless its model call has already begun.
+function regenerate(now = false) {
   clearTimeout(timer);
-  timer = setTimeout(async () => {
-    if (inFlight) { pending = true; return; }
-    inFlight = true;
-    // large canvases take seconds (many tiles): say so while waiting
-    const slow = setTimeout(() => status(canvas.size > state.info.size
-      ? `generating ${canvas.size} px terrain from overlapping tiles…` : "generating…"), 250);
-    try {
-      const t0 = performance.now();
-      const r = await call("/api/generate", spec());
-      show(decodeHeights(r.data), r.width, r.height);
-      const ms = performance.now() - t0;
-      state.timings.push(ms);
-      const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
-      status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
-    } catch (e) { report(e); }
+  if (now) fetchTerrain();
+  else timer = setTimeout(fetchTerrain, DEBOUNCE_MS);
+}
+async function fetchTerrain() {
+  if (current) { current.abort(); state.superseded++; }
+  const ctl = current = new AbortController();
+  // large canvases take a while: say so while waiting
+  const slow = setTimeout(() => status(`generating ${canvas.size} px terrain…`), 250);
+  try {
+    const t0 = performance.now();
+    const r = await call("/api/generate", spec(), { signal: ctl.signal });
+    if (ctl.signal.aborted) return;
+    show(decodeHeights(r.data), r.width, r.height);
+    const ms = performance.now() - t0;
+    state.timings.push(ms);
+    const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
+    status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
+  } catch (e) {
+    if (e.name !== "AbortError") report(e);
+  } finally {
     clearTimeout(slow);
-    inFlight = false;
-    if (pending) { pending = false; regenerate(); }
-  }, DEBOUNCE_MS);
+    if (current === ctl) current = null;
+  }
 }
 
 // ------------------------------------------------------------------ tools
@@ -303,7 +313,8 @@ async function main() {
 
   canvas = new MapCanvas($("map"), info.size, info.band_levels);
   canvas.diameter = () => sizes[canvas.tool.kind];
-  canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); dropVariants(); regenerate(); };
+  canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); dropVariants(); regenerate(true); };
+  state.moveMs = canvas.moveMs;
   canvas.extra = pageExtras;
   canvas.onrestore = restoreExtras;
   canvas.onhistory = () => { $("undo").disabled = !canvas.canUndo; $("redo").disabled = !canvas.canRedo; };

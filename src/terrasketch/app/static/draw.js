@@ -104,16 +104,24 @@ export class MapCanvas {
   }
 
   // ------------------------------------------------------------------ the map image
-  render() {
-    const d = this.image.data, n = this.size * this.size;
-    for (let i = 0; i < n; i++) {
-      const c = this.ridges[i] ? RIDGE_RGB : this.valleys[i] ? VALLEY_RGB : null;
-      d[4 * i] = c ? c[0] : 0;
-      d[4 * i + 1] = c ? c[1] : this.levels[this.bands[i]];
-      d[4 * i + 2] = c ? c[2] : 0;
-      d[4 * i + 3] = 255;
+  // Redraw the visible canvas, or only the pixels of ``rect`` ({x0, y0, x1, y1}, inclusive):
+  // a pointer move repaints what its brush touched, not the whole map (at 2048 px a full
+  // redraw costs tens of ms and the pen would trail the pointer).
+  render(rect = null) {
+    const s = this.size, d = this.image.data;
+    const { x0, y0, x1, y1 } = rect || { x0: 0, y0: 0, x1: s - 1, y1: s - 1 };
+    if (x1 < x0 || y1 < y0) return;
+    for (let j = y0; j <= y1; j++) {
+      for (let i = j * s + x0, end = j * s + x1; i <= end; i++) {
+        const c = this.ridges[i] ? RIDGE_RGB : this.valleys[i] ? VALLEY_RGB : null;
+        d[4 * i] = c ? c[0] : 0;
+        d[4 * i + 1] = c ? c[1] : this.levels[this.bands[i]];
+        d[4 * i + 2] = c ? c[2] : 0;
+        d[4 * i + 3] = 255;
+      }
     }
-    this.ctx.putImageData(this.image, 0, 0);
+    if (rect) this.ctx.putImageData(this.image, 0, 0, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
+    else this.ctx.putImageData(this.image, 0, 0);
   }
   #encode() {
     const d = this.encodedImage.data, n = this.size * this.size;
@@ -163,13 +171,17 @@ export class MapCanvas {
   // even: a pixel corner), so its footprint is the same pixel mask wherever it lands and a
   // stroke keeps one width along its length (unsnapped, a 2 px pen is 2 or 3 px wide by
   // turns: notched edges).
-  stamp(x, y, diameter, tool) {
+  stamp(x, y, diameter, tool, dirty = null) {
     const odd = Math.max(1, Math.round(diameter)) % 2 === 1;
     x = odd ? Math.floor(x) + 0.5 : Math.round(x);
     y = odd ? Math.floor(y) + 0.5 : Math.round(y);
     const r = diameter / 2, s = this.size;
     const x0 = Math.max(0, Math.floor(x - r)), x1 = Math.min(s - 1, Math.ceil(x + r));
     const y0 = Math.max(0, Math.floor(y - r)), y1 = Math.min(s - 1, Math.ceil(y + r));
+    if (dirty) {
+      dirty.x0 = Math.min(dirty.x0, x0); dirty.y0 = Math.min(dirty.y0, y0);
+      dirty.x1 = Math.max(dirty.x1, x1); dirty.y1 = Math.max(dirty.y1, y1);
+    }
     const r2 = Math.max(r * r, 0.5);
     for (let j = y0; j <= y1; j++) {
       for (let i = x0; i <= x1; i++) {
@@ -183,12 +195,15 @@ export class MapCanvas {
       }
     }
   }
+  // Paint from a to b; returns the rectangle of pixels it may have changed.
   segment(a, b, diameter, tool) {
     const len = Math.hypot(b.x - a.x, b.y - a.y), steps = Math.max(1, Math.ceil(len / 0.5));
+    const dirty = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
     for (let k = 0; k <= steps; k++) {
       const t = k / steps;
-      this.stamp(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, diameter, tool);
+      this.stamp(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, diameter, tool, dirty);
     }
+    return dirty;
   }
 
   #point(e) {
@@ -199,20 +214,22 @@ export class MapCanvas {
     let last = null;
     this.tool = { kind: "band", band: 0 };
     this.diameter = () => 12;
+    this.moveMs = [];               // time spent on each pointer move (paint + redraw), newest last
     this.canvas.addEventListener("pointerdown", (e) => {
       if (e.button !== 0) return;
       this.canvas.setPointerCapture(e.pointerId);
       this.checkpoint();
       last = this.#point(e);
-      this.segment(last, last, this.diameter(), this.tool);
-      this.render();
+      this.render(this.segment(last, last, this.diameter(), this.tool));
     });
     this.canvas.addEventListener("pointermove", (e) => {
       if (!last) return;
+      const t0 = performance.now();
       const p = this.#point(e);
-      this.segment(last, p, this.diameter(), this.tool);
+      this.render(this.segment(last, p, this.diameter(), this.tool));
       last = p;
-      this.render();
+      this.moveMs.push(performance.now() - t0);
+      if (this.moveMs.length > 1000) this.moveMs.shift();
     });
     const end = () => { if (last) { last = null; this.onchange("stroke"); } };
     this.canvas.addEventListener("pointerup", end);
