@@ -338,7 +338,20 @@ def test_a_request_whose_client_left_is_dropped_before_the_model(shipped_pipelin
         a.join()
         assert first and latest and heights(latest[0]).shape == (1024, 1024)
         stats = json.load(urllib.request.urlopen(url + "/api/stats"))
-        assert stats == {"model_calls": 2, "dropped": 1}
+        assert stats == {"model_calls": 2, "dropped": 1, "cancelled": 0}
+
+        # an animation whose client leaves while it renders stops between frames
+        m512 = data_url(resize_map(real_maps[1], 512, 4))
+        anim = json.dumps({"map": m512, "map_b": m512, "frames": 40}).encode()
+        gone = socket.create_connection(("127.0.0.1", port))
+        gone.sendall(b"POST /api/animation HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                     + f"Content-Length: {len(anim)}\r\n\r\n".encode() + anim)
+        time.sleep(0.8)
+        gone.close()
+        deadline = time.time() + 60
+        while json.load(urllib.request.urlopen(url + "/api/stats"))["cancelled"] == 0:
+            assert time.time() < deadline, "the abandoned animation was rendered to the end"
+            time.sleep(0.1)
     finally:
         srv.should_exit = True
         t.join(10)

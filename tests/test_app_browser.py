@@ -495,3 +495,41 @@ def test_a_stroke_drawn_while_a_terrain_generates_supersedes_it(page):
     page.wait_for_timeout(2500)
     assert generation(page) == n + 1, "the superseded terrain was shown too"
     assert page.evaluate("window.terrasketch.superseded") == superseded + 1
+
+
+def _stats(page) -> dict:
+    return page.evaluate("fetch('/api/stats').then((r) => r.json())")
+
+
+def test_long_work_shows_progress_and_cancels(page):
+    page.select_option("#canvas-size", "512")
+    page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 512", timeout=60000)
+    # variants arrive one by one under a progress bar; Cancel keeps those made so far
+    thumbs = "document.querySelectorAll('#variant-thumbs canvas').length"
+    page.select_option("#variant-count", "12")
+    page.click("#show-variants")
+    page.wait_for_function(f"{thumbs} >= 1", timeout=30000)
+    assert page.is_visible("#progress") and page.is_visible("#cancel")
+    assert 0 < float(page.evaluate("document.getElementById('progress').value")) < 1
+    page.click("#cancel")
+    page.wait_for_function("document.getElementById('statusline').textContent.includes('cancelled')")
+    made = page.evaluate(thumbs)
+    page.wait_for_timeout(1500)
+    assert 1 <= page.evaluate(thumbs) == made < 12 and page.is_hidden("#progress")
+    # a cancelled animation (Esc) is dropped from the server's queue, or stopped between
+    # frames if it had begun; nothing downloads
+    page.click("#a-from-canvas")
+    page.click("#b-from-canvas")
+    downloads = []
+    page.on("download", lambda d: downloads.append(d))
+    gone = lambda: _stats(page)["cancelled"] + _stats(page)["dropped"]   # noqa: E731
+    before = gone()
+    page.click("#anim-gif")
+    page.wait_for_selector("#cancel", state="visible", timeout=10000)
+    page.keyboard.press("Escape")
+    page.wait_for_function("document.getElementById('statusline').textContent.includes('cancelled')")
+    deadline = time.time() + 30
+    while gone() == before:
+        assert time.time() < deadline, "the server went on rendering the cancelled animation"
+        time.sleep(0.2)
+    assert not downloads

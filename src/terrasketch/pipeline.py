@@ -265,18 +265,20 @@ class TerrainPipeline:
         first = int(seed) if seed is not None else int(torch.seed() % 2**31)
         return self.samples(topo, [first + k for k in range(n)], temperature)
 
-    def interpolate(self, topo_a, topo_b, gammas: Sequence[float]) -> list[TerrainResult]:
+    def interpolate(self, topo_a, topo_b, gammas: Sequence[float], progress=None) -> list[TerrainResult]:
         """Terrains along z = g*mu_a + (1-g)*mu_b (g=1 is A, g=0 is B), at A's size.
 
         B is first resized to A's size if it differs (one-pass models), or must match it
-        (tiled maps of patch models). g = 1 and g = 0 give exactly ``generate`` of A and B."""
+        (tiled maps of patch models). g = 1 and g = 0 give exactly ``generate`` of A and B.
+        ``progress(done, total)`` is called after each frame; an exception it raises stops
+        the interpolation (the app's cancel)."""
         gammas = np.asarray(list(gammas), dtype=np.float32)
         if gammas.size == 0 or not np.isfinite(gammas).all() or (gammas < 0).any() or (gammas > 1).any():
             raise TerrasketchError("interpolation weights must be in 0..1")
         self._need_latent()
         a, b = load_map(topo_a), load_map(topo_b)
         if self.tiles(a.shape[:2]):
-            return self._interpolate_tiled(a, b, gammas)
+            return self._interpolate_tiled(a, b, gammas, progress)
         if self.runtime.fully_convolutional and b.shape != a.shape:
             b = resize_map(b, a.shape[:2], self.bands)
         with torch.inference_mode():
@@ -288,9 +290,12 @@ class TerrainPipeline:
             for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
                 out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0]))
+                if progress is not None:
+                    progress(len(out), len(gs))
         return out
 
-    def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray) -> list[TerrainResult]:
+    def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray,
+                           progress=None) -> list[TerrainResult]:
         if b.shape != a.shape:
             raise TerrasketchError(f"map B is {b.shape[1]}x{b.shape[0]}, map A {a.shape[1]}x{a.shape[0]}: "
                                    "large maps interpolate only at the same size")
@@ -302,6 +307,8 @@ class TerrainPipeline:
                       else blend_anchor(a, b, self.bands, g))
             h, _ = generate_tiled(both, self.size, self.bands, self._blend_heights(g), anchor=anchor)
             out.append(TerrainResult(h, None, None, self.default_relief, self.default_pixel_size))
+            if progress is not None:
+                progress(len(out), len(gammas))
         return out
 
     def _blend_heights(self, g: float):

@@ -16,6 +16,7 @@ import asyncio
 import base64
 import io
 import json
+import threading
 import time
 import zipfile
 from importlib import resources
@@ -129,8 +130,12 @@ class ModelGate:
         self.lock = asyncio.Lock()
         self.calls = 0
         self.dropped = 0
+        self.cancelled = 0   # calls stopped part-way because their client left
 
-    async def run(self, request: Request, fn, *args):
+    async def run(self, request: Request, fn, *args, cancellable: bool = False):
+        """``fn(*args)`` in a worker thread when the request's turn comes. ``cancellable``:
+        ``fn`` also gets ``stop``, a :class:`threading.Event` set if the client disconnects
+        while it runs; ``fn`` checks it between steps and raises :class:`ClientGone`."""
         # asked once on arrival too: besides catching a client already gone, it lets the
         # server read the connection again (it stops reading after a large body), so a
         # disconnect while waiting is seen by the time the request's turn comes
@@ -142,7 +147,22 @@ class ModelGate:
                 self.dropped += 1
                 raise ClientGone
             self.calls += 1
-            return await run_in_threadpool(fn, *args)
+            if not cancellable:
+                return await run_in_threadpool(fn, *args)
+            stop = threading.Event()
+            watcher = asyncio.create_task(_watch(request, stop))
+            try:
+                return await run_in_threadpool(fn, *args, stop)
+            finally:
+                watcher.cancel()
+
+
+async def _watch(request: Request, stop: threading.Event, every_s: float = 0.1) -> None:
+    while not stop.is_set():
+        if await request.is_disconnected():
+            stop.set()
+            return
+        await asyncio.sleep(every_s)
 
 
 class Samples:
@@ -231,8 +251,9 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
 
     @app.get("/api/stats")
     def stats():
-        """Model calls made, and requests dropped because their client left before their turn."""
-        return {"model_calls": gate.calls, "dropped": gate.dropped}
+        """Model calls made, requests dropped because their client left before their turn, and
+        calls stopped part-way (animations) because it left while they ran."""
+        return {"model_calls": gate.calls, "dropped": gate.dropped, "cancelled": gate.cancelled}
 
     @app.post("/api/generate")
     async def generate(t: Terrain, request: Request):
@@ -277,13 +298,18 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
     @app.post("/api/animation")
     async def animation(x: AnimationRequest, request: Request):
         """Hillshaded frames from A (g = 1) to B (g = 0): an animated GIF or a ZIP of PNGs."""
-        return await gate.run(request, animation_file, x)
+        return await gate.run(request, animation_file, x, cancellable=True)
 
-    def animation_file(x: AnimationRequest) -> Response:
+    def animation_file(x: AnimationRequest, stop: threading.Event) -> Response:
         from terrasketch.render import hillshade
         a, b = the_map(x.map), the_map(x.map_b, "map_b")
         gammas = np.linspace(1.0, 0.0, x.frames)
-        results = pipe.interpolate(a, b, gammas)
+
+        def check(done, total):   # the client cancelled: stop between frames
+            if stop.is_set():
+                gate.cancelled += 1
+                raise ClientGone
+        results = pipe.interpolate(a, b, gammas, progress=check)
         dems = [r.to_dem(x.min_elevation, x.max_elevation, x.pixel_size) for r in results]
         lo = min(float(np.nanmin(d.elevation)) for d in dems)
         hi = max(float(np.nanmax(d.elevation)) for d in dems)

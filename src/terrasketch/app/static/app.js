@@ -19,6 +19,7 @@ const state = {
   editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
   editAt: null,
   superseded: 0,          // requests aborted because a newer edit replaced them
+  msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
 };
 window.terrasketch = state;
@@ -51,6 +52,43 @@ async function call(path, body, { raw = false, file = null, signal = undefined }
 }
 
 function report(e) { status(e.message || String(e), true); }
+
+// ------------------------------------------------------------------ long work
+// Work that can take over a second (variants, animations, downloads) shows a progress bar
+// and a Cancel button (also Esc). ``work(signal, progress)`` does it; ``progress(f)`` moves
+// the bar to f (0..1); work that cannot report moves it by the time ``estimateMs`` expects.
+// Cancelling aborts the requests: the server drops queued ones and stops animations between
+// frames. Returns work's value, or null when cancelled.
+let job = null;
+async function longJob(kind, label, estimateMs, work) {
+  if (job) job.abort();
+  const ctl = job = new AbortController();
+  ctl.kind = kind;
+  const bar = $("progress"), t0 = performance.now();
+  let reported = false;
+  bar.value = 0;
+  const tick = () => {
+    const s = (performance.now() - t0) / 1000;
+    if (!reported) bar.value = Math.min(0.95, (1000 * s) / Math.max(estimateMs, 1));
+    status(`${label}… ${s.toFixed(1)} s (Esc cancels)`);
+  };
+  tick();
+  const timer = setInterval(tick, 100);
+  const reveal = setTimeout(() => { bar.hidden = $("cancel").hidden = false; }, 250);   // quick work: no flicker
+  try {
+    return await work(ctl.signal, (f) => { reported = true; bar.value = f; });
+  } catch (e) {
+    if (e.name === "AbortError") { status(`${label}: cancelled`); return null; }
+    throw e;
+  } finally {
+    clearInterval(timer);
+    clearTimeout(reveal);
+    if (job === ctl) { job = null; bar.hidden = $("cancel").hidden = true; }
+  }
+}
+function cancelJob(kind = null) { if (job && (kind === null || job.kind === kind)) job.abort(); }
+// the model's last measured speed, for estimates: ms per output pixel
+function estimateMs(pixels) { return state.msPerPixel * pixels + 150; }
 
 // ------------------------------------------------------------------ units
 function units() {
@@ -132,6 +170,7 @@ async function fetchTerrain() {
     show(decodeHeights(r.data), r.width, r.height);
     const ms = performance.now() - t0;
     state.timings.push(ms);
+    state.msPerPixel = r.ms / (r.width * r.height);
     const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
     status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
   } catch (e) {
@@ -215,39 +254,43 @@ function restoreExtras(x) {
 // Thumbnails belong to the map, seed range and temperature they were made for: any change
 // removes them, so a click never adopts a seed for a map it was not made from.
 function dropVariants() {
+  cancelJob("variants");
   const box = $("variant-thumbs");
   if (box.childElementCount) box.replaceChildren();
 }
 
+// Variant k is /api/generate with seed + k, fetched one by one: each thumbnail shows as it
+// comes, the bar counts them, and Cancel keeps those already made.
 async function showVariants() {
   const n = parseInt($("variant-count").value, 10), seed = parseInt($("seed").value || "0", 10);
-  const body = { map: canvas.dataURL(), n, seed, temperature: parseFloat($("temperature").value) };
+  const map = canvas.dataURL(), temperature = parseFloat($("temperature").value);
   const box = $("variant-thumbs");
-  status(`making ${n} variants…`);
-  const t0 = performance.now();
-  const r = await call("/api/variants", body);
-  if (body.map !== canvas.dataURL() || body.temperature !== parseFloat($("temperature").value)) {
-    status("the map changed while variants were made: press S again for this map");
-    return;
-  }
   box.replaceChildren();
-  const u = units();
-  for (const v of r.variants) {
-    const c = document.createElement("canvas");
-    drawHillshade(c, decodeHeights(v.data), v.width, v.height,
-      { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size, exaggeration: parseFloat($("exaggeration").value) });
-    c.title = `seed ${v.seed}: click to adopt`;
-    c.dataset.seed = v.seed;
-    c.addEventListener("click", () => {
-      leaveBlend();
-      $("sample").checked = true;
-      $("seed").value = v.seed;
-      box.querySelectorAll("canvas").forEach((x) => x.classList.toggle("adopted", x === c));
-      regenerate();
-    });
-    box.appendChild(c);
-  }
-  status(`${n} variants (seeds ${seed}–${seed + n - 1}) in ${(performance.now() - t0).toFixed(0)} ms; click one to adopt it`);
+  const u = units(), t0 = performance.now();
+  const made = await longJob("variants", `making ${n} variants`, n * estimateMs(canvas.size ** 2), async (signal, progress) => {
+    for (let k = 0; k < n; k++) {
+      const r = await call("/api/generate", { map, seed: seed + k, temperature }, { signal });
+      addThumb(box, r, seed + k, u);
+      progress((k + 1) / n);
+    }
+    return n;
+  });
+  if (made) status(`${n} variants (seeds ${seed}–${seed + n - 1}) in ${(performance.now() - t0).toFixed(0)} ms; click one to adopt it`);
+}
+function addThumb(box, v, seed, u) {
+  const c = document.createElement("canvas");
+  drawHillshade(c, decodeHeights(v.data), v.width, v.height,
+    { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size, exaggeration: parseFloat($("exaggeration").value) });
+  c.title = `seed ${seed}: click to adopt`;
+  c.dataset.seed = seed;
+  c.addEventListener("click", () => {
+    leaveBlend();
+    $("sample").checked = true;
+    $("seed").value = seed;
+    box.querySelectorAll("canvas").forEach((x) => x.classList.toggle("adopted", x === c));
+    regenerate(true);
+  });
+  box.appendChild(c);
 }
 
 // ------------------------------------------------------------------ interpolation
@@ -269,11 +312,12 @@ function blend() {
   regenerate();
 }
 async function animation(format) {
-  const body = { map: state.slots.a, map_b: state.slots.b, frames: 24, format, ...units() };
-  status("rendering the animation…");
-  const res = await call("/api/animation", body, { raw: true });
-  download(await res.blob(), format === "gif" ? "interpolation.gif" : "interpolation-frames.zip");
-  status(`animation downloaded (${format === "gif" ? "GIF" : "ZIP of PNG frames"}, 24 frames A → B)`);
+  const frames = 24, body = { map: state.slots.a, map_b: state.slots.b, frames, format, ...units() };
+  const blob = await longJob("animation", `rendering ${frames} frames`, frames * estimateMs(canvas.size ** 2),
+    async (signal) => (await call("/api/animation", body, { raw: true, signal })).blob());
+  if (!blob) return;
+  download(blob, format === "gif" ? "interpolation.gif" : "interpolation-frames.zip");
+  status(`animation downloaded (${format === "gif" ? "GIF" : "ZIP of PNG frames"}, ${frames} frames A → B)`);
 }
 
 // ------------------------------------------------------------------ export
@@ -282,9 +326,14 @@ async function exportTerrain() {
   const body = { ...spec(), ...units(), format, name: "terrain" };
   if ($("unity").checked && (format === "r16" || format === "png16")) body.unity = true;
   if ($("mesh-detail").value && ["glb", "obj", "stl"].includes(format)) body.max_triangles = +$("mesh-detail").value;
-  const res = await call("/api/export", body, { raw: true });
-  const name = (res.headers.get("Content-Disposition") || "").match(/filename="([^"]+)"/)?.[1] || "terrain";
-  download(await res.blob(), name);
+  const got = await longJob("export", `exporting ${format}`, 2 * estimateMs(canvas.size ** 2), async (signal) => {
+    const res = await call("/api/export", body, { raw: true, signal });
+    return { name: (res.headers.get("Content-Disposition") || "").match(/filename="([^"]+)"/)?.[1] || "terrain",
+             blob: await res.blob() };
+  });
+  if (!got) return;
+  const { name, blob } = got;
+  download(blob, name);
   status(`downloaded ${name} (${body.min_elevation}–${body.max_elevation} m, ${body.pixel_size} m pixels)`);
 }
 
@@ -389,9 +438,11 @@ async function main() {
   $("blend-to-canvas").onclick = () => { leaveBlend(); regenerate(); };
   $("download").onclick = () => exportTerrain().catch(report);
   $("help-button").onclick = () => $("help").showModal();
+  $("cancel").onclick = () => cancelJob();
 
   document.addEventListener("keydown", (e) => {
     if ($("help").open) return;   // the help dialog has the keyboard (Esc closes it)
+    if (e.key === "Escape" && job) { e.preventDefault(); cancelJob(); return; }
     if (e.target.matches("input[type=number], input[type=text]")) return;
     const k = e.key.toLowerCase();
     // a focused dropdown keeps its own keys (arrows, Enter, space, Home/End); a shortcut
