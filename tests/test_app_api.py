@@ -299,16 +299,14 @@ def test_serve_command_starts_and_refuses_a_taken_port(capsys):
     assert f"serving model {SHIPPED} at http://127.0.0.1:".encode() in proc.stdout.read()
 
 
-def test_a_request_whose_client_left_is_dropped_before_the_model(shipped_pipeline, real_maps):
-    """Latest wins on the server: model calls queue one at a time, and a queued request
-    whose client has disconnected (the page aborts superseded terrain requests) is skipped."""
+@pytest.fixture
+def live_server(shipped_pipeline):
+    """The app on a real uvicorn server on a free loopback port (fresh counters per test)."""
     import socket
     import threading
     import time
-    import urllib.request
 
     import uvicorn
-    from terrasketch.sketch.drawing import resize_map
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
@@ -318,40 +316,81 @@ def test_a_request_whose_client_left_is_dropped_before_the_model(shipped_pipelin
     t.start()
     while not srv.started:
         time.sleep(0.05)
-    url = f"http://127.0.0.1:{port}"
-    big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()
-    try:
-        def post(out):
-            req = urllib.request.Request(url + "/api/generate", big, {"Content-Type": "application/json"})
-            out.append(json.load(urllib.request.urlopen(req, timeout=120)))
-        first = []
-        a = threading.Thread(target=post, args=(first,))
-        a.start()                                           # a slow 1024 px terrain takes the model
-        time.sleep(0.3)
-        stale = socket.create_connection(("127.0.0.1", port))   # a request that is then abandoned
-        stale.sendall(b"POST /api/generate HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                      + f"Content-Length: {len(big)}\r\n\r\n".encode() + big)
-        time.sleep(0.2)
-        stale.close()
-        latest = []
-        post(latest)                                        # the newest request is answered
-        a.join()
-        assert first and latest and heights(latest[0]).shape == (1024, 1024)
-        stats = json.load(urllib.request.urlopen(url + "/api/stats"))
-        assert stats == {"model_calls": 2, "dropped": 1, "cancelled": 0}
+    yield port
+    srv.should_exit = True
+    t.join(10)
 
-        # an animation whose client leaves while it renders stops between frames
-        m512 = data_url(resize_map(real_maps[1], 512, 4))
-        anim = json.dumps({"map": m512, "map_b": m512, "frames": 40}).encode()
-        gone = socket.create_connection(("127.0.0.1", port))
-        gone.sendall(b"POST /api/animation HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                     + f"Content-Length: {len(anim)}\r\n\r\n".encode() + anim)
-        time.sleep(0.8)
-        gone.close()
-        deadline = time.time() + 60
-        while json.load(urllib.request.urlopen(url + "/api/stats"))["cancelled"] == 0:
-            assert time.time() < deadline, "the abandoned animation was rendered to the end"
-            time.sleep(0.1)
-    finally:
-        srv.should_exit = True
-        t.join(10)
+
+def _post(port, path, body: bytes) -> dict:
+    import urllib.request
+    req = urllib.request.Request(f"http://127.0.0.1:{port}{path}", body, {"Content-Type": "application/json"})
+    return json.load(urllib.request.urlopen(req, timeout=120))
+
+
+def _stats(port) -> dict:
+    import urllib.request
+    return json.load(urllib.request.urlopen(f"http://127.0.0.1:{port}/api/stats"))
+
+
+def _abandon(port, path, body: bytes, after_s: float):
+    """Send a request on a raw socket and close it after ``after_s`` (a client that left)."""
+    import socket
+    import time
+    c = socket.create_connection(("127.0.0.1", port))
+    c.sendall(f"POST {path} HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+              f"Content-Length: {len(body)}\r\n\r\n".encode() + body)
+    time.sleep(after_s)
+    c.close()
+
+
+def test_a_request_whose_client_left_is_dropped_before_the_model(live_server, real_maps):
+    """Latest wins on the server: model calls queue one at a time, and a queued request
+    whose client has disconnected (the page aborts superseded terrain requests) is skipped."""
+    import threading
+    import time
+    from terrasketch.sketch.drawing import resize_map
+    port = live_server
+    big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()
+    first = []
+    a = threading.Thread(target=lambda: first.append(_post(port, "/api/generate", big)))
+    a.start()                                               # a slow 1024 px terrain takes the model
+    time.sleep(0.3)
+    _abandon(port, "/api/generate", big, 0.2)               # a request that is then abandoned
+    latest = _post(port, "/api/generate", big)              # the newest request is answered
+    a.join()
+    assert first and heights(latest).shape == (1024, 1024)
+    assert _stats(port) == {"model_calls": 2, "dropped": 1, "cancelled": 0, "batched": 0}
+
+    # an animation whose client leaves while it renders stops between frames
+    m512 = data_url(resize_map(real_maps[1], 512, 4))
+    _abandon(port, "/api/animation", json.dumps({"map": m512, "map_b": m512, "frames": 40}).encode(), 0.8)
+    deadline = time.time() + 60
+    while _stats(port)["cancelled"] == 0:
+        assert time.time() < deadline, "the abandoned animation was rendered to the end"
+        time.sleep(0.1)
+
+
+def test_concurrent_terrain_requests_share_model_calls(live_server, shipped_pipeline, real_maps):
+    import threading
+    import time
+    from terrasketch.sketch.drawing import resize_map
+    port = live_server
+    big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()
+    busy = threading.Thread(target=_post, args=(port, "/api/generate", big))
+    busy.start()                                            # the model is busy ...
+    time.sleep(0.3)
+    asks = [(real_maps[k], None if k % 2 else k) for k in range(8)]   # ... while 8 clients ask
+    answers = [None] * 8
+
+    def ask(k):
+        m, seed = asks[k]
+        answers[k] = _post(port, "/api/generate", json.dumps({"map": data_url(m), "seed": seed}).encode())
+    clients = [threading.Thread(target=ask, args=(k,)) for k in range(8)]
+    for c in clients:
+        c.start()
+    for c in clients + [busy]:
+        c.join()
+    stats = _stats(port)
+    assert stats["model_calls"] < 1 + 8 and stats["batched"] >= 2, stats
+    for (m, seed), got in zip(asks, answers):              # each its own terrain, as if alone
+        np.testing.assert_allclose(heights(got), shipped_pipeline.generate(m, seed=seed).height, atol=1e-5)

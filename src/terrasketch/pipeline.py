@@ -228,6 +228,33 @@ class TerrainPipeline:
             progress(1, 1)
         return self._result(h[0], m.shape[:2], None if recon is None else recon[0], z[0])
 
+    def generate_batch(self, topos, seeds: Sequence[int | None] | None = None,
+                       temperatures: Sequence[float] | None = None) -> list[TerrainResult]:
+        """``generate`` of several maps in one model call (the app batches concurrent
+        requests): the same terrains as one call per map, to float rounding. Maps of
+        different shapes, or large maps of patch models (tiles), are generated one by one."""
+        maps = [load_map(t) for t in topos]
+        n = len(maps)
+        seeds = list(seeds) if seeds is not None else [None] * n
+        temps = list(temperatures) if temperatures is not None else [1.0] * n
+        if len(seeds) != n or len(temps) != n:
+            raise TerrasketchError("generate_batch needs one seed and one temperature per map")
+        for t in temps:
+            _check_temperature(t)
+        shape = maps[0].shape[:2] if maps else None
+        if (n <= 1 or any(m.shape[:2] != shape for m in maps) or self.tiles(shape)
+                or (not self.latent and any(s is not None for s in seeds))):
+            return [self.generate(m, s, t) for m, s, t in zip(maps, seeds, temps)]
+        xs = [self.runtime.prepare(m) for m in maps]
+        with torch.inference_mode():
+            if not self.latent:
+                return [self._result(h, shape) for h in self.runtime.heights(xs)]
+            mu, sigma = self.runtime.encode(xs)
+            z = torch.stack([mu[i] if s is None else mu[i] + t * sigma[i] * eps(s, mu.shape[1:]).to(mu.device)
+                             for i, (s, t) in enumerate(zip(seeds, temps))])
+            h, recon = self.runtime.decode(z)
+        return [self._result(h[i], shape, None if recon is None else recon[i], z[i]) for i in range(n)]
+
     def _tile_heights(self, seed: int | None, temperature: float):
         """Batch function for tiling: model-sized map tiles -> heights 0..1. A seed gives
         every tile the same eps, so the sample's character is shared across the terrain."""

@@ -124,13 +124,22 @@ class ClientGone(Exception):
 class ModelGate:
     """One model call at a time, in a worker thread, in arrival order. When a request's
     turn comes and its client has disconnected, the call is skipped (``dropped``): a page
-    that aborted a superseded request leaves no stale work on the server."""
+    that aborted a superseded request leaves no stale work on the server.
 
-    def __init__(self):
+    Terrain requests (``run_batched``) wait together: when the model frees up, every waiting
+    one of the first one's map shape goes in one batch (``batch_fn``, at most
+    ``max_batch``), so concurrent clients share model calls instead of queueing one by one.
+    """
+
+    def __init__(self, batch_fn=None, max_batch: int = 16):
         self.lock = asyncio.Lock()
+        self.batch_fn = batch_fn
+        self.max_batch = max_batch
+        self.waiting: list[tuple[Request, tuple, object, asyncio.Future]] = []
         self.calls = 0
         self.dropped = 0
         self.cancelled = 0   # calls stopped part-way because their client left
+        self.batched = 0     # terrain requests answered from batches of two or more
 
     async def run(self, request: Request, fn, *args, cancellable: bool = False):
         """``fn(*args)`` in a worker thread when the request's turn comes. ``cancellable``:
@@ -155,6 +164,56 @@ class ModelGate:
                 return await run_in_threadpool(fn, *args, stop)
             finally:
                 watcher.cancel()
+
+    async def run_batched(self, request: Request, item, key) -> object:
+        """``(batch_fn([item, ...])[i], ms)`` for this request's ``item``, batched with the
+        waiting items of the same ``key`` (the map's shape); ``ms``: the model call's time."""
+        if await request.is_disconnected():
+            self.dropped += 1
+            raise ClientGone
+        fut = asyncio.get_running_loop().create_future()
+        self.waiting.append((request, item, key, fut))
+        async with self.lock:
+            if not fut.done():           # not answered by an earlier batch: this one leads
+                await self._run_batch(key)
+        return await fut
+
+    async def _run_batch(self, key) -> None:
+        mine = [w for w in self.waiting if w[2] == key][:self.max_batch]
+        self.waiting = [w for w in self.waiting if not any(w is m for m in mine)]
+        live = []
+        for w in mine:
+            if await w[0].is_disconnected():
+                self.dropped += 1
+                w[3].set_exception(ClientGone())
+            else:
+                live.append(w)
+        if not live:
+            return
+        self.calls += 1
+        try:
+            results = await self._timed([w[1] for w in live])
+        except Exception as e:           # noqa: BLE001 - handed to the requests
+            if len(live) == 1:
+                live[0][3].set_exception(e)
+                return
+            for w in live:               # one request's problem stays its own: one by one
+                try:
+                    w[3].set_result((await self._timed([w[1]]))[0])
+                except Exception as e1:  # noqa: BLE001
+                    w[3].set_exception(e1)
+            return
+        if len(live) > 1:
+            self.batched += len(live)
+        for w, r in zip(live, results):
+            w[3].set_result(r)
+
+    async def _timed(self, items) -> list[tuple[object, float]]:
+        """``batch_fn(items)`` in a worker thread, each result with the call's time in ms."""
+        t0 = time.perf_counter()
+        results = await run_in_threadpool(self.batch_fn, items)
+        ms = (time.perf_counter() - t0) * 1e3
+        return [(r, ms) for r in results]
 
 
 async def _watch(request: Request, stop: threading.Event, every_s: float = 0.1) -> None:
@@ -204,7 +263,10 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                   description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "
                               "Request and response formats: docs/api.md.")
     model_name = pipe.folder.name if pipe.folder else "model"
-    gate = ModelGate()
+    def _batch(items):
+        return pipe.generate_batch([m for m, _, _ in items], [s for _, s, _ in items], [t for _, _, t in items])
+
+    gate = ModelGate(_batch)
     app.state.gate = gate
 
     @app.exception_handler(ClientGone)
@@ -253,11 +315,18 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
     def stats():
         """Model calls made, requests dropped because their client left before their turn, and
         calls stopped part-way (animations) because it left while they ran."""
-        return {"model_calls": gate.calls, "dropped": gate.dropped, "cancelled": gate.cancelled}
+        return {"model_calls": gate.calls, "dropped": gate.dropped, "cancelled": gate.cancelled,
+                "batched": gate.batched}
 
     @app.post("/api/generate")
     async def generate(t: Terrain, request: Request):
-        """Heights (0..1) of a map, a seeded sample of it, or an A/B blend."""
+        """Heights (0..1) of a map, a seeded sample of it, or an A/B blend. Concurrent
+        requests for maps of one size share a model call."""
+        if t.map_b is None and t.g is None:
+            a = await run_in_threadpool(the_map, t.map)
+            result, ms = await gate.run_batched(request, (a, t.seed, t.temperature), a.shape)
+            return dict(_heights(result), ms=round(ms, 2))
+
         def work():
             t0 = time.perf_counter()
             out = _heights(terrain(t))
