@@ -533,3 +533,131 @@ def test_long_work_shows_progress_and_cancels(page):
         assert time.time() < deadline, "the server went on rendering the cancelled animation"
         time.sleep(0.2)
     assert not downloads
+
+
+# ---------------------------------------------------------------------- what artists look for first
+
+def _clear(page):
+    n = generation(page)
+    page.click("#clear")
+    wait_generation(page, n + 1)
+
+
+def test_fill_bands_with_the_bucket(page):
+    _clear(page)
+    page.keyboard.press("4")
+    stroke_and_wait(page, [(0, 64), (128, 64)])           # a band-4 belt splits band 1 in two
+    page.keyboard.press("3")
+    page.keyboard.press("f")
+    assert page.is_checked("#fill-mode")
+    n = generation(page)
+    box = page.locator("#map").bounding_box()
+    page.mouse.click(box["x"] + 10, box["y"] + 10)          # the top half of band 1 -> band 3
+    wait_generation(page, n + 1)
+    g = map_pixels(page)[..., 1]
+    assert (g[:40] == 191).all() and (g[90:] == 63).all() and (g[60:68] == 255).all()
+    n = generation(page)
+    page.keyboard.press("Control+z")
+    wait_generation(page, n + 1)
+    assert (map_pixels(page)[:40, :, 1] == 63).all()
+    page.keyboard.press("f")
+    assert not page.is_checked("#fill-mode")
+
+
+def _pen_stroke(page, y, pressure):
+    """A pen stroke across the map at row ``y`` with this pressure (synthetic pointer events)."""
+    page.evaluate("""([y, pressure]) => {
+        const c = document.getElementById('map'), r = c.getBoundingClientRect(), k = r.width / c.width;
+        const ev = (type, x) => c.dispatchEvent(new PointerEvent(type, {clientX: r.left + x * k,
+            clientY: r.top + y * k, pointerType: 'pen', pressure, pointerId: 7, button: 0, buttons: 1, bubbles: true}));
+        ev('pointerdown', 20);
+        for (let x = 24; x <= 108; x += 4) ev('pointermove', x);
+        ev('pointerup', 108);
+    }""", [y, pressure])
+
+
+def test_pen_pressure_sets_the_width_and_the_outline_shows_the_brush(page):
+    _clear(page)
+    page.keyboard.press("r")
+    for _ in range(10):
+        page.keyboard.press("]")                            # a 12 px ridge pen
+    n = generation(page)
+    _pen_stroke(page, 30, 0.1)
+    _pen_stroke(page, 90, 1.0)
+    wait_generation(page, n + 1)
+    ridge = map_pixels(page)[..., 0] == 255
+    light, firm = ridge[:60, 64].sum(), ridge[60:, 64].sum()
+    assert 1 <= light <= 5 and firm == 12, (light, firm)
+    box = page.locator("#map").bounding_box()
+    page.mouse.move(box["x"] + box["width"] / 2, box["y"] + box["height"] / 2)
+    outline = page.locator("#brush-outline")
+    assert outline.is_visible()
+    assert abs(outline.bounding_box()["width"] - 12 * box["width"] / 128) < 3
+
+
+def test_smoothing_steadies_a_shaky_stroke(page):
+    _clear(page)
+    page.keyboard.press("r")
+    shaky = [(10 + 4 * i, 64 + (6 if i % 2 else -6)) for i in range(28)]
+    rows = []
+    for smooth in ("0", "0.8"):
+        page.locator("#smoothing").fill(smooth)
+        stroke_and_wait(page, shaky)
+        ridge = map_pixels(page)[..., 0] == 255
+        rows.append(ridge[:, 30:90].any(1).sum())
+        n = generation(page)
+        page.keyboard.press("Control+z")
+        wait_generation(page, n + 1)
+    assert rows[1] < 0.6 * rows[0], rows
+
+
+def test_a_project_file_brings_back_the_whole_session(page, tmp_path):
+    page.keyboard.press("4")
+    stroke_and_wait(page, [(20, 20), (100, 90)])
+    page.click("#a-from-canvas")
+    page.fill("#min-elev", "120")
+    page.fill("#max-elev", "1850")
+    page.locator("#max-elev").dispatch_event("change")
+    page.check("#sample")
+    page.fill("#seed", "5")
+    page.locator("#seed").dispatch_event("change")
+    saved = map_pixels(page), _units(page)
+    with page.expect_download() as dl:
+        page.click("#save-project")
+    project = tmp_path / dl.value.suggested_filename
+    dl.value.save_as(project)
+    assert project.name.endswith(".terrasketch.json")
+    _clear(page)                                          # change everything
+    n = generation(page)
+    page.click("#random-real")
+    wait_generation(page, n + 1)
+    page.uncheck("#sample")
+    n = generation(page)
+    page.set_input_files("#load-project", str(project))
+    wait_generation(page, n + 1)
+    np.testing.assert_array_equal(map_pixels(page), saved[0])
+    assert _units(page) == saved[1]
+    assert page.is_checked("#sample") and page.input_value("#seed") == "5"
+    assert page.evaluate("window.terrasketch.slots.a") is not None
+    bad = tmp_path / "notes.json"
+    bad.write_text('{"hello": 1}')
+    page.set_input_files("#load-project", str(bad))
+    page.wait_for_function("document.getElementById('statusline').classList.contains('error')")
+    assert "not a terrasketch project" in page.text_content("#statusline")
+
+
+def test_first_run_hints_show_once(browser, server):
+    ctx = browser.new_context(viewport={"width": 1280, "height": 800})
+    pg = ctx.new_page()
+    try:
+        pg.goto(server)
+        wait_generation(pg, 1)
+        assert pg.is_visible("#hints") and "ridges" in pg.text_content("#hints")
+        shot(pg, "13-first-run")
+        pg.click("#hints-ok")
+        assert pg.is_hidden("#hints")
+        pg.reload()
+        wait_generation(pg, 1)
+        assert pg.is_hidden("#hints")
+    finally:
+        ctx.close()

@@ -6,7 +6,7 @@ import { TerrainView } from "./view3d.js";
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 40;
 // keys that are shortcuts (see the help dialog), digits up to the number of bands
-const SHORTCUT_KEYS = new Set(["1", "2", "3", "4", "5", "6", "7", "8", "9", "r", "v", "e", "[", "]", "t", "s", "d", "?"]);
+const SHORTCUT_KEYS = new Set(["1", "2", "3", "4", "5", "6", "7", "8", "9", "r", "v", "e", "f", "[", "]", "t", "s", "d", "?"]);
 
 // What the page knows, also readable by tests and from the console as window.terrasketch.
 const state = {
@@ -194,6 +194,11 @@ function selectTool(tool) {
   $("brush-size").value = sizes[tool.kind];
   $("brush-size-out").textContent = sizes[tool.kind];
 }
+function setFillMode(on) {
+  canvas.fillMode = on;
+  $("fill-mode").checked = on;
+  $("map").classList.toggle("fill-mode", on);
+}
 function toolFromButton(b) {
   return b.dataset.tool === "band" ? { kind: "band", band: +b.dataset.band } : { kind: b.dataset.tool };
 }
@@ -337,6 +342,46 @@ async function exportTerrain() {
   status(`downloaded ${name} (${body.min_elevation}–${body.max_elevation} m, ${body.pixel_size} m pixels)`);
 }
 
+// ------------------------------------------------------------------ projects
+// One file holds everything a session made: the map, its units and caption, the view, the
+// sampling settings and the interpolation slots.
+const PROJECT_FORMAT = "terrasketch-project";
+function projectJSON() {
+  return JSON.stringify({
+    format: PROJECT_FORMAT, version: 1, model: state.info.model, size: canvas.size, map: canvas.dataURL(),
+    units: { min_elevation: +$("min-elev").value, max_elevation: +$("max-elev").value, pixel_size: +$("pixel-size").value },
+    caption: $("real-info").textContent,
+    view: { exaggeration: +$("exaggeration").value, sun: +$("sun").value },
+    sampling: { sample: $("sample").checked, seed: parseInt($("seed").value || "0", 10), temperature: +$("temperature").value },
+    slots: { a: state.slots.a, b: state.slots.b },
+  }, null, 1);
+}
+async function openProject(text, name) {
+  let p;
+  try { p = JSON.parse(text); } catch (_) { p = null; }
+  if (!p || p.format !== PROJECT_FORMAT) throw new Error(`${name} is not a terrasketch project (save one with Save project)`);
+  if (p.version !== 1) throw new Error(`${name} is a version ${p.version} project; this page reads version 1`);
+  const sizes = [...$("canvas-size").options].map((o) => +o.value);
+  if (!sizes.includes(p.size)) throw new Error(`${name} is a ${p.size} px project; this model offers ${sizes.join(", ")} px`);
+  if (typeof p.map !== "string" || !p.map.startsWith("data:image/png")) throw new Error(`${name} has no map`);
+  leaveBlend();
+  if (p.size !== canvas.size) { $("canvas-size").value = p.size; changeCanvasSize(p.size); }
+  await canvas.load(p.map, () => {
+    setUnits(p.units.min_elevation, p.units.max_elevation, p.units.pixel_size);
+    setExaggeration(+p.view.exaggeration);
+    $("real-info").textContent = p.caption || "";
+  });
+  $("sun").value = p.view.sun; $("sun-out").textContent = `${p.view.sun}°`; view.setSun(+p.view.sun);
+  $("sample").checked = !!p.sampling.sample; $("seed").value = p.sampling.seed;
+  $("temperature").value = p.sampling.temperature; $("temperature-out").textContent = (+p.sampling.temperature).toFixed(2);
+  clearSlots();
+  for (const w of ["a", "b"]) if (p.slots && p.slots[w]) setSlot(w, p.slots[w]);
+  regenerate(true);
+  status(`opened project ${name}`);
+}
+
+let changeCanvasSize = null;
+
 // ------------------------------------------------------------------ start
 async function main() {
   state.info = await call("/api/info");
@@ -378,8 +423,9 @@ async function main() {
     o.textContent = k === 1 ? `${info.size} px (one patch)` : `${info.size * k} px (${tiles}x${tiles} tiles)`;
     $("canvas-size").appendChild(o);
   }
-  $("canvas-size").onchange = (e) => {
-    const n = +e.target.value, k = n / canvas.size;
+  $("canvas-size").onchange = (e) => changeCanvasSize(+e.target.value);
+  changeCanvasSize = (n) => {
+    const k = n / canvas.size;
     for (const t of Object.keys(sizes)) sizes[t] = Math.max(1, Math.min(48 * (n / info.size), Math.round(sizes[t] * k)));
     $("brush-size").max = 48 * (n / info.size);
     leaveBlend();
@@ -393,6 +439,25 @@ async function main() {
   };
   tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
   $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
+  $("fill-mode").onchange = () => setFillMode($("fill-mode").checked);
+  $("smoothing").oninput = (e) => { canvas.smoothing = +e.target.value; $("smoothing-out").textContent = e.target.value; };
+  // the brush's outline at its size follows the pointer over the map
+  canvas.onpointer = (p, d) => {
+    const o = $("brush-outline");
+    o.hidden = !p || (canvas.fillMode && canvas.tool.kind === "band");
+    if (o.hidden) return;
+    const k = $("map").clientWidth / canvas.size;
+    o.style.left = `${p.x * k}px`; o.style.top = `${p.y * k}px`;
+    o.style.width = o.style.height = `${Math.max(3, d * k)}px`;
+  };
+  $("save-project").onclick = () => download(new Blob([projectJSON()], { type: "application/json" }), "terrain.terrasketch.json");
+  $("load-project").onchange = async (e) => {
+    const f = e.target.files[0]; e.target.value = "";
+    if (!f) return;
+    try { await openProject(await f.text(), f.name); } catch (err) { report(err); }
+  };
+  if (!localStorage.getItem("terrasketch.hints-seen")) $("hints").hidden = false;
+  $("hints-ok").onclick = () => { $("hints").hidden = true; localStorage.setItem("terrasketch.hints-seen", "1"); };
   $("undo").onclick = () => canvas.undo();
   $("redo").onclick = () => canvas.redo();
   $("clear").onclick = () => canvas.clear();
@@ -459,6 +524,7 @@ async function main() {
     else if (k === "r") selectTool({ kind: "ridge" });
     else if (k === "v") selectTool({ kind: "valley" });
     else if (k === "e") selectTool({ kind: "eraser" });
+    else if (k === "f") setFillMode(!canvas.fillMode);
     else if (e.key === "[") nudgeSize(-1);
     else if (e.key === "]") nudgeSize(1);
     else if (k === "t") realPatch().catch(report);

@@ -210,29 +210,81 @@ export class MapCanvas {
     const r = this.canvas.getBoundingClientRect();
     return { x: ((e.clientX - r.left) / r.width) * this.size, y: ((e.clientY - r.top) / r.height) * this.size };
   }
+  // Flood-fill the band region under (x, y) (4-connected pixels of its band) with ``band``;
+  // strokes stay. Returns whether anything changed.
+  fill(x, y, band) {
+    const s = this.size, i0 = Math.floor(y) * s + Math.floor(x), from = this.bands[i0];
+    if (from === band) return false;
+    const stack = [i0];
+    this.bands[i0] = band;
+    while (stack.length) {
+      const i = stack.pop(), cx = i % s;
+      for (const j of [cx > 0 ? i - 1 : -1, cx < s - 1 ? i + 1 : -1, i - s, i + s]) {
+        if (j >= 0 && j < s * s && this.bands[j] === from) { this.bands[j] = band; stack.push(j); }
+      }
+    }
+    return true;
+  }
+
+  // The brush's diameter for a pointer event: a pen's pressure scales it (a light touch
+  // draws at a quarter of the set size, full pressure at the set size); mouse and touch
+  // draw at the set size.
+  #diameterFor(e) {
+    const d = this.diameter();
+    if (e.pointerType !== "pen" || !(e.pressure > 0)) return d;
+    return Math.max(1, Math.round(d * (0.25 + 0.75 * Math.min(1, e.pressure))));
+  }
+
   #listen() {
-    let last = null;
+    let last = null, aim = null;
     this.tool = { kind: "band", band: 0 };
     this.diameter = () => 12;
+    this.fillMode = false;          // band tools fill the clicked region instead of painting
+    this.smoothing = 0;             // 0..0.95: the pen trails the pointer (steadier lines)
     this.moveMs = [];               // time spent on each pointer move (paint + redraw), newest last
+    this.onpointer = () => {};      // (point in map pixels or null, diameter): for the brush outline
     this.canvas.addEventListener("pointerdown", (e) => {
       if (e.button !== 0) return;
-      this.canvas.setPointerCapture(e.pointerId);
+      try { this.canvas.setPointerCapture(e.pointerId); } catch (_) { /* synthetic events */ }
+      const p = this.#point(e);
+      if (this.fillMode && this.tool.kind === "band") {
+        const x = Math.min(this.size - 1, p.x), y = Math.min(this.size - 1, p.y);
+        if (this.bands[Math.floor(y) * this.size + Math.floor(x)] !== this.tool.band) {
+          this.checkpoint();
+          this.fill(x, y, this.tool.band);
+          this.render();
+          this.onchange("fill");
+        }
+        return;
+      }
       this.checkpoint();
-      last = this.#point(e);
-      this.render(this.segment(last, last, this.diameter(), this.tool));
+      last = aim = p;
+      this.render(this.segment(last, last, this.#diameterFor(e), this.tool));
     });
     this.canvas.addEventListener("pointermove", (e) => {
+      const p = this.#point(e);
+      this.onpointer(p, this.diameter());
       if (!last) return;
       const t0 = performance.now();
-      const p = this.#point(e);
-      this.render(this.segment(last, p, this.diameter(), this.tool));
-      last = p;
+      aim = p;
+      // smoothing: the pen moves part of the way towards the pointer on each event
+      const k = 1 - Math.min(0.95, Math.max(0, this.smoothing));
+      const q = { x: last.x + (p.x - last.x) * k, y: last.y + (p.y - last.y) * k };
+      this.render(this.segment(last, q, this.#diameterFor(e), this.tool));
+      last = q;
       this.moveMs.push(performance.now() - t0);
       if (this.moveMs.length > 1000) this.moveMs.shift();
     });
-    const end = () => { if (last) { last = null; this.onchange("stroke"); } };
+    const end = (e) => {
+      if (!last) return;
+      if (aim && (aim.x !== last.x || aim.y !== last.y)) {   // the trailing pen catches up
+        this.render(this.segment(last, aim, this.#diameterFor(e), this.tool));
+      }
+      last = aim = null;
+      this.onchange("stroke");
+    };
     this.canvas.addEventListener("pointerup", end);
     this.canvas.addEventListener("pointercancel", end);
+    this.canvas.addEventListener("pointerleave", () => this.onpointer(null, 0));
   }
 }
