@@ -394,3 +394,13 @@ def test_concurrent_terrain_requests_share_model_calls(live_server, shipped_pipe
     assert stats["model_calls"] < 1 + 8 and stats["batched"] >= 2, stats
     for (m, seed), got in zip(asks, answers):              # each its own terrain, as if alone
         np.testing.assert_allclose(heights(got), shipped_pipeline.generate(m, seed=seed).height, atol=1e-5)
+
+
+def test_the_gallery_names_real_patches_by_place(client):
+    listed = client.get("/api/samples").json()["samples"]
+    assert len(listed) == len(Samples()) and all(s["place"].startswith("near ") for s in listed)
+    one = client.get(f"/api/samples/{listed[3]['index']}").json()
+    assert one["meta"]["place"] == listed[3]["place"]
+    assert client.get("/api/samples/random?seed=1").status_code == 200   # not taken for an index
+    r = client.get(f"/api/samples/{len(listed)}")
+    assert r.status_code == 404 and "sample patches" in detail(r)

@@ -661,3 +661,13 @@ def test_first_run_hints_show_once(browser, server):
         assert pg.is_hidden("#hints")
     finally:
         ctx.close()
+
+
+def test_the_gallery_opens_real_terrain_by_place(page):
+    options = page.locator("#gallery option")
+    assert options.count() == 1 + 32 and "near " in options.nth(5).text_content()
+    n = generation(page)
+    page.select_option("#gallery", index=5)
+    wait_generation(page, n + 1)
+    place = options.nth(5).text_content().split(":")[0]
+    assert place in page.text_content("#real-info")

@@ -461,6 +461,14 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
             "pixel_size_m": None if px is None else [float(px[0]), float(px[1])],
             "cropped": list(square.shape) != list(dem.shape), "size": n}}
 
+    @app.get("/api/samples")
+    def list_samples():
+        """The shipped held-out real test patches, for the page's gallery: per patch its
+        index, place (nearest town), source and elevation range."""
+        return {"samples": [{"index": i, "place": m.get("place"), "source": m["source"],
+                             "elevation_min_m": m["elevation_min_m"], "elevation_max_m": m["elevation_max_m"]}
+                            for i, m in enumerate(real.meta)]}
+
     @app.get("/api/samples/random")
     def random_sample(seed: int | None = Query(None, ge=0, lt=2**63)):
         """A random held-out real test patch's map (``seed`` picks it reproducibly)."""
@@ -468,5 +476,13 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         i = int(rng.integers(len(real)))
         return {"index": i, "map": _png_data_url(pipe.prepare(real.maps[i])),
                 "meta": dict(real.meta[i], size=pipe.size)}
+
+    @app.get("/api/samples/{index}")
+    def one_sample(index: int):
+        """One held-out real test patch's map, by its gallery index."""
+        if not 0 <= index < len(real):
+            raise UploadError(f"there are {len(real)} sample patches (0..{len(real) - 1}), not {index}", 404)
+        return {"index": index, "map": _png_data_url(pipe.prepare(real.maps[index])),
+                "meta": dict(real.meta[index], size=pipe.size)}
 
     return app

@@ -230,7 +230,14 @@ function leaveBlend() {
 
 async function realPatch(seed) {
   const r = await call(`/api/samples/random${seed === undefined ? "" : `?seed=${seed}`}`);
-  await applyReal(r.map, r.meta, `held-out test patch #${r.index} (${r.meta.source})`);
+  await applyReal(r.map, r.meta, patchLabel(r));
+}
+async function galleryPatch(index) {
+  const r = await call(`/api/samples/${index}`);
+  await applyReal(r.map, r.meta, patchLabel(r));
+}
+function patchLabel(r) {
+  return `held-out test patch #${r.index}${r.meta.place ? `, ${r.meta.place}` : ""} (${r.meta.source})`;
 }
 function applyReal(map, meta, label) {
   leaveBlend();
@@ -468,6 +475,13 @@ async function main() {
     try { leaveBlend(); await canvas.load(await fileToMap(f, canvas.size)); status(`loaded map ${f.name}`); } catch (err) { report(err); }
   };
   $("random-real").onclick = () => realPatch().catch(report);
+  for (const g of (await call("/api/samples")).samples) {
+    const o = document.createElement("option");
+    o.value = g.index;
+    o.textContent = `${g.place || `patch #${g.index}`}: ${Math.round(g.elevation_min_m)}–${Math.round(g.elevation_max_m)} m`;
+    $("gallery").appendChild(o);
+  }
+  $("gallery").onchange = (e) => { if (e.target.value !== "") galleryPatch(+e.target.value).catch(report); e.target.value = ""; e.target.blur(); };
   $("load-dem").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
     if (!f) return;
