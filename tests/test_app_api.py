@@ -404,3 +404,18 @@ def test_the_gallery_names_real_patches_by_place(client):
     assert client.get("/api/samples/random?seed=1").status_code == 200   # not taken for an index
     r = client.get(f"/api/samples/{len(listed)}")
     assert r.status_code == 404 and "sample patches" in detail(r)
+
+
+def test_openapi_documents_every_answer(client):
+    """Typed answers: every endpoint's 200 response has a schema (JSON) or its file types."""
+    spec = client.get("/openapi.json").json()
+    assert {"/api/generate", "/api/variants", "/api/export", "/api/animation", "/api/map", "/api/map/from-dem",
+            "/api/samples", "/api/samples/random", "/api/samples/{index}", "/api/info", "/api/stats"} <= set(spec["paths"])
+    for path, ops in spec["paths"].items():
+        for method, op in ops.items():
+            content = op["responses"]["200"]["content"]
+            if "application/json" in content:
+                assert "$ref" in json.dumps(content["application/json"]["schema"]), (method, path)
+            else:
+                assert content, (method, path)
+    assert "width" in spec["components"]["schemas"]["GenerateAnswer"]["properties"]

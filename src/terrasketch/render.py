@@ -93,3 +93,37 @@ def save_png(path: str | os.PathLike, image: np.ndarray) -> Path:
     with atomic_path(path) as tmp:
         Image.fromarray(image).save(tmp, format="PNG")
     return path
+
+
+def animation_frames(dems) -> list[Image.Image]:
+    """Hillshaded frames of a sequence of DEMs (an interpolation) on one colour scale and one
+    exaggeration, so heights compare across frames; small maps upscaled to 256 px to be
+    seen, large ones reduced to at most 512 px."""
+    lo = min(float(np.nanmin(d.elevation)) for d in dems)
+    hi = max(float(np.nanmax(d.elevation)) for d in dems)
+    frames = [Image.fromarray(hillshade(d.elevation, d.valid, d.pixel_size, vert_exag=2.0, limits=(lo, hi)))
+              for d in dems]
+    if frames[0].width < 256:
+        k = 256 // frames[0].width
+        frames = [f.resize((f.width * k, f.height * k), Image.Resampling.NEAREST) for f in frames]
+    elif max(frames[0].size) > 512:
+        k = 512 / max(frames[0].size)
+        size = (round(frames[0].width * k), round(frames[0].height * k))
+        frames = [f.resize(size, Image.Resampling.BOX) for f in frames]
+    return frames
+
+
+def animation_bytes(frames: list[Image.Image], fmt: str, gammas, duration_ms: int = 80) -> bytes:
+    """An animated GIF (``fmt='gif'``), or a ZIP of PNG frames named by their g."""
+    import io
+    import zipfile
+    buf = io.BytesIO()
+    if fmt == "gif":
+        frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:], duration=duration_ms, loop=0)
+        return buf.getvalue()
+    with zipfile.ZipFile(buf, "w", zipfile.ZIP_DEFLATED) as z:
+        for i, (f, g) in enumerate(zip(frames, gammas)):
+            png = io.BytesIO()
+            f.save(png, format="PNG")
+            z.writestr(f"frame-{i:03d}-g{g:.3f}.png", png.getvalue())
+    return buf.getvalue()

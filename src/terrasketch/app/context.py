@@ -1,0 +1,81 @@
+"""What every endpoint shares (:class:`AppContext`: the pipeline, the shipped real patches,
+the model gate) and the conversions between the API's formats and arrays."""
+
+from __future__ import annotations
+
+import base64
+import io
+import json
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import numpy as np
+from fastapi import Request
+from PIL import Image
+
+from terrasketch.app.gate import ModelGate
+from terrasketch.app.schemas import Terrain
+from terrasketch.app.uploads import UploadError, data_url_bytes, map_array, open_png
+from terrasketch.pipeline import TerrainPipeline, TerrainResult
+
+SAMPLES = Path(str(resources.files("terrasketch.app").joinpath("samples.npz")))
+#: Largest canvas the page offers (terrain from overlapping model tiles past the model's size).
+MAX_CANVAS = 2048
+
+
+class Samples:
+    """Held-out real test patches shipped with the package (``scripts/make_samples.py``)."""
+
+    def __init__(self, path: Path = SAMPLES):
+        with np.load(path, allow_pickle=False) as f:
+            self.maps = f["maps"]
+            self.meta = json.loads(str(f["meta"]))
+
+    def __len__(self) -> int:
+        return len(self.maps)
+
+
+@dataclass
+class AppContext:
+    pipe: TerrainPipeline
+    real: Samples
+    gate: ModelGate
+    model_name: str
+
+    def the_map(self, text: str, what: str = "map") -> np.ndarray:
+        """A map sent as a PNG data URL, checked, as an array."""
+        return map_array(open_png(data_url_bytes(text, what), what), what)
+
+    def terrain(self, t: Terrain) -> TerrainResult:
+        """The terrain a specification names: a map (z = mu or a seeded sample), or a blend."""
+        a = self.the_map(t.map)
+        if t.map_b is not None or t.g is not None:
+            if t.map_b is None or t.g is None:
+                raise UploadError("interpolation needs both map_b and g", 422)
+            return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g])[0]
+        return self.pipe.generate(a, seed=t.seed, temperature=t.temperature)
+
+    def canvas_size(self, size: int | None) -> int:
+        if size is None:
+            return self.pipe.size
+        if not self.pipe.size <= size <= MAX_CANVAS:
+            raise UploadError(f"size must be {self.pipe.size}..{MAX_CANVAS} px, not {size}", 422)
+        return size
+
+
+def context(request: Request) -> AppContext:
+    """The app's shared state (a FastAPI dependency)."""
+    return request.app.state.ctx
+
+
+def png_data_url(arr: np.ndarray) -> str:
+    buf = io.BytesIO()
+    Image.fromarray(arr).save(buf, format="PNG")
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
+
+
+def heights(result: TerrainResult) -> dict:
+    h = np.ascontiguousarray(result.height, dtype="<f4")
+    return {"width": int(h.shape[1]), "height": int(h.shape[0]),
+            "data": base64.b64encode(h.tobytes()).decode()}

@@ -1,0 +1,141 @@
+"""The app's request and response models: what every endpoint takes and answers, so that
+``/openapi.json`` documents the API from the code itself."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, Field
+
+MAX_VARIANTS = 12
+MAX_FRAMES = 60
+
+
+# ---------------------------------------------------------------------------- requests
+
+class Terrain(BaseModel):
+    """What to generate: a map (z = mu, or a seeded sample), or a blend of two maps."""
+
+    map: str = Field(description="the topographic map, a PNG data URL")
+    seed: int | None = Field(None, ge=0, lt=2**63, description="sample z = mu + T*sigma*eps from this seed; null: z = mu")
+    temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False, description="T, the spread of samples")
+    map_b: str | None = Field(None, description="slot B's map: with g, interpolate z = g*mu_A + (1-g)*mu_B")
+    g: float | None = Field(None, ge=0, le=1, allow_inf_nan=False, description="the interpolation weight of map (A)")
+
+
+class Units(BaseModel):
+    min_elevation: float = Field(0.0, ge=-12000, le=9000, allow_inf_nan=False, description="metres at height 0")
+    max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False, description="metres at height 1 (default: min + the model's typical relief)")
+    pixel_size: float | None = Field(None, gt=0, le=1e5, allow_inf_nan=False, description="ground metres per pixel (default: the model's)")
+
+
+class ExportRequest(Terrain, Units):
+    format: Literal["geotiff", "png16", "r16", "glb", "obj", "stl"] = "geotiff"
+    name: str = Field("terrain", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="download file stem")
+    unity: bool = Field(False, description="png16/r16: resample to Unity's square 2^n+1 size")
+    max_triangles: int | None = Field(None, ge=2, le=50_000_000, description="meshes: decimate to at most this many")
+
+
+class VariantsRequest(BaseModel):
+    map: str
+    n: int = Field(6, ge=1, le=MAX_VARIANTS)
+    seed: int = Field(0, ge=0, lt=2**63, description="variant k uses seed + k")
+    temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False)
+
+
+class AnimationRequest(Units):
+    map: str = Field(description="slot A (g = 1)")
+    map_b: str = Field(description="slot B (g = 0)")
+    frames: int = Field(24, ge=2, le=MAX_FRAMES)
+    format: Literal["gif", "zip"] = "gif"
+    duration_ms: int = Field(80, ge=10, le=2000, description="per frame (GIF)")
+
+
+# ---------------------------------------------------------------------------- answers
+
+class Heights(BaseModel):
+    width: int
+    height: int
+    data: str = Field(description="base64 of little-endian float32 heights 0..1, row by row from the top")
+
+
+class GenerateAnswer(Heights):
+    ms: float = Field(description="the model call's time on the server, ms")
+
+
+class Variant(Heights):
+    seed: int
+
+
+class VariantsAnswer(BaseModel):
+    variants: list[Variant]
+
+
+class Info(BaseModel):
+    version: str
+    model: str
+    kind: str
+    size: int = Field(description="the model's patch size, px")
+    bands: int
+    band_levels: list[int] = Field(description="G values of the bands, lowest first")
+    latent: bool = Field(description="variants and interpolation available")
+    typical_relief_m: float
+    typical_pixel_size_m: float
+    formats: list[str]
+    samples: int = Field(description="held-out real patches shipped")
+    max_upload_bytes: int
+    max_side: int
+    max_variants: int
+    max_canvas: int
+
+
+class Stats(BaseModel):
+    model_calls: int = Field(description="model calls since the server started")
+    dropped: int = Field(description="requests dropped: their client left before their turn")
+    cancelled: int = Field(description="animations stopped between frames: their client left")
+    batched: int = Field(description="terrain requests answered from shared batches")
+
+
+class MapAnswer(BaseModel):
+    map: str = Field(description="the map as a PNG data URL")
+
+
+class DemMeta(BaseModel):
+    source: str
+    elevation_min_m: float
+    elevation_max_m: float
+    pixel_size_m: list[float] | None
+    cropped: bool = Field(description="the DEM was not square: its centre square was used")
+    size: int
+
+
+class DemMapAnswer(MapAnswer):
+    meta: DemMeta
+
+
+class SampleMeta(BaseModel):
+    source: str
+    window: list[int] = Field(description="row, col, height, width in the source raster")
+    elevation_min_m: float
+    elevation_max_m: float
+    pixel_size_m: list[float] | None
+    centre: list[float] | None = Field(None, description="lon, lat")
+    place: str | None = Field(None, description="the nearest town of over 1000 people")
+    size: int
+
+
+class SampleAnswer(MapAnswer):
+    index: int
+    meta: SampleMeta
+
+
+class SampleEntry(BaseModel):
+    index: int
+    place: str | None
+    source: str
+    elevation_min_m: float
+    elevation_max_m: float
+
+
+class SampleList(BaseModel):
+    samples: list[SampleEntry]
