@@ -2,93 +2,14 @@
 import { MapCanvas } from "./draw.js";
 import { decodeHeights, drawHillshade } from "./shade.js";
 import { TerrainView } from "./view3d.js";
+import { call, report, status } from "./api.js";
+import { cancelJob, estimateMs, jobRunning, longJob } from "./jobs.js";
+import { state } from "./store.js";
 
 const $ = (id) => document.getElementById(id);
 const DEBOUNCE_MS = 40;
 // keys that are shortcuts (see the help dialog), digits up to the number of bands
 const SHORTCUT_KEYS = new Set(["1", "2", "3", "4", "5", "6", "7", "8", "9", "r", "v", "e", "f", "[", "]", "t", "s", "d", "?"]);
-
-// What the page knows, also readable by tests and from the console as window.terrasketch.
-const state = {
-  info: null,
-  mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
-  slots: { a: null, b: null },
-  terrain: null,          // {heights, w, h}
-  generation: 0,          // terrains shown so far
-  timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
-  editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
-  editAt: null,
-  superseded: 0,          // requests aborted because a newer edit replaced them
-  msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
-  lastError: null,
-};
-window.terrasketch = state;
-
-// ------------------------------------------------------------------ status line and API
-function status(text, error = false) {
-  const el = $("statusline");
-  el.textContent = text;
-  el.classList.toggle("error", error);
-  if (error) state.lastError = text;
-}
-
-async function call(path, body, { raw = false, file = null, signal = undefined } = {}) {
-  const opts = file ? { method: "POST", headers: { "Content-Type": "application/octet-stream" }, body: file }
-    : body === undefined ? {} : { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) };
-  opts.signal = signal;
-  let res;
-  try {
-    res = await fetch(path, opts);
-  } catch (e) {
-    if (e.name === "AbortError") throw e;   // superseded or cancelled: not a failure
-    throw new Error("the terrasketch server is not answering; is `terrasketch serve` still running?");
-  }
-  if (!res.ok) {
-    let msg = `${res.status} ${res.statusText}`;
-    try { msg = (await res.json()).detail || msg; } catch (_) { /* not JSON */ }
-    throw new Error(msg);
-  }
-  return raw ? res : res.json();
-}
-
-function report(e) { status(e.message || String(e), true); }
-
-// ------------------------------------------------------------------ long work
-// Work that can take over a second (variants, animations, downloads) shows a progress bar
-// and a Cancel button (also Esc). ``work(signal, progress)`` does it; ``progress(f)`` moves
-// the bar to f (0..1); work that cannot report moves it by the time ``estimateMs`` expects.
-// Cancelling aborts the requests: the server drops queued ones and stops animations between
-// frames. Returns work's value, or null when cancelled.
-let job = null;
-async function longJob(kind, label, estimateMs, work) {
-  if (job) job.abort();
-  const ctl = job = new AbortController();
-  ctl.kind = kind;
-  const bar = $("progress"), t0 = performance.now();
-  let reported = false;
-  bar.value = 0;
-  const tick = () => {
-    const s = (performance.now() - t0) / 1000;
-    if (!reported) bar.value = Math.min(0.95, (1000 * s) / Math.max(estimateMs, 1));
-    status(`${label}… ${s.toFixed(1)} s (Esc cancels)`);
-  };
-  tick();
-  const timer = setInterval(tick, 100);
-  const reveal = setTimeout(() => { bar.hidden = $("cancel").hidden = false; }, 250);   // quick work: no flicker
-  try {
-    return await work(ctl.signal, (f) => { reported = true; bar.value = f; });
-  } catch (e) {
-    if (e.name === "AbortError") { status(`${label}: cancelled`); return null; }
-    throw e;
-  } finally {
-    clearInterval(timer);
-    clearTimeout(reveal);
-    if (job === ctl) { job = null; bar.hidden = $("cancel").hidden = true; }
-  }
-}
-function cancelJob(kind = null) { if (job && (kind === null || job.kind === kind)) job.abort(); }
-// the model's last measured speed, for estimates: ms per output pixel
-function estimateMs(pixels) { return state.msPerPixel * pixels + 150; }
 
 // ------------------------------------------------------------------ units
 function units() {
@@ -521,7 +442,7 @@ async function main() {
 
   document.addEventListener("keydown", (e) => {
     if ($("help").open) return;   // the help dialog has the keyboard (Esc closes it)
-    if (e.key === "Escape" && job) { e.preventDefault(); cancelJob(); return; }
+    if (e.key === "Escape" && jobRunning()) { e.preventDefault(); cancelJob(); return; }
     if (e.target.matches("input[type=number], input[type=text]")) return;
     const k = e.key.toLowerCase();
     // a focused dropdown keeps its own keys (arrows, Enter, space, Home/End); a shortcut

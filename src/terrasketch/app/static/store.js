@@ -1,0 +1,16 @@
+// The page's state, one object, readable by tests and from the console as window.terrasketch.
+export const state = {
+  info: null,
+  mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
+  slots: { a: null, b: null },
+  terrain: null,          // {heights, w, h}
+  generation: 0,          // terrains shown so far
+  timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
+  editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
+  editAt: null,
+  superseded: 0,          // requests aborted because a newer edit replaced them
+  msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
+  lastError: null,
+};
+window.terrasketch = state;
+
