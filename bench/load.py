@@ -1,6 +1,6 @@
 """Loopback load on ``terrasketch serve``: concurrent clients, a fixed number of requests.
 
-    python bench/load.py [--clients 8] [--requests 400] [--rounds 3]
+    python bench/load.py [--clients 8] [--requests 400] [--rounds 3] [--live-only]
 
 Starts the server (shipped model) on a free port, warms it up, then runs rounds of
 ``--requests`` requests spread over ``--clients`` concurrent keep-alive clients. The requests
@@ -8,6 +8,8 @@ are a mix of what the page sends: live terrain (z = mu), seeded samples, interpo
 blends, 4 variants, GeoTIFF exports, all with real held-out maps. Per round it prints
 throughput, p50/p99 latency, the error count (anything but HTTP 200; must be 0) and the
 server's resident memory (VmRSS) after the round, which must stay steady from round to round.
+``--live-only`` sends only live-terrain requests (z = mu and seeded samples, 128 px), the
+traffic the server batches: the case of many people drawing at once.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ def main() -> None:
     ap.add_argument("--clients", type=int, default=8)
     ap.add_argument("--requests", type=int, default=400)
     ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--live-only", action="store_true", help="only live terrain requests (z = mu, samples)")
     a = ap.parse_args()
     with serving() as (url, proc):
         base = url.rstrip("/")
@@ -47,6 +50,8 @@ def main() -> None:
             other = maps[(i + 1) % len(maps)]
             mix += [("/api/generate", {"map": m})] * 4
             mix += [("/api/generate", {"map": m, "seed": i, "temperature": 0.8})] * 2
+            if a.live_only:
+                continue
             mix += [("/api/generate", {"map": m, "map_b": other, "g": 0.3})]
             mix += [("/api/variants", {"map": m, "n": 4, "seed": i})]
             mix += [("/api/export", {"map": m, "format": "geotiff", "max_elevation": 3000, "pixel_size": 30})]
