@@ -126,3 +126,18 @@ def test_generate_cli_errors(tmp_path):
     assert r.returncode == 2 and "no such map file" in r.stderr and "--max-elevation" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "x.tif").exists()
+
+
+def test_interpolation_frames_change_evenly(shipped_pipeline):
+    """Frames between the endpoints are normalised min-max, not by the band rule, whose top
+    band stretch switched on and off along the way (steps of 2-3x the mean)."""
+    from terrasketch.app.server import Samples
+    maps = Samples().maps
+    g = np.linspace(1, 0, 11)
+    worst = []
+    for i, j in ((0, 5), (3, 9), (12, 20)):
+        frames = [f.height for f in shipped_pipeline.interpolate(maps[i], maps[j], g)]
+        assert all(f.min() == 0 and f.max() == 1 for f in frames)
+        steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
+        worst.append(max(steps) / np.mean(steps))
+    assert max(worst) < 2.0, worst

@@ -133,7 +133,7 @@ class TerrainPipeline:
             raise TerrasketchError(f"this model ({self.kind}) has no latent space: no variants, "
                                    "interpolation or encoding")
 
-    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None) -> TerrainResult:
+    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None, blended: bool = False) -> TerrainResult:
         """A result at the map's shape: cropped (one-pass models pad) or resized (patch models)."""
         h = np.asarray(h.cpu() if torch.is_tensor(h) else h, np.float32)
         m = self.runtime.margin
@@ -144,7 +144,7 @@ class TerrainPipeline:
         elif h.shape != tuple(shape):
             h = _resize_float(h, *shape)
         zz = None if z is None else np.asarray(z.cpu()).copy()
-        return TerrainResult(self.runtime.finish(h, recon), recon, zz, self.default_relief,
+        return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
                              self.default_pixel_size)
 
     def tiles(self, shape: tuple[int, int]) -> bool:
@@ -316,7 +316,8 @@ class TerrainPipeline:
         with torch.inference_mode():
             for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
-                out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0]))
+                out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0],
+                                        blended=g not in (0.0, 1.0)))
                 if progress is not None:
                     progress(len(out), len(gs))
         return out

@@ -138,8 +138,9 @@ class Runtime:
         for g in gammas:
             yield self.decode(z_a if g == 1.0 else z_b if g == 0.0 else g * z_a + (1 - g) * z_b)
 
-    def finish(self, height: np.ndarray, recon: np.ndarray | None) -> np.ndarray:
-        """A cropped terrain to exactly 0..1 (float32): min-max normalisation by default."""
+    def finish(self, height: np.ndarray, recon: np.ndarray | None, blended: bool = False) -> np.ndarray:
+        """A cropped terrain to exactly 0..1 (float32): min-max normalisation by default.
+        ``blended``: an interpolation frame between its endpoints."""
         h = np.asarray(height, np.float64)
         lo, hi = float(h.min()), float(h.max())
         return ((h - lo) / (hi - lo) if hi > lo else np.zeros_like(h)).astype(np.float32)

@@ -497,9 +497,17 @@ class SpatialRuntime(Runtime):
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
-    def finish(self, height, recon):
+    def finish(self, height, recon, blended: bool = False):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
-        :func:`band_space_to_unit`); the bands are those the terrain was placed in."""
+        :func:`band_space_to_unit`); the bands are those the terrain was placed in.
+
+        ``blended``: a frame between two interpolation endpoints, whose heights were placed
+        in the endpoints' blended bands, not in its decoded map's: min-max normalised. The
+        band rule would jump there (its stretch of the top band switches on and off as the
+        highest pixel crosses the band edge: the largest interpolation step was 2.0x the
+        mean with it, 1.35x without, on the validation split)."""
+        if blended:
+            return super().finish(height, recon)
         return band_space_to_unit(height, decode_bands(recon[..., BAND], self.bands), self.bands)
 
 
