@@ -72,10 +72,22 @@ def main() -> None:
     parts = "\n".join(f"- `{p}/`: `{json.loads((dest / p / 'config.json').read_text())['class']}`, "
                       f"{json.loads((dest / p / 'config.json').read_text())['num_parameters']:,} parameters"
                       for p in kind.parts)
-    last = {s: rows[-1] for s, rows in logs.items()}
-    losses = "\n".join(f"| {s} | {k} | {float(v):.4g} |" for s, row in last.items() for k, v in row.items()
-                       if k not in ("epoch", "seconds", "lr") and v not in ("", None))
-    stages = "\n".join(f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h ({_section(cfg, s)})" for s in kind.stages)
+    selected = {s: v["epoch"] for s, v in info.get("selected", {}).items()}
+    exported = {s: rows[selected.get(s, len(rows)) - 1] for s, rows in logs.items()}
+    losses = "\n".join(f"| {s} | {k} | {float(v):.4g} |" for s, row in exported.items() for k, v in row.items()
+                       if k not in ("epoch", "seconds", "lr", "seeded_from") and v not in ("", None))
+
+    def stage_line(s):
+        pick = (f"; exported: epoch {selected[s]}, the best by {info['selected'][s]['by']}"
+                if s in selected else "")
+        seeded = logs[s][0].get("seeded_from")
+        from_ = f"; taken from `{seeded}` (`terrasketch train --stage1-from`)" if seeded else ""
+        return f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h{pick}{from_} ({_section(cfg, s)})"
+    stages = "\n".join(stage_line(s) for s in kind.stages)
+    val_note = (f"the first {cfg['val_batches']} batches of 16 val patches" if cfg["val_batches"] * 16 < m["counts"]["val"]
+                else f"all {m['counts']['val']} val patches")
+    if any(rows and rows[0].get("seeded_from") for rows in logs.values()):
+        val_note += "; a stage taken from another run: as that run logged it"
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
@@ -105,7 +117,7 @@ Config `{cfg['name']}` (`src/terrasketch/configs/{cfg['name']}.json`), seed {cfg
 
 Total {sum(hours.values()):.2f} h on a 2-core CPU (sum of epoch times, validation included).
 
-## Last epoch (per pixel; `val_` on the first {cfg['val_batches']} batches of 16 val patches)
+## The exported epochs (per pixel; `val_` on {val_note})
 | stage | quantity | value |
 |---|---|---|
 {losses}

@@ -128,16 +128,23 @@ def test_generate_cli_errors(tmp_path):
     assert not (tmp_path / "x.tif").exists()
 
 
-def test_interpolation_frames_change_evenly(shipped_pipeline):
+def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
     """Frames between the endpoints are normalised min-max, not by the band rule, whose top
-    band stretch switched on and off along the way (steps of 2-3x the mean)."""
+    band stretch switches on and off along the way: the frames change more evenly, and the
+    endpoints are the same."""
     from terrasketch.app.server import Samples
-    maps = Samples().maps
-    g = np.linspace(1, 0, 11)
-    worst = []
-    for i, j in ((0, 5), (3, 9), (12, 20)):
-        frames = [f.height for f in shipped_pipeline.interpolate(maps[i], maps[j], g)]
-        assert all(f.min() == 0 and f.max() == 1 for f in frames)
+    maps, g, p = Samples().maps, np.linspace(1, 0, 11), shipped_pipeline
+
+    def evenness(frames):
         steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
-        worst.append(max(steps) / np.mean(steps))
-    assert max(worst) < 2.0, worst
+        return max(steps) / np.mean(steps)
+    pairs = ((0, 5), (3, 9), (12, 20), (7, 30))
+    now = [[f.height for f in p.interpolate(maps[i], maps[j], g)] for i, j in pairs]
+    assert all(f.min() == 0 and f.max() == 1 for fr in now for f in fr)
+    rt = p.runtime
+    monkeypatch.setattr(rt, "finish", lambda h, recon, blended=False: type(rt).finish(rt, h, recon, False))
+    band_rule = [[f.height for f in p.interpolate(maps[i], maps[j], g)] for i, j in pairs]
+    for a, b in zip(now, band_rule):
+        assert np.array_equal(a[0], b[0]) and np.array_equal(a[-1], b[-1])
+    assert np.mean([evenness(f) for f in now]) < np.mean([evenness(f) for f in band_rule]), \
+        ([evenness(f) for f in now], [evenness(f) for f in band_rule])

@@ -369,7 +369,7 @@ def cmd_train(a) -> None:
         folder = Path(a.stage1_from)
         if not folder.exists() and shipped_model_dir(a.stage1_from).is_dir():
             folder = shipped_model_dir(a.stage1_from)   # a shipped model by name
-        seed_from_model(out, cfg, folder)
+        seed_from_model(out, cfg, folder, label=a.stage1_from)
         resume = True
     history = run(cfg, out, resume=resume, progress=not a.quiet, device=a.device)
     import os

@@ -204,9 +204,10 @@ def seed_first_stage(run_dir: Path, cfg: TrainConfig, state: dict, history: list
     _write_csv(run_dir / f"{first}_log.csv", list(history))
 
 
-def seed_from_model(run_dir: Path, cfg: TrainConfig, model_folder: Path) -> None:
+def seed_from_model(run_dir: Path, cfg: TrainConfig, model_folder: Path, label: str | None = None) -> None:
     """``seed_first_stage`` from a model folder's first part (e.g. a shipped model's VAE)
-    and its ``<stage>_log.csv`` when the folder has one."""
+    and its ``<stage>_log.csv`` when the folder has one. The log rows record ``label``
+    (default: the folder's name) as where stage 1 came from."""
     from terrasketch.models import load_model
     kind = get_kind(cfg.kind)(cfg)
     first, part = kind.stages[0], kind.parts[0]
@@ -220,7 +221,7 @@ def seed_from_model(run_dir: Path, cfg: TrainConfig, model_folder: Path) -> None
     else:
         history = [{"epoch": e + 1} for e in range(cfg.section(first).epochs)]
     for r in history:
-        r["seeded_from"] = str(model_folder)
+        r["seeded_from"] = label or model_folder.name
     seed_first_stage(run_dir, cfg, state, history)
 
 
