@@ -187,16 +187,16 @@ export class MapCanvas {
       for (let i = x0; i <= x1; i++) {
         const dx = i + 0.5 - x, dy = j + 0.5 - y;
         if (dx * dx + dy * dy > r2) continue;
-        const p = j * s + i;
-        if (tool.kind === "band") this.bands[p] = tool.band;
-        else if (tool.kind === "ridge") { this.ridges[p] = 1; this.valleys[p] = 0; }
-        else if (tool.kind === "valley") { this.valleys[p] = 1; this.ridges[p] = 0; }
-        else { this.ridges[p] = 0; this.valleys[p] = 0; }
+        this.#paint(j * s + i, tool);
       }
     }
   }
-  // Paint from a to b; returns the rectangle of pixels it may have changed.
+  // Paint from a to b; returns the rectangle of pixels it may have changed. Brushes up to
+  // 4 px stamp their snapped footprint every half pixel (even edges); larger ones paint the
+  // capsule around the segment in one pass over its bounding box, each pixel once (stamping
+  // a 256 px brush every half pixel cost tens of ms per pointer move on a 2048 px canvas).
   segment(a, b, diameter, tool) {
+    if (diameter > 4) return this.#capsule(a, b, diameter / 2, tool);
     const len = Math.hypot(b.x - a.x, b.y - a.y), steps = Math.max(1, Math.ceil(len / 0.5));
     const dirty = { x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity };
     for (let k = 0; k <= steps; k++) {
@@ -204,6 +204,31 @@ export class MapCanvas {
       this.stamp(a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, diameter, tool, dirty);
     }
     return dirty;
+  }
+
+  #paint(p, tool) {
+    if (tool.kind === "band") this.bands[p] = tool.band;
+    else if (tool.kind === "ridge") { this.ridges[p] = 1; this.valleys[p] = 0; }
+    else if (tool.kind === "valley") { this.valleys[p] = 1; this.ridges[p] = 0; }
+    else { this.ridges[p] = 0; this.valleys[p] = 0; }
+  }
+
+  #capsule(a, b, r, tool) {
+    const s = this.size;
+    const x0 = Math.max(0, Math.floor(Math.min(a.x, b.x) - r)), x1 = Math.min(s - 1, Math.ceil(Math.max(a.x, b.x) + r));
+    const y0 = Math.max(0, Math.floor(Math.min(a.y, b.y) - r)), y1 = Math.min(s - 1, Math.ceil(Math.max(a.y, b.y) + r));
+    const dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy, r2 = r * r;
+    for (let j = y0; j <= y1; j++) {
+      const py = j + 0.5 - a.y;
+      for (let i = x0; i <= x1; i++) {
+        const px = i + 0.5 - a.x;
+        const t = len2 > 0 ? Math.min(1, Math.max(0, (px * dx + py * dy) / len2)) : 0;
+        const ex = px - t * dx, ey = py - t * dy;
+        if (ex * ex + ey * ey > r2) continue;
+        this.#paint(j * s + i, tool);
+      }
+    }
+    return { x0, y0, x1, y1 };
   }
 
   #point(e) {
