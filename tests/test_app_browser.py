@@ -210,6 +210,7 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
 
 
 def test_variants_and_adoption(page):
+    page.click("#hints-ok")                               # the README's screenshot: no first-run hints
     n_before = generation(page)
     page.click("#show-variants")
     page.wait_for_function("document.querySelectorAll('#variant-thumbs canvas').length === 6")
@@ -219,6 +220,7 @@ def test_variants_and_adoption(page):
     wait_generation(page, n_before + 1)
     assert page.is_checked("#sample") and int(page.input_value("#seed")) == seed
     page.wait_for_function(f"document.getElementById('statusline').textContent.includes('seed {seed}')")
+    page.evaluate("window.scrollTo(0, 0)")
     shot(page, "07-variants")
 
 
