@@ -1,3 +1,4 @@
+import contextlib
 from pathlib import Path
 
 import pytest
@@ -70,3 +71,28 @@ def paper_pipeline():
     from terrasketch import TerrainPipeline
     from terrasketch.pipeline import shipped_model_dir
     return TerrainPipeline.from_pretrained(shipped_model_dir("cpu-128"))
+
+
+@contextlib.contextmanager
+def serving(app):
+    """``app`` on a real uvicorn server on a free loopback port, in a thread: yields the port."""
+    import socket
+    import threading
+    import time
+
+    import uvicorn
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    srv = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=port, log_level="warning"))
+    t = threading.Thread(target=srv.run, daemon=True)
+    t.start()
+    deadline = time.time() + 30
+    while not srv.started:
+        assert time.time() < deadline, "the server did not start"
+        time.sleep(0.05)
+    try:
+        yield port
+    finally:
+        srv.should_exit = True
+        t.join(10)

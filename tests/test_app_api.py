@@ -14,6 +14,7 @@ from PIL import Image
 from terrasketch.app.server import Samples, create_app
 from terrasketch.geo import read_dem, read_dem_bytes
 from terrasketch.pipeline import SHIPPED
+from tests.conftest import serving
 
 
 @pytest.fixture(scope="module")
@@ -302,23 +303,8 @@ def test_serve_command_starts_and_refuses_a_taken_port(capsys):
 @pytest.fixture
 def live_server(shipped_pipeline):
     """The app on a real uvicorn server on a free loopback port (fresh counters per test)."""
-    import socket
-    import threading
-    import time
-
-    import uvicorn
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        port = s.getsockname()[1]
-    srv = uvicorn.Server(uvicorn.Config(create_app(shipped_pipeline), host="127.0.0.1", port=port,
-                                        log_level="warning"))
-    t = threading.Thread(target=srv.run, daemon=True)
-    t.start()
-    while not srv.started:
-        time.sleep(0.05)
-    yield port
-    srv.should_exit = True
-    t.join(10)
+    with serving(create_app(shipped_pipeline)) as port:
+        yield port
 
 
 def _post(port, path, body: bytes) -> dict:
