@@ -218,15 +218,23 @@ class TerrainPipeline:
             h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
                                   tile_params, progress)
             return TerrainResult(h, None, None, self.default_relief, self.default_pixel_size)
-        x = self.runtime.prepare(m)
-        if seed is None and not self.latent:
-            return self._result(self.runtime.heights([x])[0], m.shape[:2])
-        mu, sigma = self.runtime.encode([x])
-        z = mu if seed is None else mu + temperature * sigma * eps(seed, mu.shape[1:]).to(mu.device)
-        h, recon = self.runtime.decode(z)
+        result = self._one_pass([m], [seed], [temperature])[0]
         if progress:
             progress(1, 1)
-        return self._result(h[0], m.shape[:2], None if recon is None else recon[0], z[0])
+        return result
+
+    def _one_pass(self, maps, seeds, temperatures) -> list[TerrainResult]:
+        """Maps of one shape in one model call, each at z = mu or its seed's sample."""
+        shape = maps[0].shape[:2]
+        xs = [self.runtime.prepare(m) for m in maps]
+        with torch.inference_mode():
+            if not self.latent:
+                return [self._result(h, shape) for h in self.runtime.heights(xs)]
+            mu, sigma = self.runtime.encode(xs)
+            z = torch.stack([mu[i] if s is None else mu[i] + t * sigma[i] * eps(s, mu.shape[1:]).to(mu.device)
+                             for i, (s, t) in enumerate(zip(seeds, temperatures))])
+            h, recon = self.runtime.decode(z)
+        return [self._result(h[i], shape, None if recon is None else recon[i], z[i]) for i in range(len(maps))]
 
     def generate_batch(self, topos, seeds: Sequence[int | None] | None = None,
                        temperatures: Sequence[float] | None = None) -> list[TerrainResult]:
@@ -245,15 +253,7 @@ class TerrainPipeline:
         if (n <= 1 or any(m.shape[:2] != shape for m in maps) or self.tiles(shape)
                 or (not self.latent and any(s is not None for s in seeds))):
             return [self.generate(m, s, t) for m, s, t in zip(maps, seeds, temps)]
-        xs = [self.runtime.prepare(m) for m in maps]
-        with torch.inference_mode():
-            if not self.latent:
-                return [self._result(h, shape) for h in self.runtime.heights(xs)]
-            mu, sigma = self.runtime.encode(xs)
-            z = torch.stack([mu[i] if s is None else mu[i] + t * sigma[i] * eps(s, mu.shape[1:]).to(mu.device)
-                             for i, (s, t) in enumerate(zip(seeds, temps))])
-            h, recon = self.runtime.decode(z)
-        return [self._result(h[i], shape, None if recon is None else recon[i], z[i]) for i in range(n)]
+        return self._one_pass(maps, seeds, temps)
 
     def _tile_heights(self, seed: int | None, temperature: float):
         """Batch function for tiling: model-sized map tiles -> heights 0..1. A seed gives

@@ -116,6 +116,12 @@ def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | 
     return torch.from_numpy(out).to(soft.device, soft.dtype)
 
 
+def carve_sigma(carve_width: float, image_size: int) -> float:
+    """The carve width a generator was trained with: ``carve_width``, or (0, and folders
+    from before it was configurable) the training stroke width at ``image_size``."""
+    return carve_width or stroke_width(image_size)
+
+
 def stroke_weights(soft: torch.Tensor, bands: int, extra: float) -> torch.Tensor:
     """1 everywhere, 1 + ``extra`` within 2 px of a (decoded) ridge or valley."""
     strokes = (soft[:, bands:] > 0.5).any(1, keepdim=True).to(soft.dtype)
@@ -147,7 +153,7 @@ class SpatialKind(Kind):
     @property
     def carve(self) -> float:
         """Sigma (px) of the strokes burnt into stage 2's starting surface."""
-        return self.cfg.gan.carve_width or stroke_width(self.cfg.image_size)
+        return carve_sigma(self.cfg.gan.carve_width, self.cfg.image_size)
 
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
@@ -425,7 +431,7 @@ class SpatialRuntime(Runtime):
         # grid (depth-to-space), which keeps eps i.i.d. per coarse cell when sampling
         self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
         self.v_packed = self.v_channels // (self.pack * self.pack)
-        self.carve = self.generator.config.carve_width or stroke_width(self.size)
+        self.carve = carve_sigma(self.generator.config.carve_width, self.size)
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
