@@ -1,5 +1,6 @@
 """The command line as a user runs it: a real subprocess, real files."""
 
+import argparse
 import subprocess
 import sys
 
@@ -98,12 +99,43 @@ def test_data_build_and_sheet_from_cli(srtm_path, tmp_path):
     assert (tmp_path / "sheet.png").exists()
 
 
-@pytest.mark.parametrize("argv", [[], ["extract"], ["data"], ["data", "build"], ["data", "fetch"],
-                                  ["data", "list"], ["data", "import-pairs"],
-                                  ["data", "export-pairs"], ["data", "sheet"]])
-def test_every_command_explains_itself(argv, capsys):
-    with pytest.raises(SystemExit) as e:
-        _parser().parse_args(argv + ["--help"])
-    assert e.value.code == 0
-    out = capsys.readouterr().out
-    assert "usage: terrasketch" in out and len(out.splitlines()) >= 3
+def _commands(parser, path=()):
+    """(argv prefix, parser) of every command and subcommand."""
+    yield path, parser
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                yield from _commands(sub, (*path, name))
+
+
+def test_every_command_and_option_explains_itself(capsys):
+    missing = []
+    for path, p in _commands(_parser()):
+        if path and not p.description:
+            missing.append(f"{' '.join(path)}: no description")
+        for action in p._actions:
+            if action.help is None and not isinstance(action, argparse._SubParsersAction):
+                missing.append(f"{' '.join(path)} {'/'.join(action.option_strings) or action.dest}: no help")
+        with pytest.raises(SystemExit) as e:
+            _parser().parse_args([*path, "--help"])
+        assert e.value.code == 0
+        assert capsys.readouterr().out.startswith("usage: terrasketch")
+    assert not missing, missing
+
+
+def test_help_does_not_load_the_heavy_libraries():
+    code = ("import sys; from terrasketch.cli import _parser; _parser().format_help(); "
+            "print(sorted(m for m in ('torch', 'pyflwdir', 'numba', 'fastapi') if m in sys.modules))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]"
+
+
+def test_tile_bar_counts_tiles_and_time_not_a_rate(capsys):
+    from terrasketch.cli import _tile_bar
+    progress = _tile_bar("big.png")
+    for done in range(5):
+        progress(done, 4)
+    err = capsys.readouterr().err
+    assert "big.png: tiles 0/4" in err and "elapsed" in err and "left" in err
+    assert "/s" not in err

@@ -15,3 +15,15 @@ def test_ci_runs_the_readme_test_command():
     assert ci == [readme[1]]
     assert "pytest" in readme[1] and "terrasketch serve" in readme[0]
     assert "apt-get install" in readme[1] and "chromium" in readme[1]   # the browser tests need it
+
+
+def test_readme_says_what_python_and_how_to_reach_the_venv_before_bare_commands():
+    import tomllib
+    text = (ROOT / "README.md").read_text()
+    spec = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["requires-python"]
+    first_setup = text.index("python3 -m venv")
+    setup = text.index("## Set-up")
+    usage = text.index("## The app")   # where the bare `terrasketch ...` commands start
+    assert spec == ">=3.11,<3.14"
+    assert setup < text.index("Python 3.11, 3.12 or 3.13") < first_setup
+    assert setup < text.index("source .venv/bin/activate") < usage

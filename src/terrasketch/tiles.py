@@ -127,6 +127,8 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
     keep = n * size * size * 4 <= params.cache_bytes
     done = [0]
     total_calls = n if keep else 2 * n
+    if progress:
+        progress(0, total_calls)   # the clock starts before the first tile, not after it
 
     def run_row(r: int) -> list[np.ndarray]:
         maps = list(tiles_of_row(r))

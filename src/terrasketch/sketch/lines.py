@@ -25,7 +25,6 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
-import pyflwdir
 from affine import Affine
 from scipy import ndimage
 
@@ -63,6 +62,7 @@ def _network(surface: np.ndarray, valid: np.ndarray, transform: Affine, latlon: 
     sink = np.float32(vals.min() - (vals.max() - vals.min()) - 1)
     data = np.full((surface.shape[0] + 2, surface.shape[1] + 2), sink, np.float32)
     data[1:-1, 1:-1] = np.where(valid, surface, sink)
+    import pyflwdir   # here, not at the top: it loads numba (~1 s), and --help should not wait
     flw = pyflwdir.from_dem(data, nodata=_NODATA, transform=transform @ Affine.translation(-1, -1),
                             latlon=latlon, outlets="edge")
     upa = flw.upstream_area(unit="cell")[1:-1, 1:-1]
