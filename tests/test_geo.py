@@ -136,3 +136,45 @@ def test_window_transform_follows(srtm_path):
 def test_dem_from_array_masks_nonfinite():
     d = Dem.from_array(np.array([[1, np.inf], [np.nan, 4]]), pixel_size=30)
     assert d.valid.tolist() == [[True, False], [False, True]] and d.pixel_size == (30.0, 30.0)
+
+
+def _reprojected(src_path, dst_path, crs):
+    """The real SRTM fixture warped into another CRS (bilinear), as a GeoTIFF."""
+    from rasterio.warp import Resampling, calculate_default_transform, reproject
+    with rasterio.open(src_path) as src:
+        tr, w, h = calculate_default_transform(src.crs, crs, src.width, src.height, *src.bounds)
+        profile = src.profile | {"crs": crs, "transform": tr, "width": w, "height": h,
+                                 "dtype": "float32", "nodata": float("nan")}
+        with rasterio.open(dst_path, "w", **profile) as dst:
+            reproject(rasterio.band(src, 1), rasterio.band(dst, 1), resampling=Resampling.bilinear,
+                      dst_nodata=float("nan"))
+    return tr
+
+
+def test_web_mercator_pixels_are_measured_on_the_ground(srtm_path, tmp_path):
+    source = read_dem(srtm_path)
+    tr = _reprojected(srtm_path, tmp_path / "merc.tif", "EPSG:3857")
+    dem = read_dem(tmp_path / "merc.tif")
+    lat = math.degrees(2 * math.atan(math.exp((tr * (0, dem.shape[0] / 2))[1] / 6378137)) - math.pi / 2)
+    projected = tr.a
+    # Mercator stretches by 1/cos(lat): the ground pixel is the projected one times cos(lat)
+    assert dem.pixel_size[0] == pytest.approx(projected * math.cos(math.radians(lat)), rel=0.01)
+    assert dem.pixel_size[0] < 0.85 * projected
+    # the same ground, measured both ways: the warped raster spans what the source spans
+    src_w = source.pixel_size[0] * source.shape[1]
+    assert dem.pixel_size[0] * dem.shape[1] == pytest.approx(src_w, rel=0.02)
+    src_h = source.pixel_size[1] * source.shape[0]
+    assert dem.pixel_size[1] * dem.shape[0] == pytest.approx(src_h, rel=0.02)
+    # and a mesh of it is as wide as the ground (it was 1.24x too wide at the projected size)
+    import trimesh
+    from terrasketch.export import export_dem
+    export_dem(dem, tmp_path / "merc.obj")
+    mesh = trimesh.load(tmp_path / "merc.obj", force="mesh")
+    assert mesh.extents[0] == pytest.approx(dem.pixel_size[0] * (dem.shape[1] - 1), rel=0.01)
+
+
+def test_a_true_scale_projection_keeps_its_pixel_size(srtm_path, tmp_path):
+    tr = _reprojected(srtm_path, tmp_path / "utm.tif", "EPSG:32610")   # UTM 10N: scale ~0.9996-1.0004
+    dem = read_dem(tmp_path / "utm.tif")
+    assert dem.pixel_size[0] == pytest.approx(tr.a, rel=0.002)
+    assert dem.pixel_size[1] == pytest.approx(-tr.e, rel=0.002)

@@ -33,7 +33,11 @@ def ground_pixel_size(transform: Affine | None, crs: CRS | None,
                       shape: tuple[int, int]) -> tuple[float, float] | None:
     """Ground size (x, y) of one pixel in metres, at the centre of a raster of ``shape``.
 
-    Returns None when the raster carries no georeferencing (no CRS).
+    Geographic CRSs: degrees times the metres per degree at the centre's latitude. Projected
+    CRSs: the centre pixel's sides measured on the ground (their ends taken to longitude and
+    latitude), so a projection that distorts scale (Web Mercator: 1/cos(lat), 1.24x at 36 N)
+    gives the true size, not the projected one. Returns None when the raster carries no
+    georeferencing (no CRS).
     """
     if transform is None or crs is None:
         return None
@@ -43,8 +47,31 @@ def ground_pixel_size(transform: Affine | None, crs: CRS | None,
         _, lat = transform @ (shape[1] / 2, shape[0] / 2)
         m_lon, m_lat = metres_per_degree(lat)
         return sx * m_lon, sy * m_lat
+    measured = _measured_on_ground(transform, crs, shape)
+    if measured is not None:
+        return measured
     factor = crs.linear_units_factor[1] if crs.linear_units_factor else 1.0
     return sx * factor, sy * factor
+
+
+def _measured_on_ground(transform: Affine, crs: CRS, shape: tuple[int, int]) -> tuple[float, float] | None:
+    """(x, y) metres of the centre pixel's sides of a projected raster, or None where the CRS
+    cannot be taken to longitude/latitude (a local engineering CRS)."""
+    from rasterio.warp import transform as reproject_points
+    r, c = shape[0] / 2, shape[1] / 2
+    cols, rows = [c - 0.5, c + 0.5, c, c], [r, r, r - 0.5, r + 0.5]
+    xs, ys = zip(*(transform * (ci, ri) for ci, ri in zip(cols, rows)))
+    try:
+        lon, lat = reproject_points(crs, CRS.from_epsg(4326), list(xs), list(ys))
+    except Exception:   # GDAL raises its own error types for CRSs without a geodetic datum
+        return None
+    if not all(map(math.isfinite, [*lon, *lat])):
+        return None
+    m_lon, m_lat = metres_per_degree(sum(lat) / 4)
+
+    def side(i: int, j: int) -> float:
+        return math.hypot((lon[j] - lon[i]) * m_lon, (lat[j] - lat[i]) * m_lat)
+    return side(0, 1), side(2, 3)
 
 
 @dataclass(frozen=True, eq=False)
