@@ -111,8 +111,8 @@ def test_geotiff_keeps_the_pixel_size_without_crs(srtm, tmp_path):
 def test_heightmap_round_trip_within_quantisation(srtm, tmp_path, fmt, suffix):
     out = tmp_path / f"h{suffix}"
     paths = export.export_dem(srtm, out)
-    assert paths == [out, out.with_suffix(".json")]
-    meta = json.loads(out.with_suffix(".json").read_text())
+    assert paths == [out, out.with_name(out.name + ".json")]
+    meta = json.loads(paths[1].read_text())
     lo, hi = srtm.elevation_range()
     assert meta["format"] == fmt and (meta["width"], meta["height"]) == (384, 384)
     assert (meta["min_elevation_m"], meta["max_elevation_m"]) == (lo, hi)
@@ -140,7 +140,7 @@ def test_heightmap_round_trip_within_quantisation(srtm, tmp_path, fmt, suffix):
 
 def test_png16_without_sidecar_uses_its_text_chunks(srtm, tmp_path):
     export.export_dem(srtm, tmp_path / "h.png")
-    (tmp_path / "h.json").unlink()
+    (tmp_path / "h.png.json").unlink()
     back = read_dem(tmp_path / "h.png")
     lo, hi = srtm.elevation_range()
     assert np.abs(back.elevation - srtm.elevation)[srtm.valid].max() <= (hi - lo) / 65535
@@ -155,7 +155,7 @@ def test_raw_without_sidecar(tmp_path):
     assert np.allclose(dem.elevation, q / 65535)
     assert np.allclose(read_dem(tmp_path / "square.r16", height_scale=1000).elevation, q / 65535 * 1000)
     np.zeros((20, 30), "<u2").tofile(tmp_path / "oblong.raw")
-    with pytest.raises(TerrasketchError, match=r"not a square.*sidecar oblong\.json"):
+    with pytest.raises(TerrasketchError, match=r"not a square.*sidecar oblong\.raw\.json"):
         read_dem(tmp_path / "oblong.raw")
 
 
@@ -172,17 +172,32 @@ def test_unity_sizes(srtm, tmp_path):
     assert export.unity_size((100, 40)) == 129
     assert export.unity_size((49, 10)) == 65  # a tie goes to the larger
     assert export.unity_size((5, 5)) == 33 and export.unity_size((9000, 10)) == 4097
-    export.export_dem(srtm.window(0, 0, 300, 200), tmp_path / "u.r16", unity=True)
-    meta = json.loads((tmp_path / "u.json").read_text())
-    assert (meta["width"], meta["height"]) == (257, 257)
-    back = read_dem(tmp_path / "u.r16")
-    assert back.shape == (257, 257)
-    # corners stay in place: the resampled corners are the input's corners
     src = srtm.window(0, 0, 300, 200)
+    px, py = src.pixel_size
+    assert abs(px / py - 1) > 0.2            # SRTM at 37 N: cells ~25 m E-W, ~31 m N-S
+    export.export_dem(src, tmp_path / "u.r16", unity=True)
+    meta = json.loads((tmp_path / "u.r16.json").read_text())
+    # cropped to the centred window that is square on the ground: all 200 columns, fewer rows
+    crop = meta["unity_crop"]
+    assert crop["cols"] == [0, 200] and crop["of"] == [300, 200]
+    rows = crop["rows"][1] - crop["rows"][0]
+    assert (rows - 1) * py == pytest.approx(199 * px, abs=py)
+    assert crop["rows"][0] == (300 - rows) // 2
+    n = export.unity_size((rows, 200))
+    assert (meta["width"], meta["height"]) == (n, n)
+    back = read_dem(tmp_path / "u.r16")
+    assert back.shape == (n, n)
+    # the cells are square on the ground, and the sidecar gives Unity's terrain size
+    assert back.pixel_size[0] == pytest.approx(back.pixel_size[1], rel=0.01)
+    assert meta["terrain_size_m"] == pytest.approx([199 * px, 199 * px], rel=0.01)
+    # corners stay in place: the resampled corners are the kept window's corners
+    kept = src.window(crop["rows"][0], 0, rows, 200)
     step = (meta["max_elevation_m"] - meta["min_elevation_m"]) / 65535
-    for (r, c), (r0, c0) in [((0, 0), (0, 0)), ((256, 256), (299, 199)), ((0, 256), (0, 199))]:
-        assert abs(back.elevation[r, c] - src.elevation[r0, c0]) <= step
-    assert back.pixel_size == pytest.approx((src.pixel_size[0] * 199 / 256, src.pixel_size[1] * 299 / 256))
+    for (r, c), (r0, c0) in [((0, 0), (0, 0)), ((n - 1, n - 1), (rows - 1, 199)), ((0, n - 1), (0, 199))]:
+        assert abs(back.elevation[r, c] - kept.elevation[r0, c0]) <= step
+    # a square raster of square cells is not cropped
+    flat = Dem.from_array(np.zeros((40, 40), np.float32), pixel_size=5.0)
+    assert export.unity_square(flat)[1]["unity_crop"] == {"rows": [0, 40], "cols": [0, 40], "of": [40, 40]}
 
 
 def test_size_option_resamples(srtm, tmp_path):
@@ -298,9 +313,9 @@ def test_cli_export(srtm_path, tmp_path, capsys):
     assert read_dem(tmp_path / "u.png").shape == (257, 257)
     assert main(["export", str(srtm_path), "-o", str(tmp_path / "heights.bin"), "--format", "r16",
                  "--size", "64x96"]) == 0
-    assert json.loads((tmp_path / "heights.json").read_text())["width"] == 96
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["heights.bin", "heights.json", "t.glb",
-                                                          "u.json", "u.png"]
+    assert json.loads((tmp_path / "heights.bin.json").read_text())["width"] == 96
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["heights.bin", "heights.bin.json", "t.glb",
+                                                          "u.png", "u.png.json"]
 
 
 @pytest.mark.parametrize("args,fragment", [
@@ -341,3 +356,24 @@ def test_failed_write_leaves_no_files(srtm, tmp_path, monkeypatch):
     with pytest.raises(OSError, match="disk full"):
         export.export_dem(srtm, tmp_path / "h.png")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_two_heightmaps_of_one_stem_keep_their_own_sidecars(srtm_path, tmp_path):
+    """``-o h.r16 --unity`` then ``-o h.png``: both read back right (they shared h.json)."""
+    assert main(["export", str(srtm_path), "-o", str(tmp_path / "h.r16"), "--unity"]) == 0
+    assert main(["export", str(srtm_path), "-o", str(tmp_path / "h.png")]) == 0
+    assert read_dem(tmp_path / "h.r16").shape == (257, 257)
+    assert read_dem(tmp_path / "h.png").shape == (384, 384)
+
+
+def test_an_older_exports_stem_sidecar_is_still_read(srtm, tmp_path):
+    export.export_dem(srtm, tmp_path / "old.r16")
+    (tmp_path / "old.r16.json").rename(tmp_path / "old.json")    # how exports were named before
+    back = read_dem(tmp_path / "old.r16")
+    assert back.shape == (384, 384) and np.array_equal(back.valid, srtm.valid)
+    # but a png16 sidecar of that stem is not taken for a raw file's
+    export.export_dem(srtm, tmp_path / "other.png")
+    (tmp_path / "other.png.json").rename(tmp_path / "other.json")
+    (tmp_path / "old.r16").rename(tmp_path / "other.r16")
+    plain = read_dem(tmp_path / "other.r16")   # square, so read without one: relative heights
+    assert plain.valid.all() and np.nanmax(plain.elevation) <= 1.0

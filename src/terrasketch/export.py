@@ -15,7 +15,8 @@ Formats and their conventions:
     half a step of (max - min) / 65535. A terrain with invalid cells keeps its mask: they
     are written as 0, the heights use 1..65535, and the sidecar says ``"nodata_value": 0``
     (readers of the sidecar turn it back into the mask). The range, size and pixel size
-    go in a sidecar ``<stem>.json``::
+    go in a sidecar ``<file name>.json`` (``h.png.json``; older exports wrote ``h.json``,
+    which is still read)::
 
         {"format", "width", "height", "min_elevation_m", "max_elevation_m",
          "pixel_size_m": [x, y] or null, "nodata_cells", ["nodata_value": 0]}
@@ -49,8 +50,13 @@ Options (:func:`encode` and :func:`export_dem`):
     exporting; default keeps the input size. A cell is invalid if any input cell it
     interpolates from is.
 ``unity`` (png16, r16)
-    resample to the square Unity heightmap size 2^n+1 (33..4097) nearest the larger side
-    (ties to the larger), bilinearly as for ``size``.
+    Unity terrains are square heightmaps of side 2^n+1 with square ground cells. The DEM is
+    first *cropped* to its centred window that is square on the ground (not padded: a
+    Unity heightmap has no holes to pad with), then resampled to the size 2^n+1
+    (33..4097) nearest that window's larger side (ties to the larger), bilinearly as for
+    ``size``. The sidecar says what was kept (``"unity_crop"``: rows and columns of the
+    input) and the terrain's size in metres (``"terrain_size_m"``: Unity's Width and
+    Length).
 ``mesh_step`` (meshes)
     keep every k-th row and column, and always the last, so a mesh decimates regularly.
 ``max_triangles`` (meshes)
@@ -77,7 +83,7 @@ from affine import Affine
 from terrasketch.atomic import atomic_path
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo.dem import Dem
-from terrasketch.geo.io import geotiff_bytes, write_geotiff
+from terrasketch.geo.io import geotiff_bytes, sidecar_path, write_geotiff
 
 #: Format name -> file suffixes (the first is the default one, and the key :func:`encode` uses).
 FORMATS: dict[str, tuple[str, ...]] = {
@@ -184,12 +190,13 @@ def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
     suffix (``.png``, ``.r16``...) and, for png16 and r16, the sidecar under ``.json``."""
     fmt = _format_name(fmt)
     opt = check_options(fmt, **options)
-    dem = _prepare(dem, opt)
+    dem, notes = _prepare(dem, opt)
     main = FORMATS[fmt][0]
     if fmt == "geotiff":
         return {main: geotiff_bytes(dem)}
     if fmt in HEIGHTMAPS:
         q, meta = _quantise(dem, fmt)
+        meta.update(notes)
         if fmt == "png16":
             data = _png16(q, meta)
         else:
@@ -200,15 +207,15 @@ def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
 
 
 def export_dem(dem: Dem, path: str | os.PathLike, fmt: str | None = None, **options) -> list[Path]:
-    """Write ``dem`` to ``path`` (and ``path.with_suffix('.json')`` for png16/r16), each file
+    """Write ``dem`` to ``path`` (and its sidecar ``<file name>.json`` for png16/r16), each file
     atomically and renamed only once all are written. Returns the paths written."""
     path = Path(path)
     fmt = format_for(path, fmt)
     if fmt == "geotiff":  # written straight to the file, no bytes in between
         opt = check_options(fmt, **options)
-        return [write_geotiff(path, _prepare(dem, opt))]
+        return [write_geotiff(path, _prepare(dem, opt)[0])]
     files = encode(dem, fmt, **options)
-    targets = [(path if suffix != ".json" else path.with_suffix(".json"), data)
+    targets = [(path if suffix != ".json" else sidecar_path(path), data)
                for suffix, data in files.items()]
     with contextlib.ExitStack() as stack:
         for target, data in targets:
@@ -246,15 +253,34 @@ def unity_size(shape: tuple[int, int]) -> int:
     return min(UNITY_SIZES, key=lambda s: (abs(s - side), -s))
 
 
-def _prepare(dem: Dem, opt: ExportOptions) -> Dem:
+def _prepare(dem: Dem, opt: ExportOptions) -> tuple[Dem, dict]:
+    """The DEM as the options want it, and what the sidecar should say about that."""
     if not dem.has_data:
         raise TerrasketchError(f"{dem.name or 'the DEM'} holds no valid elevations; nothing to export")
     if opt.unity:
-        n = unity_size(dem.shape)
-        return resample(dem, n, n)
+        return unity_square(dem)
     if opt.size is not None:
-        return resample(dem, *opt.size)
-    return dem
+        return resample(dem, *opt.size), {}
+    return dem, {}
+
+
+def unity_square(dem: Dem) -> tuple[Dem, dict]:
+    """``dem`` as a Unity heightmap: its centred window that is square on the ground (its
+    ground cells stay square, whatever the raster's shape or pixel shape), resampled to
+    :func:`unity_size`; and the sidecar's note of the crop and the terrain's size."""
+    h, w = dem.shape
+    px, py = dem.pixel_size or (1.0, 1.0)
+    side = min((w - 1) * px, (h - 1) * py)
+    cols = min(w, max(2, round(side / px) + 1))
+    rows = min(h, max(2, round(side / py) + 1))
+    r0, c0 = (h - rows) // 2, (w - cols) // 2
+    square = dem if (rows, cols) == (h, w) else dem.window(r0, c0, rows, cols)
+    n = unity_size(square.shape)
+    out = resample(square, n, n)
+    notes = {"unity_crop": {"rows": [r0, r0 + rows], "cols": [c0, c0 + cols], "of": [h, w]}}
+    if out.pixel_size is not None:
+        notes["terrain_size_m"] = [round((n - 1) * out.pixel_size[0], 3), round((n - 1) * out.pixel_size[1], 3)]
+    return out, notes
 
 
 def _axis(n_in: int, n_out: int):

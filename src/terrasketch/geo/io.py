@@ -7,7 +7,7 @@ Supported inputs:
 * ``.npz`` arrays: the ``key`` given, else the only 2-D array in the file;
 * 16-bit grayscale PNG heightmaps (the game-engine convention): heights are relative,
   ``value / 65535 * height_scale`` metres (``height_scale`` defaults to 1), unless the
-  PNG has an export sidecar ``<stem>.json`` (or ``terrasketch:`` text chunks, see
+  PNG has an export sidecar ``<file name>.json`` (or ``terrasketch:`` text chunks, see
   :mod:`terrasketch.export`): then ``min + value / 65535 * (max - min)`` metres and its
   pixel size (an explicit ``height_scale`` still wins);
 * raw 16-bit heightmaps ``.r16``/``.raw`` (unsigned, row-major, north row first): with
@@ -190,7 +190,7 @@ def _read_raw_heightmap(path: Path, height_scale: float | None):
         if nbytes % 2 or side * side * 2 != nbytes or side < 2:
             raise TerrasketchError(
                 f"{path} is {nbytes} bytes, not a square of 16-bit values; a raw heightmap "
-                f"needs its sidecar {path.with_suffix('.json').name} (width, height, range) "
+                f"needs its sidecar {sidecar_path(path).name} (width, height, range) "
                 "or must be square")
         h = w = side
         order = "little"
@@ -200,19 +200,29 @@ def _read_raw_heightmap(path: Path, height_scale: float | None):
     return _heights(arr, meta, height_scale), _valid(arr, meta), meta["px"] if meta else None
 
 
+def sidecar_path(path: str | os.PathLike) -> Path:
+    """Where a heightmap's range sidecar goes: ``<file name>.json`` (``h.r16.json``, ``h.png.json``),
+    so two exports that share a stem cannot overwrite each other's."""
+    path = Path(path)
+    return path.with_name(path.name + ".json")
+
+
 def _heightmap_meta(path: Path, text: dict | None = None) -> dict | None:
-    """Range and size of an exported heightmap: its sidecar ``<stem>.json`` when that is an
-    export sidecar (``"format": "png16"`` or ``"r16"``), else PNG ``terrasketch:`` text
-    chunks, else None."""
-    side = path.with_suffix(".json")
-    meta, source = None, str(side)
-    if side.is_file():
+    """Range and size of an exported heightmap: its sidecar ``<file name>.json``, or an older
+    export's ``<stem>.json`` when that is the sidecar of this format; else PNG
+    ``terrasketch:`` text chunks; else None."""
+    fmt = "png16" if path.suffix.lower() == ".png" else "r16"
+    meta, source = None, str(sidecar_path(path))
+    for side in (sidecar_path(path), path.with_suffix(".json")):
+        if not side.is_file():
+            continue
         try:
-            meta = json.loads(side.read_text(encoding="utf-8"))
+            found = json.loads(side.read_text(encoding="utf-8"))
         except (OSError, ValueError):
-            meta = None
-        if not (isinstance(meta, dict) and meta.get("format") in ("png16", "r16")):
-            meta = None  # some other JSON file of the same name
+            continue
+        if isinstance(found, dict) and found.get("format") == fmt:
+            meta, source = found, str(side)   # else some other JSON file of that name
+            break
     if meta is None and text:
         prefix = "terrasketch:"
         try:
