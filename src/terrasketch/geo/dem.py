@@ -135,5 +135,13 @@ class Dem:
         px = ground_pixel_size(tr, self.crs, (height, width)) or self.pixel_size
         return Dem(self.elevation[sl].copy(), self.valid[sl].copy(), tr, self.crs, px, self.name)
 
+    def save(self, path, fmt: str | None = None, **options) -> list:
+        """Write this DEM in any export format, chosen by ``path``'s suffix (``.tif``, ``.png``,
+        ``.r16``/``.raw``, ``.obj``, ``.glb``, ``.stl``) or ``fmt``; ``options`` as for
+        :func:`terrasketch.export.export_dem` (``unity=True``, ``size=``, ``mesh_step=``...).
+        Atomic; returns the paths written (a heightmap's sidecar too)."""
+        from terrasketch.export import export_dem   # export builds on Dem, so not at the top
+        return export_dem(self, path, fmt, **options)
+
     def with_name(self, name: str) -> "Dem":
         return replace(self, name=name)
