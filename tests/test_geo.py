@@ -178,3 +178,26 @@ def test_a_true_scale_projection_keeps_its_pixel_size(srtm_path, tmp_path):
     dem = read_dem(tmp_path / "utm.tif")
     assert dem.pixel_size[0] == pytest.approx(tr.a, rel=0.002)
     assert dem.pixel_size[1] == pytest.approx(-tr.e, rel=0.002)
+
+
+def test_srtm_hgt_tile_reads_georeferenced_with_voids_masked(srtm_path, tmp_path):
+    """A real-format SRTM ``.hgt`` (3601 x 3601 big-endian int16, placed by its file name)
+    built from the packaged tile N37W123: the fixture's window at its place, voids elsewhere."""
+    with rasterio.open(srtm_path) as src:
+        crop = src.read(1)
+        nodata = src.nodata
+    tile = np.full((3601, 3601), -32768, np.int16)          # SRTM's void value
+    tile[110:494, 1263:1647] = np.where(crop == nodata, -32768, crop)
+    tile.astype(">i2").tofile(tmp_path / "N37W123.hgt")
+    dem = read_dem(tmp_path / "N37W123.hgt")
+    assert dem.shape == (3601, 3601) and dem.elevation.dtype == np.float32
+    assert dem.crs.to_epsg() == 4326
+    # pixel-is-point: the first sample's centre is the tile's corner, 38 N 123 W
+    assert dem.transform.c == pytest.approx(-123 - 0.5 / 3600) and dem.transform.f == pytest.approx(38 + 0.5 / 3600)
+    assert dem.valid.sum() == (crop != nodata).sum()         # voids are the mask, not -32768 m
+    window = dem.window(110, 1263, 384, 384)
+    fixture = read_dem(srtm_path)
+    assert np.array_equal(window.valid, fixture.valid)
+    assert np.array_equal(window.elevation[window.valid], fixture.elevation[fixture.valid])
+    assert window.transform.almost_equals(fixture.transform, precision=1e-9)
+    assert window.pixel_size == pytest.approx(fixture.pixel_size)
