@@ -8,6 +8,11 @@ prints the median over ``--repeats`` runs of :func:`terrasketch.export.encode` (
 memory, what the app serves) and of :func:`terrasketch.export.export_dem` (encode plus the
 atomic write, what ``terrasketch export`` does), the output size, and for meshes the
 triangle count.
+
+Then meshes bounded by a height error (``max_error``, the hmm mesher through pydelatin) on
+real windows without holes (the mesher needs none): SRTM 1" (``srtm-sf``, the largest
+hole-free square, 1024 px) and GLOBE 30" (2048 px of the Himalaya), at 1, 5 and 25 m:
+the share of the full grid's triangles and the median time of a glb encode.
 """
 
 from __future__ import annotations
@@ -52,6 +57,16 @@ def main() -> None:
             tris = f"{export.triangle_count(dem):,}" if fmt in export.MESHES else ""
             print(f"{fmt:8s} {t_encode:9.2f} {t_export:9.2f} {size:8.1f} {tris:>10s}")
             del files
+    print("\nmax-error meshes (glb encode) on real hole-free windows")
+    print(f"{'window':24s} {'max err m':>9s} {'triangles':>10s} {'of grid':>8s} {'encode s':>9s}")
+    from terrasketch.data.catalog import resolve_dem
+    for name, (row, col, side) in (("srtm-sf", (2144, 2400, 1024)), ("globe", (800, 8000, 2048))):
+        win = resolve_dem(name).window(row, col, side, side)
+        assert win.valid.all()
+        for err in (1.0, 5.0, 25.0):
+            tris = len(export.tin_mesh(win, err, vertex_attributes=False).faces)
+            t = _median_time(lambda w=win, e=err: export.encode(w, "glb", max_error=e), a.repeats)
+            print(f"{name + f' {side} px':24s} {err:9.0f} {tris:10,d} {tris / (2 * (side - 1) ** 2):8.1%} {t:9.2f}")
 
 
 if __name__ == "__main__":

@@ -143,6 +143,11 @@ def test_export_options_unity_and_decimation(client, real_maps, tmp_path):
     (tmp_path / "d.glb").write_bytes(g.content)
     import trimesh
     assert 0 < len(trimesh.load(tmp_path / "d.glb", force="mesh").faces) <= 10000
+    e = client.post("/api/export", json={"map": m, "format": "obj", "max_error": 2.0,
+                                         "max_triangles": 10})   # max_error wins
+    (tmp_path / "e.obj").write_bytes(e.content)
+    assert 10 < len(trimesh.load(tmp_path / "e.obj", force="mesh").faces) < 2 * 127 * 127
+    assert client.post("/api/export", json={"map": m, "format": "obj", "max_error": -1}).status_code == 422
     bad = client.post("/api/export", json={"map": m, "format": "obj", "unity": True})
     assert bad.status_code == 422 and "unity" in detail(bad)
 

@@ -192,6 +192,22 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     dem = read_dem(tif)
     assert dem.shape == (128, 128) and dem.pixel_size == (25.0, 25.0)
     np.testing.assert_allclose(dem.elevation, 100 + terrain(page).astype(np.float64) * 2000, atol=0.01)
+    # and as a mesh within 1 m of it: fewer triangles than the grid, no cell further off
+    page.select_option("#format", "obj")
+    page.select_option("#mesh-detail", "e1")
+    with page.expect_download() as dl:
+        page.click("#download")
+    dl.value.save_as(tmp_path / "terrain.obj")
+    import matplotlib.tri as mtri
+    import trimesh
+    mesh = trimesh.load(tmp_path / "terrain.obj", force="mesh", process=False)
+    assert len(mesh.faces) < 2 * 127 * 127
+    v = np.asarray(mesh.vertices)
+    rows, cols = np.mgrid[0:128, 0:128]
+    surface = mtri.LinearTriInterpolator(mtri.Triangulation(v[:, 0], v[:, 2], np.asarray(mesh.faces)), v[:, 1])
+    assert np.abs(np.asarray(surface(cols * 25.0, rows * 25.0)) - dem.elevation).max() <= 1.0 + 1e-3
+    page.select_option("#format", "geotiff")
+    page.select_option("#mesh-detail", "")
     shot(page, "06-exported")
 
 

@@ -377,3 +377,48 @@ def test_an_older_exports_stem_sidecar_is_still_read(srtm, tmp_path):
     (tmp_path / "old.r16").rename(tmp_path / "other.r16")
     plain = read_dem(tmp_path / "other.r16")   # square, so read without one: relative heights
     assert plain.valid.all() and np.nanmax(plain.elevation) <= 1.0
+
+
+def _mesh_heights_at_cells(mesh, shape, px, py):
+    """The mesh's height at every grid cell centre, by linear interpolation over its own
+    triangles (matplotlib's triangulation, independent of the exporter)."""
+    import matplotlib.tri as mtri
+    v = np.asarray(mesh.vertices)
+    tri = mtri.Triangulation(v[:, 0], v[:, 2], np.asarray(mesh.faces))
+    rows, cols = np.mgrid[0:shape[0], 0:shape[1]]
+    return np.asarray(mtri.LinearTriInterpolator(tri, v[:, 1])(cols * px, rows * py))
+
+
+def test_max_error_mesh_keeps_its_error_bound_with_far_fewer_triangles(globe_path, tmp_path):
+    dem = read_dem(globe_path)                     # real Karakoram relief, 256 x 256, no holes
+    dem = Dem.from_array(dem.elevation, pixel_size=(800.0, 900.0))
+    assert dem.valid.all()
+    full = 2 * 255 * 255
+    for max_error in (50.0, 200.0):               # 1 km cells of the Karakoram: rough ground
+        path = export.export_dem(dem, tmp_path / f"e{max_error:g}.obj", max_error=max_error)[0]
+        mesh = trimesh.load(path, force="mesh", process=False)
+        assert len(mesh.faces) < (0.8 if max_error == 50 else 0.4) * full
+        got = _mesh_heights_at_cells(mesh, dem.shape, 800.0, 900.0)
+        assert np.isfinite(got).all()              # the mesh covers every cell
+        assert np.abs(got - dem.elevation).max() <= max_error * (1 + 1e-3)
+        normals = np.asarray(mesh.face_normals)
+        assert (normals[:, 1] > 0).all()           # every triangle faces up
+        assert np.allclose(mesh.bounds[:, 0], [0, 255 * 800.0]) and np.allclose(mesh.bounds[:, 2], [0, 255 * 900.0])
+    coarse = trimesh.load(tmp_path / "e200.obj", force="mesh", process=False)
+    fine = trimesh.load(tmp_path / "e50.obj", force="mesh", process=False)
+    assert len(coarse.faces) < len(fine.faces)
+    for fmt in ("glb", "stl"):                    # the other mesh formats take it too
+        mesh = trimesh.load(export.export_dem(dem, tmp_path / f"e.{fmt}", max_error=200.0)[0], force="mesh")
+        assert len(mesh.faces) == len(coarse.faces)
+
+
+def test_max_error_refuses_what_it_cannot_do(srtm, tmp_path):
+    with pytest.raises(TerrasketchError, match="nodata cells; the max-error mesher"):
+        export.encode(srtm, "obj", max_error=1.0)
+    with pytest.raises(TerrasketchError, match="max error must be a positive"):
+        export.encode(srtm, "obj", max_error=0)
+    with pytest.raises(TerrasketchError, match="give max error alone"):
+        export.encode(srtm, "obj", max_error=1.0, mesh_step=2)
+    with pytest.raises(TerrasketchError, match="max error applies to obj, glb, stl only"):
+        export.encode(srtm, "png16", max_error=1.0)
+    assert not list(tmp_path.iterdir())

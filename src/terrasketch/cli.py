@@ -74,6 +74,9 @@ def _parser() -> argparse.ArgumentParser:
     xo.add_argument("--mesh-step", type=int, metavar="K", help="meshes: every K-th row and column (default 1)")
     xo.add_argument("--max-triangles", type=int, metavar="N",
                     help="meshes: the smallest mesh step giving at most N triangles")
+    xo.add_argument("--max-error", type=float, metavar="M",
+                    help="meshes: fewest triangles within M metres of the grid everywhere (large "
+                    "triangles on plain ground; DEMs without nodata)")
     xo.add_argument("--vertical-scale", type=float, metavar="S", help="meshes: height exaggeration (default 1)")
     _add_dem_options(xo)
 
@@ -449,7 +452,7 @@ def cmd_extract(a) -> None:
 def cmd_export(a) -> None:
     from terrasketch import export
     options = {k: v for k, v in (("unity", a.unity or None), ("size", a.size), ("mesh_step", a.mesh_step),
-                                 ("max_triangles", a.max_triangles),
+                                 ("max_triangles", a.max_triangles), ("max_error", a.max_error),
                                  ("vertical_scale", a.vertical_scale)) if v is not None}
     problems, fmt = [], None
     try:

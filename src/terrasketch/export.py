@@ -62,6 +62,10 @@ Options (:func:`encode` and :func:`export_dem`):
 ``max_triangles`` (meshes)
     use the smallest mesh step (at least ``mesh_step``) whose mesh has at most this many
     triangles (and at least one).
+``max_error`` (meshes)
+    metres: a mesh whose height is nowhere more than this from the grid's, with large
+    triangles on plain ground and small ones where it is rough (:func:`tin_mesh`); instead
+    of ``mesh_step`` / ``max_triangles``. DEMs with nodata are refused.
 ``vertical_scale`` (meshes)
     multiply heights (exaggeration); must be positive.
 """
@@ -138,11 +142,12 @@ class ExportOptions:
     size: tuple[int, int] | None = None
     mesh_step: int = 1
     max_triangles: int | None = None
+    max_error: float | None = None
     vertical_scale: float = 1.0
 
 
 _APPLIES = {"unity": HEIGHTMAPS, "mesh_step": MESHES, "max_triangles": MESHES,
-            "vertical_scale": MESHES}
+            "max_error": MESHES, "vertical_scale": MESHES}
 
 
 def check_options(fmt: str | None, **options) -> ExportOptions:
@@ -173,6 +178,17 @@ def check_options(fmt: str | None, **options) -> ExportOptions:
     max_tri = options.get("max_triangles")
     if max_tri is not None and (not _is_int(max_tri) or max_tri < 2):
         problems.append(f"max triangles must be a whole number >= 2 (got {max_tri!r})")
+    max_err = options.get("max_error")
+    if max_err is not None:
+        try:
+            max_err = float(max_err)
+            err_ok = math.isfinite(max_err) and max_err > 0
+        except (TypeError, ValueError):
+            err_ok = False
+        if not err_ok:
+            problems.append(f"max error must be a positive number of metres (got {options.get('max_error')!r})")
+        elif step != 1 or max_tri is not None:
+            problems.append("give max error alone: it replaces mesh step and max triangles")
     vs = options.get("vertical_scale", 1.0)
     try:
         vs_ok = math.isfinite(float(vs)) and float(vs) > 0
@@ -182,7 +198,8 @@ def check_options(fmt: str | None, **options) -> ExportOptions:
         problems.append(f"vertical scale must be a positive number (got {vs!r})")
     if problems:
         raise TerrasketchError("; ".join(problems))
-    return ExportOptions(unity, size, int(step), None if max_tri is None else int(max_tri), float(vs))
+    return ExportOptions(unity, size, int(step), None if max_tri is None else int(max_tri),
+                         None if max_err is None else float(max_err), float(vs))
 
 
 def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
@@ -202,7 +219,10 @@ def encode(dem: Dem, fmt: str, **options) -> dict[str, bytes]:
         else:
             data = q.astype("<u2").tobytes()
         return {main: data, ".json": (json.dumps(meta, indent=1) + "\n").encode()}
-    mesh = _mesh(dem, _mesh_step(dem, opt), opt.vertical_scale, vertex_attributes=fmt != "stl")
+    if opt.max_error is not None:
+        mesh = tin_mesh(dem, opt.max_error, opt.vertical_scale, vertex_attributes=fmt != "stl")
+    else:
+        mesh = _mesh(dem, _mesh_step(dem, opt), opt.vertical_scale, vertex_attributes=fmt != "stl")
     return {main: {"obj": _obj, "glb": _glb, "stl": _stl}[fmt](mesh, dem)}
 
 
@@ -453,6 +473,43 @@ def _mesh(dem: Dem, step: int, vertical_scale: float, vertex_attributes: bool = 
         uv = _rows(uv, used)
     faces, fn, pos = _rows(faces, ok), _rows(fn, ok), _rows(pos, used)
     return _Mesh(pos, vn, uv, faces, fn, nr, nc)
+
+
+def tin_mesh(dem: Dem, max_error: float, vertical_scale: float = 1.0,
+             vertex_attributes: bool = True) -> _Mesh:
+    """A mesh whose height is nowhere more than ``max_error`` metres from the grid's: the
+    triangles are large where the ground is plain and small where it is rough (the ``hmm``
+    heightmap mesher, through pydelatin). Vertices sit on grid cells, with their exact
+    heights; the conventions are the grid mesh's (see the module docstring)."""
+    h, w = dem.shape
+    if h < 2 or w < 2:
+        raise TerrasketchError(f"a {w}x{h} DEM is too small for a mesh (2 px a side at least)")
+    holes = int(dem.valid.size - np.count_nonzero(dem.valid))
+    if holes:
+        raise TerrasketchError(f"{dem.name or 'the DEM'} has {holes} nodata cells; the max-error mesher "
+                               "needs a DEM without holes (use mesh step or max triangles instead)")
+    from pydelatin import Delatin
+    elev = np.ascontiguousarray(dem.elevation, np.float32)
+    tin = Delatin(elev, max_error=float(max_error))
+    cols = np.rint(tin.vertices[:, 0]).astype(np.intp)
+    rows = (h - 1) - np.rint(tin.vertices[:, 1]).astype(np.intp)   # its y runs up from the last row
+    px, py = dem.pixel_size or (1.0, 1.0)
+    pos = np.stack([cols * px, elev[rows, cols] * np.float32(vertical_scale), rows * py], 1).astype(np.float32)
+    faces = np.asarray(tin.triangles, np.int64)
+    fn = np.cross(pos[faces[:, 1]] - pos[faces[:, 0]], pos[faces[:, 2]] - pos[faces[:, 0]])
+    down = fn[:, 1] < 0                        # wind every triangle counter-clockwise from above
+    faces[down] = faces[down][:, [0, 2, 1]]
+    fn[down] *= -1
+    keep = np.abs(fn[:, 1]) > 0                 # no slivers of zero area
+    faces, fn = faces[keep], fn[keep].astype(np.float32)
+    vn = uv = None
+    if vertex_attributes:
+        vn = np.zeros_like(pos)
+        for i in range(3):                     # area-weighted, as on the grid
+            np.add.at(vn, faces[:, i], fn)
+        vn /= np.maximum(np.sqrt(np.einsum("ij,ij->i", vn, vn)), 1e-12)[:, None]
+        uv = np.stack([cols / (w - 1), rows / (h - 1)], 1).astype(np.float32)
+    return _Mesh(pos, vn, uv, faces.astype(np.uint32), fn, h, w)
 
 
 def _rows(arr: np.ndarray, keep: np.ndarray) -> np.ndarray:

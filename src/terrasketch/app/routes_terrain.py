@@ -67,8 +67,11 @@ def export_file(ctx: AppContext, x: ExportRequest) -> Response:
         if x.format not in ("png16", "r16"):
             raise UploadError("unity sizes apply to png16 and r16 only", 422)
         options["unity"] = True
-    if x.max_triangles is not None and x.format in ("glb", "obj", "stl"):
-        options["max_triangles"] = x.max_triangles
+    if x.format in ("glb", "obj", "stl"):
+        if x.max_error is not None:
+            options["max_error"] = x.max_error
+        elif x.max_triangles is not None:
+            options["max_triangles"] = x.max_triangles
     files = encode(dem, x.format, **options)
     headers = {"Content-Disposition": f'attachment; filename="{x.name}{suffix}"'}
     if ".json" in files:  # the metre range of quantised formats travels in a header too

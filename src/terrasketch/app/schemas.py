@@ -34,6 +34,9 @@ class ExportRequest(Terrain, Units):
     name: str = Field("terrain", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="download file stem")
     unity: bool = Field(False, description="png16/r16: resample to Unity's square 2^n+1 size")
     max_triangles: int | None = Field(None, ge=2, le=50_000_000, description="meshes: decimate to at most this many")
+    max_error: float | None = Field(None, gt=0, le=10_000, allow_inf_nan=False,
+                                    description="meshes: fewest triangles within this many metres of the grid "
+                                    "(instead of max_triangles)")
 
 
 class VariantsRequest(BaseModel):

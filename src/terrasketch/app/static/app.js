@@ -258,7 +258,11 @@ async function exportTerrain() {
   const format = $("format").value;
   const body = { ...spec(), ...units(), format, name: "terrain" };
   if ($("unity").checked && (format === "r16" || format === "png16")) body.unity = true;
-  if ($("mesh-detail").value && ["glb", "obj", "stl"].includes(format)) body.max_triangles = +$("mesh-detail").value;
+  const detail = $("mesh-detail").value;   // "": full grid; "N": at most N triangles; "eM": within M metres
+  if (detail && ["glb", "obj", "stl"].includes(format)) {
+    if (detail.startsWith("e")) body.max_error = +detail.slice(1);
+    else body.max_triangles = +detail;
+  }
   const got = await longJob("export", `exporting ${format}`, 2 * estimateMs(canvas.size ** 2), async (signal) => {
     const res = await call("/api/export", body, { raw: true, signal });
     return { name: (res.headers.get("Content-Disposition") || "").match(/filename="([^"]+)"/)?.[1] || "terrain",
