@@ -675,3 +675,25 @@ def test_the_gallery_opens_real_terrain_by_place(page):
     wait_generation(page, n + 1)
     place = options.nth(5).text_content().split(":")[0]
     assert place in page.text_content("#real-info")
+
+
+def test_api_docs_render_offline(browser, server):
+    """/docs is Swagger UI from local files: with every other host blocked, the operations
+    of /openapi.json still show."""
+    ctx = browser.new_context()
+    outside = []
+
+    def only_local(route):
+        if route.request.url.startswith(server):
+            route.continue_()
+        else:
+            outside.append(route.request.url)
+            route.abort()
+    ctx.route("**/*", only_local)
+    pg = ctx.new_page()
+    pg.goto(server + "docs")
+    pg.wait_for_selector(".opblock-summary-path", timeout=20000)
+    paths = pg.eval_on_selector_all(".opblock-summary-path", "els => els.map((e) => e.textContent)")
+    assert "/api/generate" in paths and "/api/export" in paths
+    assert outside == []
+    ctx.close()

@@ -20,6 +20,7 @@ from pathlib import Path
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
@@ -49,7 +50,7 @@ def _one_line(e: RequestValidationError) -> str:
 
 def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None = None) -> FastAPI:
     pipe = pipeline or TerrainPipeline.from_pretrained()
-    app = FastAPI(title="terrasketch", version=__version__,
+    app = FastAPI(title="terrasketch", version=__version__, docs_url=None, redoc_url=None,
                   description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "
                               "Conventions (map encoding, heights, units, errors): docs/api.md.")
 
@@ -78,6 +79,14 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
         return FileResponse(STATIC / "index.html", headers={"Cache-Control": "no-cache"})
 
     app.mount("/static", StaticFiles(directory=STATIC), name="static")
+
+    @app.get("/docs", include_in_schema=False)
+    def docs():
+        """Swagger UI from the vendored files (web/build.sh), not a CDN: it works offline."""
+        ui = "/static/vendor/swagger-ui"
+        return get_swagger_ui_html(openapi_url=app.openapi_url, title="terrasketch API",
+                                   swagger_js_url=f"{ui}/swagger-ui-bundle.js", swagger_css_url=f"{ui}/swagger-ui.css",
+                                   swagger_favicon_url=f"{ui}/favicon-32x32.png")
 
     @app.get("/api/info", response_model=Info)
     def info(request: Request):
