@@ -392,3 +392,32 @@ def test_save_rejects_unknown_modules_and_bad_extra(tmp_path):
         save_model(nn.Linear(2, 2), tmp_path / "x")
     with pytest.raises(TypeError, match="JSON"):
         save_model(tiny_patch(), tmp_path / "y", extra={"bad": object()})
+
+
+def test_texture_noise_is_fixed_at_inference_and_fresh_in_training():
+    import torch
+
+    from terrasketch.models.band_generator import BandGenerator, BandGeneratorConfig, texture_noise
+    assert torch.equal(texture_noise(2, 1, 32, 48), texture_noise(1, 1, 32, 48).expand(2, -1, -1, -1))
+    assert not torch.equal(texture_noise(1, 1, 32, 32, seed=None), texture_noise(1, 1, 32, 32, seed=None))
+    torch.manual_seed(0)
+    g = BandGenerator(BandGeneratorConfig(image_size=32, width=4, levels=2, z_channels=0, noise_channels=1))
+    torch.nn.init.normal_(g.out.weight, std=0.5)            # a residual that shows the noise
+    soft = torch.softmax(torch.randn(1, 6, 32, 32), 1)
+    guide = torch.rand(1, 2, 32, 32)
+    g.eval()
+    assert torch.equal(g(soft, guide), g(soft, guide))      # one map, one terrain
+    g.train()
+    assert not torch.equal(g(soft, guide), g(soft, guide))  # training sees fresh grain
+
+
+def test_roughness_l1_ignores_where_bumps_sit_but_not_how_strong_they_are():
+    import torch
+
+    from terrasketch.models.band_generator import roughness_l1
+    torch.manual_seed(0)
+    rough = torch.randn(1, 1, 64, 64) * 0.05
+    moved = torch.randn(1, 1, 64, 64) * 0.05                 # the same strength, other bumps
+    assert roughness_l1(moved, rough) < 0.25 * roughness_l1(torch.zeros_like(rough), rough)
+    assert roughness_l1(rough, rough) == 0
+    assert roughness_l1(2 * rough, rough) > 0.5 * roughness_l1(torch.zeros_like(rough), rough)

@@ -34,7 +34,8 @@ from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
 from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
-                                               DemEncoderConfig, band_argmax)
+                                               DemEncoderConfig, band_argmax, local_roughness,
+                                               roughness_l1)
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import carve_strokes, contour_fraction
@@ -88,6 +89,14 @@ class SpatialGANStage(StageConfig):
     #: L1 of the height's x and y differences against the truth's (local slope; hatching the
     #: truth lacks costs here, where the adversarial term rewards it)
     grad_weight: float = 0.0
+    #: the gradient L1 compares heights averaged over ``grad_scale`` px squares: slopes at the
+    #: scale a map can say something about, leaving the pixel-scale texture to ``rough_weight``
+    grad_scale: int = 1
+    #: per-pixel noise inputs of the generator, the grain of its texture (0: none)
+    noise_channels: int = 0
+    #: L1 of the local roughness (mean |Laplacian| per 8 px cell) against the truth's:
+    #: texture of the real strength, wherever its bumps fall (``roughness_l1``)
+    rough_weight: float = 0.0
     #: extra L1 weight on pixels within 2 px of a drawn stroke (1 + stroke_weight there)
     stroke_weight: float = 3.0
     #: how firmly the burnt-in strokes hold against the learned residual (0..1)
@@ -142,6 +151,8 @@ class SpatialKind(Kind):
         problems = []
         if len(cfg.vae.band_weights) != 4:
             problems.append("vae.band_weights must give one weight per band (4)")
+        if cfg.gan.grad_scale < 1 or cfg.image_size % cfg.gan.grad_scale:
+            problems.append(f"gan.grad_scale ({cfg.gan.grad_scale}) must be >= 1 and divide image_size")
         if cfg.image_size % MULTIPLE:
             problems.append(f"image_size must be a multiple of {MULTIPLE}")
         r = cfg.gan.z_factor // cfg.vae.factor
@@ -166,7 +177,8 @@ class SpatialKind(Kind):
         g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
                                               width=c.gan.width, levels=c.gan.levels,
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
-                                              carve_width=c.gan.carve_width))
+                                              carve_width=c.gan.carve_width,
+                                              noise_channels=c.gan.noise_channels))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.gan.z_factor)),
@@ -278,13 +290,13 @@ class SpatialKind(Kind):
                                        weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight),
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
-                                       use_latent=c.z_channels > 0)
+                                       rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0)
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
                 bar.update(1)
                 bar.set_postfix(l1=f"{losses['g_l1']:.4f}", adv=f"{losses['g_adv']:.3f}",
-                                d=f"{losses['d_loss']:.3f}")
+                                d=f"{losses['d_loss']:.3f}", rough=f"{losses['g_rough_ratio']:.2f}")
         return mean_rows(rows)
 
     # ------------------------------------------------------------------ validation
@@ -317,6 +329,8 @@ class SpatialKind(Kind):
                 err = gen - target
                 row["val_l1"] = float(err.abs().mean())
                 row["val_rmse"] = float(err.pow(2).mean().sqrt())
+                # generated / true roughness (1: the truth's texture; < 1 smoother)
+                row["val_rough_ratio"] = float(local_roughness(gen).mean() / local_roughness(target).mean())
             rows.append(row)
             if first is None:
                 first = tuple(t.cpu() if t is not None else None
@@ -365,13 +379,14 @@ def gradient_l1(fake: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
 
 def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
                   adv_weight: float, kl_weight: float, grad_weight: float = 0.0,
-                  use_latent: bool = True) -> dict[str, float]:
+                  rough_weight: float = 0.0, grad_scale: int = 1, use_latent: bool = True) -> dict[str, float]:
     """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
 
     G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
     ``l1_weight * mean(pixel_weight * |G - dem|) + adv_weight * BCE(D(map, G), real)
-    + kl_weight * KL(q || N(0, I)) + grad_weight * gradient_l1(G, dem)`` (KL summed over the
-    latent, averaged over the batch).
+    + kl_weight * KL(q || N(0, I)) + grad_weight * gradient_l1(pool(G), pool(dem))
+    + rough_weight * roughness_l1(G, dem)`` (KL summed over the latent, averaged over the batch;
+    ``pool``: means over ``grad_scale`` px squares).
     D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D is restored
     whatever happens.
     """
@@ -397,8 +412,11 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         opt_g.zero_grad(set_to_none=True)
         g_adv = adversarial_loss(d(soft, fake * 2 - 1), real=True)
         g_l1 = ((fake - target).abs() * pixel_weight).mean()
-        g_grad = gradient_l1(fake, target) if grad_weight else torch.zeros((), device=fake.device)
-        g_loss = l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
+        g_grad = (gradient_l1(F.avg_pool2d(fake, grad_scale), F.avg_pool2d(target, grad_scale))
+                  if grad_weight else torch.zeros((), device=fake.device))
+        g_rough = roughness_l1(fake, target) if rough_weight else torch.zeros((), device=fake.device)
+        g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
+                  + rough_weight * g_rough)
         g_loss.backward()
         opt_g.step()
     finally:
@@ -406,7 +424,9 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
             p.requires_grad_(flag)
     return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
-            "g_grad": float(g_grad.detach()),
+            "g_grad": float(g_grad.detach()), "g_rough": float(g_rough.detach()),
+            # the generated terrain's roughness over the truth's (1: as rough as real terrain)
+            "g_rough_ratio": float(local_roughness(fake.detach()).mean() / local_roughness(target).mean()),
             "g_loss": float(g_loss.detach())}
 
 

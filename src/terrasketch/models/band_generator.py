@@ -26,6 +26,14 @@ levels use stride-2 convs, decoder levels nearest-neighbour upsampling followed 
 conv (transposed convs leave the checkerboard "hatching" of the old model). Fully
 convolutional: any size that is a multiple of ``2 ** levels`` runs in one pass.
 
+**Texture.** Real terrain is rough at the scale of a pixel or two, and nothing in a map says
+where each knoll sits: trained for L1 alone, the generator predicts the smooth mean (half
+the real terrain's roughness). With ``noise_channels`` it also sees per-pixel Gaussian
+noise, the grain it shapes into texture, trained to match the truth's *local roughness*
+rather than its exact bumps (:func:`roughness_l1`). Noise is fresh each step in training;
+in eval mode it is one fixed field (seed :data:`TEXTURE_SEED`, aligned to the top-left
+pixel), so a map always gives the same terrain and an edit changes only what it touches.
+
 **The variation latent.** Given a map, the terrain is not determined: the same bands and
 strokes fit many terrains. ``DemEncoder`` sees the map *and* the true DEM during training
 and encodes what the map does not say into ``v`` (a conditional VAE, as in BicycleGAN's
@@ -45,6 +53,8 @@ from terrasketch.models._config import require
 
 #: ``t`` is clamped to this margin before the logit, so the residual can still move it.
 FRACTION_MARGIN = 0.02
+#: the seed of the fixed texture noise at inference
+TEXTURE_SEED = 0
 
 
 @dataclass
@@ -60,9 +70,12 @@ class BandGeneratorConfig:
     #: sigma (px) of the strokes burnt into the starting surface it was trained on
     #: (0: the training stroke width); the caller builds the guide with it
     carve_width: float = 0.0
+    #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
+    noise_channels: int = 0
     leaky_slope: float = 0.2
 
     def __post_init__(self) -> None:
+        require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.levels >= 1, f"levels must be at least 1, not {self.levels}")
@@ -77,7 +90,7 @@ class BandGeneratorConfig:
 
     @property
     def in_channels(self) -> int:
-        return self.map_channels + int(self.use_contour) + self.z_channels
+        return self.map_channels + int(self.use_contour) + self.z_channels + self.noise_channels
 
     @property
     def widths(self) -> list[int]:
@@ -87,6 +100,33 @@ class BandGeneratorConfig:
 def _cbl(cin: int, cout: int, slope: float) -> nn.Sequential:
     return nn.Sequential(nn.Conv2d(cin, cout, 3, 1, 1, bias=False), nn.BatchNorm2d(cout),
                          nn.LeakyReLU(slope))
+
+
+def texture_noise(n: int, channels: int, height: int, width: int, *, device=None,
+                  dtype=torch.float32, seed: int | None = TEXTURE_SEED) -> torch.Tensor:
+    """``n x channels x height x width`` standard normal noise: the same field for every
+    call with the same size and ``seed`` (``None``: fresh noise, as in training)."""
+    if seed is None:
+        return torch.randn(n, channels, height, width, device=device, dtype=dtype)
+    gen = torch.Generator().manual_seed(seed)
+    field = torch.randn(1, channels, height, width, generator=gen)
+    return field.to(device=device, dtype=dtype).expand(n, -1, -1, -1)
+
+
+LAPLACE = torch.tensor([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
+
+
+def local_roughness(height: torch.Tensor, cell: int = 8) -> torch.Tensor:
+    """Mean |Laplacian| (5-point stencil, interior pixels) of ``B x 1 x H x W`` heights over
+    ``cell`` x ``cell`` windows: how rough the terrain is where, not where each bump sits."""
+    lap = F.conv2d(height, LAPLACE.to(height)[None, None])
+    return F.avg_pool2d(lap.abs(), cell, cell, ceil_mode=True)
+
+
+def roughness_l1(fake: torch.Tensor, target: torch.Tensor, cell: int = 8) -> torch.Tensor:
+    """Mean |local roughness of ``fake`` - that of ``target``| (:func:`local_roughness`):
+    rewards texture of the truth's strength in the truth's places, whatever its phase."""
+    return (local_roughness(fake, cell) - local_roughness(target, cell)).abs().mean()
 
 
 def band_argmax(soft: torch.Tensor, bands: int) -> torch.Tensor:
@@ -136,6 +176,9 @@ class BandGenerator(nn.Module):
             parts.append(fraction[:, :1])
         if c.z_channels:
             parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False))
+        if c.noise_channels:
+            parts.append(texture_noise(soft.shape[0], c.noise_channels, *soft.shape[-2:], device=soft.device,
+                                       dtype=soft.dtype, seed=None if self.training else TEXTURE_SEED))
         h = self.inc(torch.cat(parts, 1))
         skips = [h]
         for down in self.downs:
