@@ -410,3 +410,20 @@ def test_openapi_documents_every_answer(client):
             else:
                 assert content, (method, path)
     assert "width" in spec["components"]["schemas"]["GenerateAnswer"]["properties"]
+
+
+def test_a_dem_uploads_georef_places_its_export(client, srtm_path, tmp_path):
+    import rasterio
+    r = client.post("/api/map/from-dem?filename=srtm_tamalpais.tif", content=srtm_path.read_bytes())
+    assert r.status_code == 200
+    meta = r.json()["meta"]
+    assert meta["georef"]["crs"].startswith("GEOGCS") and len(meta["georef"]["transform"]) == 6
+    x = client.post("/api/export", json={"map": r.json()["map"], "format": "geotiff", "georef": meta["georef"],
+                                         "min_elevation": 0, "max_elevation": 700, "pixel_size": 5})
+    assert x.status_code == 200      # the georef sets the pixel size; the field is ignored
+    (tmp_path / "t.tif").write_bytes(x.content)
+    with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "t.tif") as out:
+        assert out.crs == src.crs and np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+    bad = client.post("/api/export", json={"map": r.json()["map"], "format": "geotiff",
+                                           "georef": {"crs": "not a crs", "transform": [1, 0, 0, 0, -1, 0]}})
+    assert bad.status_code == 400 and "not a georeference" in detail(bad)

@@ -10,6 +10,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import rasterio
 import pytest
 from PIL import Image
 
@@ -422,6 +423,31 @@ def test_an_uploaded_dem_exports_in_the_range_its_fields_show(page, tmp_path, sr
     dem = read_dem(tmp_path / "t.tif")
     assert dem.shape == (int(size), int(size))
     assert abs(float(dem.elevation.min()) - lo) < 0.01 and abs(float(dem.elevation.max()) - hi) < 0.01
+    # and where the DEM lies: its CRS, the same ground (the fixture is square), even after a stroke
+    with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "t.tif") as out:
+        assert out.crs == src.crs
+        assert np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+    box = page.locator("#map").bounding_box()
+    n = generation(page)
+    page.keyboard.press("r")
+    page.mouse.move(box["x"] + 40, box["y"] + 40)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 200, box["y"] + 220, steps=8)
+    page.mouse.up()
+    wait_generation(page, n + 1)
+    with page.expect_download() as dl:
+        page.click("#download")
+    dl.value.save_as(tmp_path / "t2.tif")
+    with rasterio.open(tmp_path / "t2.tif") as out:
+        assert out.crs is not None
+    # a hand-set pixel size is a local grid again
+    page.fill("#pixel-size", "10")
+    page.locator("#pixel-size").dispatch_event("change")
+    assert "no longer placed" in page.text_content("#statusline")
+    with page.expect_download() as dl:
+        page.click("#download")
+    dl.value.save_as(tmp_path / "t3.tif")
+    assert read_dem(tmp_path / "t3.tif").crs is None
 
 
 def test_strokes_show_red_and_blue_on_every_band_with_even_edges(page):

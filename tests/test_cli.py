@@ -139,3 +139,31 @@ def test_tile_bar_counts_tiles_and_time_not_a_rate(capsys):
     err = capsys.readouterr().err
     assert "big.png: tiles 0/4" in err and "elapsed" in err and "left" in err
     assert "/s" not in err
+
+
+def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_path):
+    r = run("extract", srtm_path, "-o", tmp_path / "m.png", "--size", 128)
+    assert r.returncode == 0, r.stderr
+    r = run("generate", tmp_path / "m.png", "-o", tmp_path / "t.tif")
+    assert r.returncode == 0, r.stderr
+    with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "t.tif") as out:
+        assert out.crs == src.crs and out.shape == (128, 128)
+        assert np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+    # a map with no place of its own (a drawing) is placed with --like
+    Image.open(tmp_path / "m.png").convert("RGB").save(tmp_path / "drawn.png")   # drops the chunk
+    r = run("generate", tmp_path / "drawn.png", "-o", tmp_path / "d.tif")
+    assert r.returncode == 0, r.stderr
+    with rasterio.open(tmp_path / "d.tif") as out:
+        assert out.crs is None
+    r = run("generate", tmp_path / "drawn.png", "-o", tmp_path / "l.tif", "--like", srtm_path)
+    assert r.returncode == 0, r.stderr
+    with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "l.tif") as out:
+        assert out.crs == src.crs and np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+    # --pixel-size asks for a local grid; with --like it is a contradiction
+    r = run("generate", tmp_path / "m.png", "-o", tmp_path / "p.tif", "--pixel-size", 30)
+    with rasterio.open(tmp_path / "p.tif") as out:
+        assert out.crs is None and out.res == (30.0, 30.0)
+    r = run("generate", tmp_path / "m.png", "-o", tmp_path / "x.tif", "--like", srtm_path, "--pixel-size", 3)
+    _assert_clean_failure(r, tmp_path, "--like or --pixel-size", keep=("m.png", "t.tif", "t.png", "drawn.png",
+                                                                      "d.tif", "d.png", "l.tif", "l.png",
+                                                                      "p.tif", "p.png"))

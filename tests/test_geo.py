@@ -201,3 +201,23 @@ def test_srtm_hgt_tile_reads_georeferenced_with_voids_masked(srtm_path, tmp_path
     assert np.array_equal(window.elevation[window.valid], fixture.elevation[fixture.valid])
     assert window.transform.almost_equals(fixture.transform, precision=1e-9)
     assert window.pixel_size == pytest.approx(fixture.pixel_size)
+
+
+def test_georef_over_a_dem_follows_how_maps_are_made_from_it(srtm_path):
+    from terrasketch.geo import Georef
+    from terrasketch.geo.tiling import centre_square, georef_over, resize_dem
+    dem = read_dem(srtm_path).window(0, 0, 384, 300)          # not square
+    # a square map of it is its centred square, as `extract --size` and the app make it
+    g = georef_over(dem, (128, 128))
+    made = resize_dem(centre_square(dem), 128, 128)
+    assert g.crs == dem.crs and g.transform.almost_equals(made.transform, precision=1e-12)
+    # a map of the DEM's own aspect spans all of it
+    whole = georef_over(dem, (192, 150))
+    assert whole.transform.almost_equals(resize_dem(dem, 192, 150).transform, precision=1e-12)
+    with pytest.raises(TerrasketchError, match="does not fit"):
+        georef_over(dem, (100, 200))
+    with pytest.raises(TerrasketchError, match="no CRS"):
+        georef_over(Dem.from_array(dem.elevation, pixel_size=30.0), (128, 128))
+    assert Georef.from_json(g.to_json()) == g
+    with pytest.raises(TerrasketchError, match="not a georeference"):
+        Georef.from_json({"crs": "EPSG:4326", "transform": [0, 0, 0, 0, 0, 0]})

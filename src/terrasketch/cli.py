@@ -180,6 +180,11 @@ def _parser() -> argparse.ArgumentParser:
     ge.add_argument("--whole", action="store_true",
                     help="resize a map larger than the model's patch to one patch, instead of "
                     "tiling it at its own scale (the default: one seamless DEM of the map's size)")
+    ge.add_argument("--like", metavar="DEM",
+                    help="place the terrain where this DEM lies (its CRS; the map spans the DEM, or "
+                    "its centred square for a square map). Maps from 'extract' carry their place "
+                    "already, and the terrain lands there unless --pixel-size is given")
+    _add_dem_options(ge)
     model_options(ge)
     va = sub.add_parser("variants", help="N terrain variants of one map, plus a contact sheet",
                         description="Sample N terrains that all keep the map's bands and strokes "
@@ -280,10 +285,10 @@ def _check_units(a, problems: list[str]) -> None:
         problems.append("--pixel-size must be positive")
 
 
-def _write_terrain(result, base: Path, a, name: str) -> Path:
+def _write_terrain(result, base: Path, a, name: str, georef=None) -> Path:
     from terrasketch.geo import write_geotiff
     from terrasketch.render import hillshade, save_png
-    dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name)
+    dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name, georef=georef)
     tif = write_geotiff(base.with_suffix(".tif"), dem)
     save_png(base.with_suffix(".png"), hillshade(dem.elevation, dem.valid, dem.pixel_size))
     return tif
@@ -304,6 +309,8 @@ def _tile_bar(name: str):
 
     def progress(done: int, total: int) -> None:
         nonlocal bar
+        if total <= 1:
+            return          # one pass: nothing to count
         if bar is None:
             from tqdm import tqdm
             # tiles take a second or so each: a rate would read 0.8tile/s (or, measured from the
@@ -329,15 +336,33 @@ def cmd_generate(a) -> None:
         problems.append(f"-o {out}: with one map, give a .tif file name")
     if len(a.maps) > 1 and out.suffix:
         problems.append(f"-o {out}: with several maps, give a folder")
+    if a.like and a.pixel_size is not None:
+        problems.append("give --like or --pixel-size, not both: the DEM sets the pixel size")
     if problems:
         raise TerrasketchError("; ".join(problems))
     from terrasketch.pipeline import TerrainPipeline
+    like = None
+    if a.like:
+        from terrasketch.data.catalog import resolve_dem
+        like = resolve_dem(a.like, key=a.key, height_scale=a.height_scale)
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     for m in a.maps:
         result = pipe.generate(m, seed=a.seed, temperature=a.temperature,
                                tiled=False if a.whole else None, progress=_tile_bar(Path(m).name))
         base = out if len(a.maps) == 1 else out / Path(m).stem
-        print(f"wrote {_write_terrain(result, base, a, Path(m).stem)} and {base.with_suffix('.png')}")
+        georef = _placement(m, result.height.shape, like, a)
+        where = f" ({georef.crs.to_string()})" if georef else ""
+        print(f"wrote {_write_terrain(result, base, a, Path(m).stem, georef)}{where} and {base.with_suffix('.png')}")
+
+
+def _placement(map_path, shape, like, a):
+    """Where a map's terrain lands: over ``--like``'s DEM, else where the map PNG says it was
+    extracted from (unless ``--pixel-size`` asks for a local grid), else nowhere (None)."""
+    from terrasketch.sketch.drawing import map_georef
+    if like is not None:
+        from terrasketch.geo.tiling import georef_over
+        return georef_over(like, shape)
+    return None if a.pixel_size is not None else map_georef(map_path)
 
 
 def cmd_variants(a) -> None:
@@ -353,8 +378,9 @@ def cmd_variants(a) -> None:
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     results = pipe.variants(a.map, a.n, a.temperature, a.seed)
     out = Path(a.output)
+    georef = _placement(a.map, results[0].height.shape, None, a)
     for i, r in enumerate(results):
-        _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}")
+        _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}", georef)
     _sheet(results, [f"variant {i}" for i in range(len(results))], out / "variants.png", a)
     print(f"wrote {len(results)} variants and {out / 'variants.png'}")
 
@@ -442,7 +468,8 @@ def cmd_extract(a) -> None:
     if not dem.has_data:
         raise TerrasketchError("the chosen area holds no valid elevations")
     topo = extract_map(dem, bands=a.bands)
-    save_png(a.output, topo)
+    from terrasketch.sketch.drawing import georef_text
+    save_png(a.output, topo, georef_text(dem.georef))   # where it lies, for 'generate' to land there
     print(f"wrote {a.output} ({topo.shape[1]}x{topo.shape[0]})")
     if a.preview:
         save_png(a.preview, side_by_side([topo, hillshade(dem.elevation, dem.valid, dem.pixel_size)]))

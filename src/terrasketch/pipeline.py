@@ -32,7 +32,7 @@ import torch
 from affine import Affine
 
 from terrasketch.errors import TerrasketchError
-from terrasketch.geo import Dem
+from terrasketch.geo import Dem, Georef
 from terrasketch.kinds import BUILTIN, get_kind
 from terrasketch.kinds.classical import builtin_info
 from terrasketch.models import load_model
@@ -66,8 +66,15 @@ class TerrainResult:
         return (min_elevation + self.height.astype(np.float64) * (top - min_elevation)).astype(np.float32)
 
     def to_dem(self, min_elevation: float = 0.0, max_elevation: float | None = None,
-               pixel_size: float | None = None, name: str = "generated") -> Dem:
-        """Float32 metres on a local grid (no CRS) with ``pixel_size`` metres per pixel."""
+               pixel_size: float | None = None, name: str = "generated", georef: Georef | None = None) -> Dem:
+        """Float32 metres: on a local grid (no CRS) with ``pixel_size`` metres per pixel, or
+        where ``georef`` puts the map's grid (its CRS and transform; the pixel size follows:
+        ``georef_over(dem, shape)`` places a map made from a real DEM where that DEM was)."""
+        if georef is not None:
+            if pixel_size is not None:
+                raise TerrasketchError("give a pixel size or a georeference, not both: the georeference sets it")
+            return Dem.from_array(self.metres(min_elevation, max_elevation), transform=georef.transform,
+                                  crs=georef.crs, name=name)
         px = self.default_pixel_size if pixel_size is None else float(pixel_size)
         if px <= 0:
             raise TerrasketchError(f"the pixel size must be positive, not {px}")

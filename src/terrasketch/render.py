@@ -88,10 +88,17 @@ def grid(cells: list[np.ndarray], columns: int, labels: list[str] | None = None,
     return np.asarray(sheet)
 
 
-def save_png(path: str | os.PathLike, image: np.ndarray) -> Path:
+def save_png(path: str | os.PathLike, image: np.ndarray, text: dict[str, str] | None = None) -> Path:
+    """Write ``image`` as a PNG, atomically; ``text``: tEXt chunks (key -> value)."""
+    from PIL import PngImagePlugin
     path = Path(path)
+    info = None
+    if text:
+        info = PngImagePlugin.PngInfo()
+        for k, v in text.items():
+            info.add_text(k, v)
     with atomic_path(path) as tmp:
-        Image.fromarray(image).save(tmp, format="PNG")
+        Image.fromarray(image).save(tmp, format="PNG", pnginfo=info)
     return path
 
 

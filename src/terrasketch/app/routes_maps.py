@@ -65,7 +65,8 @@ async def map_from_dem(request: Request,
     return {"map": png_data_url(topo), "meta": {
         "source": Path(filename).name, "elevation_min_m": float(e.min()), "elevation_max_m": float(e.max()),
         "pixel_size_m": None if px is None else [float(px[0]), float(px[1])],
-        "cropped": list(square.shape) != list(dem.shape), "size": n}}
+        "cropped": list(square.shape) != list(dem.shape), "size": n,
+        "georef": None if patch.georef is None else patch.georef.to_json()}}
 
 
 @router.get("/api/samples", response_model=SampleList)

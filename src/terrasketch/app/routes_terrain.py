@@ -60,7 +60,13 @@ async def export(x: ExportRequest, request: Request, ctx: AppContext = Depends(c
 
 def export_file(ctx: AppContext, x: ExportRequest) -> Response:
     from terrasketch.export import encode
-    dem = ctx.terrain(x).to_dem(x.min_elevation, x.max_elevation, x.pixel_size, name=x.name)
+    georef = None
+    if x.georef is not None:
+        from terrasketch.geo import Georef
+        georef = Georef.from_json(x.georef.model_dump())
+    result = ctx.terrain(x)
+    dem = result.to_dem(x.min_elevation, x.max_elevation, None if georef else x.pixel_size, name=x.name,
+                        georef=georef)
     suffix, media = DOWNLOADS[x.format]
     options = {}
     if x.unity:

@@ -34,6 +34,8 @@ class ExportRequest(Terrain, Units):
     name: str = Field("terrain", pattern=r"^[A-Za-z0-9_.-]{1,64}$", description="download file stem")
     unity: bool = Field(False, description="png16/r16: resample to Unity's square 2^n+1 size")
     max_triangles: int | None = Field(None, ge=2, le=50_000_000, description="meshes: decimate to at most this many")
+    georef: GeorefModel | None = Field(None, description="place the terrain here (a DEM upload's georef, "
+                                       "for a map of that size); sets the pixel size")
     max_error: float | None = Field(None, gt=0, le=10_000, allow_inf_nan=False,
                                     description="meshes: fewest triangles within this many metres of the grid "
                                     "(instead of max_triangles)")
@@ -103,6 +105,13 @@ class MapAnswer(BaseModel):
     map: str = Field(description="the map as a PNG data URL")
 
 
+class GeorefModel(BaseModel):
+    """Where a map's grid lies: pass it back with an export and the GeoTIFF lands there."""
+    crs: str = Field(max_length=20_000, description="WKT (or EPSG:n)")
+    transform: list[float] = Field(min_length=6, max_length=6,
+                                   description="a, b, c, d, e, f of the map grid's affine transform")
+
+
 class DemMeta(BaseModel):
     source: str
     elevation_min_m: float
@@ -110,6 +119,7 @@ class DemMeta(BaseModel):
     pixel_size_m: list[float] | None
     cropped: bool = Field(description="the DEM was not square: its centre square was used")
     size: int
+    georef: GeorefModel | None = Field(None, description="the map grid's CRS and transform, when the DEM has them")
 
 
 class DemMapAnswer(MapAnswer):

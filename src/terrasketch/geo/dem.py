@@ -74,6 +74,34 @@ def _measured_on_ground(transform: Affine, crs: CRS, shape: tuple[int, int]) -> 
     return side(0, 1), side(2, 3)
 
 
+@dataclass(frozen=True)
+class Georef:
+    """Where a grid lies on the Earth: a CRS and the affine transform of its pixels. Maps
+    made from a real DEM carry one, so the terrain made from them lands where the DEM was."""
+
+    crs: CRS
+    transform: Affine
+
+    def to_json(self) -> dict:
+        return {"crs": self.crs.to_wkt(), "transform": [float(v) for v in tuple(self.transform)[:6]]}
+
+    @classmethod
+    def from_json(cls, data) -> "Georef":
+        """From :meth:`to_json`'s form (``crs``: WKT, PROJ or "EPSG:n"; ``transform``: six numbers)."""
+        try:
+            crs = CRS.from_user_input(data["crs"])
+            t = [float(v) for v in data["transform"]]
+            if len(t) != 6 or not all(map(math.isfinite, t)):
+                raise ValueError
+            transform = Affine(*t)
+            if transform.is_degenerate:
+                raise ValueError
+        except Exception:   # rasterio's CRSError and the shape problems alike
+            raise TerrasketchError("not a georeference: it needs a CRS (WKT or EPSG:n) and a transform "
+                                   "of six numbers") from None
+        return cls(crs, transform)
+
+
 @dataclass(frozen=True, eq=False)
 class Dem:
     """Float32 elevations in metres with a validity mask and georeferencing."""
@@ -123,6 +151,11 @@ class Dem:
             raise TerrasketchError(f"{self.name or 'DEM'} holds no valid elevations")
         vals = self.elevation[self.valid]
         return float(vals.min()), float(vals.max())
+
+    @property
+    def georef(self) -> Georef | None:
+        """Its CRS and transform, when it has both."""
+        return Georef(self.crs, self.transform) if self.crs is not None and self.transform is not None else None
 
     def window(self, row: int, col: int, height: int, width: int) -> "Dem":
         """A sub-raster; its transform and (at its own latitude) pixel size follow."""

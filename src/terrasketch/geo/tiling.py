@@ -15,7 +15,7 @@ import numpy as np
 from PIL import Image
 
 from terrasketch.errors import TerrasketchError
-from terrasketch.geo.dem import Dem
+from terrasketch.geo.dem import Dem, Georef
 
 
 @dataclass(frozen=True, order=True)
@@ -75,6 +75,23 @@ def resize_dem(dem: Dem, height: int, width: int) -> Dem:
     if dem.pixel_size is not None:
         px = (dem.pixel_size[0] * dem.shape[1] / width, dem.pixel_size[1] * dem.shape[0] / height)
     return Dem.from_array(elev, ~inval, tr, dem.crs, px, dem.name)
+
+
+def georef_over(dem: Dem, shape: tuple[int, int]) -> Georef:
+    """The georeference of a ``shape`` grid laid over ``dem`` as maps are made from it: over
+    the whole DEM when the shapes agree in aspect (within a pixel), over its largest centred
+    square when the grid is square (``extract --size``, the app's DEM upload)."""
+    if dem.georef is None:
+        raise TerrasketchError(f"{dem.name or 'the DEM'} has no CRS and transform to place terrain with")
+    h, w = dem.shape
+    rows, cols = shape
+    if abs(h * cols / rows - w) > 1 and rows == cols:
+        dem = centre_square(dem)
+    elif abs(h * cols / rows - w) > 1:
+        raise TerrasketchError(f"a {cols}x{rows} map does not fit the {w}x{h} DEM's shape; "
+                               "give a DEM of the map's aspect")
+    from affine import Affine
+    return Georef(dem.crs, dem.transform @ Affine.scale(dem.shape[1] / cols, dem.shape[0] / rows))
 
 
 def centre_square(dem: Dem) -> Dem:

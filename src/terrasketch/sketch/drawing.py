@@ -12,6 +12,7 @@ Resizing keeps the map's meaning rather than its pixels:
 
 from __future__ import annotations
 
+import json
 import math
 import os
 from pathlib import Path
@@ -33,6 +34,32 @@ MAP_MODES = ("RGB", "RGBA", "P", "PA")
 def _name(im: Image.Image) -> str:
     name = im.info.get("name")
     return f"{name} " if name else "the map "
+
+
+#: the PNG text chunk where a map made from a real DEM keeps where it lies (Georef JSON)
+GEOREF_CHUNK = "terrasketch:georef"
+
+
+def georef_text(georef) -> dict[str, str]:
+    """The PNG text chunks of a map's georeference (none without one)."""
+    return {} if georef is None else {GEOREF_CHUNK: json.dumps(georef.to_json())}
+
+
+def map_georef(path: str | os.PathLike):
+    """The georeference a map PNG carries (``extract`` writes it), or None."""
+    from terrasketch.geo import Georef
+    try:
+        with Image.open(path) as im:
+            text = getattr(im, "text", {}) or {}
+    except (OSError, SyntaxError):
+        return None
+    if GEOREF_CHUNK not in text:
+        return None
+    try:
+        data = json.loads(text[GEOREF_CHUNK])
+    except ValueError:
+        raise TerrasketchError(f"{path}: its {GEOREF_CHUNK} text chunk is not JSON") from None
+    return Georef.from_json(data)
 
 
 def load_map(source) -> np.ndarray:

@@ -168,6 +168,7 @@ function applyReal(map, meta, label) {
   // the units and caption change with the map, after its undo checkpoint: undo restores them
   return canvas.load(map, () => {
     setUnits(meta.elevation_min_m, meta.elevation_max_m, px);
+    state.georef = meta.georef || null;   // a DEM upload's place: exports land there
     $("real-info").textContent = `${label}: ${Math.round(meta.elevation_min_m)}–${Math.round(meta.elevation_max_m)} m, ${px.toFixed(0)} m pixels`;
   });
 }
@@ -175,12 +176,19 @@ function applyReal(map, meta, label) {
 // What an undo brings back besides the map: the units, exaggeration and caption of the time.
 function pageExtras() {
   return { min: $("min-elev").value, max: $("max-elev").value, px: $("pixel-size").value,
-           exaggeration: $("exaggeration").value, caption: $("real-info").textContent };
+           exaggeration: $("exaggeration").value, caption: $("real-info").textContent, georef: state.georef };
 }
 function restoreExtras(x) {
   $("min-elev").value = x.min; $("max-elev").value = x.max; $("pixel-size").value = x.px;
   setExaggeration(+x.exaggeration);
   $("real-info").textContent = x.caption;
+  state.georef = x.georef || null;
+}
+// A georeferenced map (a DEM upload) stops being placed when its scale is changed by hand.
+function dropGeoref(why) {
+  if (!state.georef) return "";
+  state.georef = null;
+  return `; ${why}: exports are no longer placed where the DEM was`;
 }
 
 // ------------------------------------------------------------------ variants
@@ -257,6 +265,7 @@ async function animation(format) {
 async function exportTerrain() {
   const format = $("format").value;
   const body = { ...spec(), ...units(), format, name: "terrain" };
+  if (state.georef && state.mode === "map") { body.georef = state.georef; delete body.pixel_size; }
   if ($("unity").checked && (format === "r16" || format === "png16")) body.unity = true;
   const detail = $("mesh-detail").value;   // "": full grid; "N": at most N triangles; "eM": within M metres
   if (detail && ["glb", "obj", "stl"].includes(format)) {
@@ -282,7 +291,7 @@ function projectJSON() {
   return JSON.stringify({
     format: PROJECT_FORMAT, version: 1, model: state.info.model, size: canvas.size, map: canvas.dataURL(),
     units: { min_elevation: +$("min-elev").value, max_elevation: +$("max-elev").value, pixel_size: +$("pixel-size").value },
-    caption: $("real-info").textContent,
+    caption: $("real-info").textContent, georef: state.georef,
     view: { exaggeration: +$("exaggeration").value, sun: +$("sun").value },
     sampling: { sample: $("sample").checked, seed: parseInt($("seed").value || "0", 10), temperature: +$("temperature").value },
     slots: { a: state.slots.a, b: state.slots.b },
@@ -302,6 +311,7 @@ async function openProject(text, name) {
     setUnits(p.units.min_elevation, p.units.max_elevation, p.units.pixel_size);
     setExaggeration(+p.view.exaggeration);
     $("real-info").textContent = p.caption || "";
+    state.georef = p.georef || null;
   });
   $("sun").value = p.view.sun; $("sun-out").textContent = `${p.view.sun}°`; view.setSun(+p.view.sun);
   $("sample").checked = !!p.sampling.sample; $("seed").value = p.sampling.seed;
@@ -367,7 +377,8 @@ async function main() {
     canvas.rescale(n);
     autoExaggeration();
     selectTool(canvas.tool);
-    status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh${hadSlots ? "; interpolation slots emptied" : ""})`);
+    const placed = dropGeoref("canvas size changed");
+    status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh${hadSlots ? "; interpolation slots emptied" : ""}${placed})`);
   };
   tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
   $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
@@ -392,12 +403,12 @@ async function main() {
   $("hints-ok").onclick = () => { $("hints").hidden = true; localStorage.setItem("terrasketch.hints-seen", "1"); };
   $("undo").onclick = () => canvas.undo();
   $("redo").onclick = () => canvas.redo();
-  $("clear").onclick = () => canvas.clear();
+  $("clear").onclick = () => { canvas.clear(); state.georef = null; };
   $("save-map").onclick = () => canvas.toBlob((b) => download(b, "map.png"));
   $("load-map").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
     if (!f) return;
-    try { leaveBlend(); await canvas.load(await fileToMap(f, canvas.size)); status(`loaded map ${f.name}`); } catch (err) { report(err); }
+    try { leaveBlend(); await canvas.load(await fileToMap(f, canvas.size), () => { state.georef = null; }); status(`loaded map ${f.name}`); } catch (err) { report(err); }
   };
   $("random-real").onclick = () => realPatch().catch(report);
   for (const g of (await call("/api/samples")).samples) {
@@ -425,7 +436,7 @@ async function main() {
   $("exaggeration").oninput = (e) => { setExaggeration(+e.target.value); paint(); };
   $("sun").oninput = (e) => { $("sun-out").textContent = `${e.target.value}°`; view.setSun(+e.target.value); paint(); };
   $("reset-view").onclick = () => view.resetCamera();
-  for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status("units updated"); } catch (e) { report(e); } };
+  for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status(`units updated${id === "pixel-size" ? dropGeoref("pixel size changed") : ""}`); } catch (e) { report(e); } };
 
   $("a-from-canvas").onclick = () => { setSlot("a", canvas.dataURL()); blend(); };
   $("b-from-canvas").onclick = () => { setSlot("b", canvas.dataURL()); blend(); };

@@ -4,6 +4,7 @@ export const state = {
   mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
   slots: { a: null, b: null },
   terrain: null,          // {heights, w, h}
+  georef: null,           // {crs, transform} of a DEM upload's map: exports land where the DEM was
   generation: 0,          // terrains shown so far
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
   editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
