@@ -3,6 +3,7 @@ real uploads, real exporters)."""
 
 import base64
 import io
+from pathlib import Path
 import json
 import zipfile
 
@@ -427,3 +428,16 @@ def test_a_dem_uploads_georef_places_its_export(client, srtm_path, tmp_path):
     bad = client.post("/api/export", json={"map": r.json()["map"], "format": "geotiff",
                                            "georef": {"crs": "not a crs", "transform": [1, 0, 0, 0, -1, 0]}})
     assert bad.status_code == 400 and "not a georeference" in detail(bad)
+
+
+def test_a_photo_is_neither_a_map_nor_a_dem(client):
+    import matplotlib
+    photo = Image.open(Path(matplotlib.get_data_path()) / "sample_data" / "grace_hopper.jpg").convert("RGB")
+    buf = io.BytesIO()
+    photo.resize((640, 480)).save(buf, format="PNG")
+    r = client.post("/api/generate", json={"map": "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()})
+    assert r.status_code in (400, 422) and "does not look like a topographic map" in detail(r)
+    buf = io.BytesIO()
+    photo.save(buf, format="JPEG")
+    r = client.post("/api/map/from-dem?filename=photo.jpg", content=buf.getvalue())
+    assert r.status_code == 400 and "not elevation data" in detail(r)

@@ -42,7 +42,21 @@ def _check_map(m: np.ndarray, size: int) -> None:
 @FUZZ
 @given(arrays(np.uint8, st.tuples(st.integers(8, 48), st.integers(8, 48), st.sampled_from([3, 4]))),
        st.sampled_from([16, 64, 128]))
-def test_any_rgb_array_decodes_to_a_valid_map(arr, size):
+def test_any_rgb_array_decodes_to_a_valid_map_or_is_refused_as_no_map(arr, size):
+    try:
+        topo = load_map(arr)
+    except TerrasketchError as e:          # noise is mostly off the map colours: said so
+        assert "does not look like a topographic map" in str(e)
+        return
+    _check_map(resize_map(topo, size), size)
+
+
+@FUZZ
+@given(arrays(np.uint8, st.tuples(st.integers(8, 48), st.integers(8, 48), st.just(3)),
+              elements=st.sampled_from([0, 63, 127, 191, 255])), st.sampled_from([16, 64, 128]))
+def test_any_array_in_the_map_colours_is_a_map(arr, size):
+    arr[..., 0] = np.where(arr[..., 0] > 127, 255, 0)           # strokes are on or off,
+    arr[..., 2] = np.where((arr[..., 2] > 127) & (arr[..., 0] == 0), 255, 0)   # and apart
     _check_map(resize_map(load_map(arr), size), size)
 
 
@@ -62,7 +76,10 @@ def test_decode_bands_is_total(green):
 def test_wrong_arrays_are_user_errors(arr):
     ok = arr.dtype == np.uint8 and arr.ndim == 3 and arr.shape[2] in (3, 4) and min(arr.shape[:2]) >= 8
     if ok:
-        load_map(arr)
+        try:
+            load_map(arr)
+        except TerrasketchError as e:
+            assert "does not look like a topographic map" in str(e)
     else:
         with pytest.raises(TerrasketchError):
             load_map(arr)

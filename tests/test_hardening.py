@@ -59,6 +59,11 @@ def bad(tmp_path_factory, srtm_path_module):
     (d / "truncated.tif").write_bytes(tif[: len(tif) // 3])
     np.savez(d / "cube.npz", a=np.zeros((4, 4, 4)))
     Image.fromarray(good).save(d / "rgb-as-dem.png")
+    # a real photograph (shipped with matplotlib), at 640x480 as a phone would give it
+    import matplotlib
+    photo = Image.open(Path(matplotlib.get_data_path()) / "sample_data" / "grace_hopper.jpg").convert("RGB")
+    photo.resize((640, 480)).save(d / "photo.jpg", quality=90)
+    photo.save(d / "photo.tif")             # a colour TIFF is no DEM either
     (d / "sidecar.png").write_bytes((d / "good.png").read_bytes())
     # models: empty, broken JSON, truncated weights, config that does not match the weights
     models = d / "models"
@@ -98,10 +103,11 @@ def _fails_cleanly(capsys, argv, out: Path, words: str = ""):
 
 MAPS = [("text.png", "not a readable image"), ("truncated.png", "truncated"),
         ("onepixel.png", "8..4096"), ("gray.png", "RGB"), ("graya.png", "RGB"),
-        ("bomb.png", "pixels")]
+        ("bomb.png", "pixels"), ("photo.jpg", "does not look like a topographic map")]
 DEMS = [("text.tif", "GDAL"), ("truncated.tif", "GDAL"), ("nan.tif", "no valid"),
         ("inf.tif", "no valid"), ("nodata.tif", "no valid"), ("cube.npz", "2-D"),
-        ("rgb-as-dem.png", "16-bit")]
+        ("rgb-as-dem.png", "16-bit"), ("photo.jpg", "8-bit JPEG image, not elevation data"),
+        ("photo.tif", "8-bit colour image, not elevation data")]
 
 
 @pytest.mark.parametrize("name,words", MAPS)
@@ -200,3 +206,12 @@ def test_dataset_commands(bad, tmp_path, capsys, argv, words):
     shutil.copy(bad / "good.png", bad / "squares" / "a.png")
     argv = [a.format(bad=bad, tmp=tmp_path) for a in argv]
     _fails_cleanly(capsys, argv, tmp_path / "out", words)
+
+
+def test_a_jpeg_of_a_map_still_makes_its_terrain(bad, tmp_path):
+    from terrasketch import TerrainPipeline
+    Image.open(bad / "good.png").save(tmp_path / "map.jpg", quality=85)
+    pipe = TerrainPipeline.from_pretrained()
+    png = pipe.generate(bad / "good.png").height
+    jpg = pipe.generate(tmp_path / "map.jpg").height
+    assert np.corrcoef(png.ravel(), jpg.ravel())[0, 1] > 0.99

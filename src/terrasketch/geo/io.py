@@ -104,6 +104,7 @@ def _read_gdal(path: Path, band: int):
                         "are not supported, crop it first (gdal_translate -srcwin)")
                 if not 1 <= band <= src.count:
                     raise TerrasketchError(f"{path} has {src.count} band(s); band {band} does not exist")
+                _refuse_pictures(path, src)
                 arr = src.read(band, masked=True)
                 tr = src.transform if not src.transform.is_identity else None
                 crs = src.crs
@@ -123,6 +124,18 @@ def _read_gdal(path: Path, band: int):
     if px is not None and not all(math.isfinite(v) and v > 0 for v in px):
         px = None
     return elev, valid, tr, crs, px
+
+
+def _refuse_pictures(path: Path, src) -> None:
+    """A photo or a colour picture is not elevation data, whatever GDAL makes of it: JPEGs
+    (lossy, 8-bit) and 8-bit images with colour bands are refused."""
+    from rasterio.enums import ColorInterp
+    colour = {ColorInterp.red, ColorInterp.green, ColorInterp.blue, ColorInterp.palette}
+    if src.driver == "JPEG" or (src.dtypes[0] == "uint8" and colour & set(src.colorinterp)):
+        raise TerrasketchError(f"{path} is an 8-bit {'JPEG' if src.driver == 'JPEG' else 'colour'} image, "
+                               "not elevation data: a DEM is one band of heights (GeoTIFF, .hgt, a "
+                               "16-bit grayscale PNG...). To make terrain from a picture of a map, "
+                               "load it as a map instead")
 
 
 def _read_npz(path, key: str | None, label=None):

@@ -80,6 +80,7 @@ def load_map(source) -> np.ndarray:
             raise TerrasketchError(f"{path} claims too many pixels") from None
         except (OSError, SyntaxError) as e:
             raise TerrasketchError(f"{path} is not a readable image ({e})") from None
+    name = _name(source) if isinstance(source, Image.Image) else "the map "
     if isinstance(source, Image.Image):
         if source.mode not in MAP_MODES:
             raise TerrasketchError(
@@ -91,7 +92,32 @@ def load_map(source) -> np.ndarray:
         raise TerrasketchError(f"a map must be an HxWx3 uint8 RGB image, got {arr.dtype} {arr.shape}")
     if min(arr.shape[:2]) < 8 or max(arr.shape[:2]) > MAX_SIDE:
         raise TerrasketchError(f"a map must be 8..{MAX_SIDE} px a side, got {arr.shape[1]}x{arr.shape[0]}")
-    return np.ascontiguousarray(arr[..., :3])
+    arr = np.ascontiguousarray(arr[..., :3])
+    _refuse_non_maps(arr, name)
+    return arr
+
+
+#: a map's ridges (R) and valleys (B) cover a few per cent of it and rarely the same pixel
+#: (held-out maps: at most 0.07 %, 0.2 % saved as JPEG at quality 15); in photos, most
+#: bright pixels are bright in both
+MAX_RED_AND_BLUE = 0.05
+#: pixels off the map's colours (G off every band level, R or B neither 0 nor 255): none in
+#: a map, at most 30 % in JPEGs of held-out maps at quality 15, 62 % in a photo
+MAX_OFF_PALETTE = 0.5
+
+
+def _refuse_non_maps(arr: np.ndarray, name: str) -> None:
+    """A photo is not a topographic map: refuse what looks like none (a JPEG *of* a map passes)."""
+    r, g, b = (arr[..., i].astype(np.int16) for i in range(3))
+    both = float(np.mean((r > 100) & (b > 100)))
+    levels = np.array([0, 63, 127, 191, 255], np.int16)
+    g_off = np.abs(g[..., None] - levels).min(-1) > 20
+    off = float(np.mean(g_off | ((r > 48) & (r < 207)) | ((b > 48) & (b < 207))))
+    if both > MAX_RED_AND_BLUE or off > MAX_OFF_PALETTE:
+        why = (f"{both:.0%} of its pixels are both red and blue" if both > MAX_RED_AND_BLUE
+               else f"{off:.0%} of its pixels are off the map colours")
+        raise TerrasketchError(f"{name}does not look like a topographic map ({why}; a photo?): a map is "
+                               "elevation bands in green, ridges in red and valleys in blue on black")
 
 
 def _resize_float(a: np.ndarray, h: int, w: int) -> np.ndarray:
