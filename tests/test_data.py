@@ -1,3 +1,4 @@
+import json
 
 import numpy as np
 import pytest
@@ -173,3 +174,28 @@ def test_import_rejects_non_pairs(tmp_path):
     with pytest.raises(TerrasketchError, match="twice as wide"):
         import_pairs(tmp_path / "in", tmp_path / "out", progress=False)
     assert not (tmp_path / "out" / "manifest.json").exists()
+
+
+def test_a_small_dem_gets_smaller_split_blocks_and_every_split(srtm_path, tmp_path, capsys):
+    """One 384 px SRTM window at 64 px: blocks of 6 patches leave val or test empty, so
+    smaller blocks are used, recorded in the manifest; every command on the splits works."""
+    from terrasketch.cli import main
+    assert main(["data", "build", str(srtm_path), "-o", str(tmp_path / "ds"), "--size", "64"]) == 0
+    assert "used blocks of" in capsys.readouterr().out
+    manifest = json.loads((tmp_path / "ds" / "manifest.json").read_text())
+    assert all(manifest["counts"][s] > 0 for s in ("train", "val", "test"))
+    assert manifest["params"]["block_patches"] < 6
+    blocks = {s: {tuple(p["block"]) for p in manifest["patches"] if p["split"] == s} for s in ("train", "val", "test")}
+    assert not (blocks["train"] & blocks["val"]) and not (blocks["train"] & blocks["test"])
+    assert main(["data", "sheet", str(tmp_path / "ds"), "--split", "test", "-o", str(tmp_path / "s.png")]) == 0
+    assert main(["data", "export-pairs", str(tmp_path / "ds"), "--split", "test", "-o", str(tmp_path / "p")]) == 0
+    assert len(list((tmp_path / "p").glob("*.png"))) == manifest["counts"]["test"]
+
+
+def test_export_pairs_of_an_empty_split_is_an_error(srtm_path, tmp_path, capsys):
+    from terrasketch.cli import main
+    assert main(["data", "build", str(srtm_path), "-o", str(tmp_path / "ds"), "--size", "64",
+                 "--val", "0", "--test", "0"]) == 0
+    assert main(["data", "export-pairs", str(tmp_path / "ds"), "--split", "test", "-o", str(tmp_path / "p")]) == 2
+    assert "has no test patches to export" in capsys.readouterr().err
+    assert not (tmp_path / "p").exists()

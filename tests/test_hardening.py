@@ -162,6 +162,18 @@ def test_data_build_of_a_folder_without_usable_dems(bad, tmp_path, capsys):
     _fails_cleanly(capsys, ["data", "build", src, "-o", tmp_path / "ds"], tmp_path / "ds")
 
 
+def test_data_build_of_a_folder_too_small_to_hold_out_by_place(tmp_path, capsys):
+    """Two real DEMs that give 8 patches in two blocks: refused with what to do, nothing
+    written (it used to build 8 train, 0 val, 0 test, and the later commands failed)."""
+    src = tmp_path / "dems"
+    src.mkdir()
+    fixtures = Path(__file__).parent / "fixtures"
+    for name in ("srtm_tamalpais.tif", "globe_karakoram.npz"):
+        shutil.copy(fixtures / name, src / name)
+    _fails_cleanly(capsys, ["data", "build", src, "-o", tmp_path / "ds"], tmp_path / "ds",
+                   "cannot be split into train, val and test by place")
+
+
 def test_a_bad_map_leaves_the_old_output_untouched(bad, tmp_path, capsys):
     out = tmp_path / "t.tif"
     assert main(["generate", str(bad / "good.png"), "-o", str(out)]) == 0

@@ -27,7 +27,7 @@ import hashlib
 import json
 import multiprocessing as mp
 import os
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -97,13 +97,22 @@ class BuildParams:
 
 
 def split_blocks(block_counts: dict[tuple[int, int], int], val: float, test: float,
-                 seed: int) -> dict[tuple[int, int], str]:
-    """Assign whole blocks to splits so that patch counts approach the target shares."""
+                 seed: int, every_split: bool = False) -> dict[tuple[int, int], str]:
+    """Assign whole blocks to splits so that patch counts approach the target shares.
+    ``every_split``: first give each held-out split with a share one of the smallest blocks
+    (a few blocks in all would otherwise all go to training)."""
     targets = {"train": 1 - val - test, "val": val, "test": test}
     blocks = sorted(b for b, n in block_counts.items() if n > 0)
-    order = np.random.default_rng(seed).permutation(len(blocks))
+    order = list(np.random.default_rng(seed).permutation(len(blocks)))
     counts = {s: 0 for s in SPLITS}
     out = {}
+    if every_split:
+        for split in ("test", "val"):
+            if targets[split] > 0 and len(order) > 1:
+                i = min(order, key=lambda j: block_counts[blocks[j]])
+                order.remove(i)
+                out[blocks[i]] = split
+                counts[split] += block_counts[blocks[i]]
     for i in order:
         b = blocks[i]
         total = sum(counts.values()) + block_counts[b]
@@ -186,13 +195,10 @@ def build_dataset(out: str | os.PathLike, sources: list[str] | None = None,
     build_key = dict(format=FORMAT_VERSION, params=params.to_dict(),
                      sources=[[r["sha256"], r["min_relief"]] for r in source_records])
     _check_existing(out, build_key, overwrite)
+    # planned before anything is written: a refused split leaves no folder behind
+    planned, params = _plan_every_split(dems, [r["min_relief"] for r in source_records], params, progress)
     out.mkdir(parents=True, exist_ok=True)
     write_json(out / "build.json", build_key)
-
-    planned = _plan(dems, [r["min_relief"] for r in source_records], params)
-    if not planned:
-        raise TerrasketchError("no patch passed the filters (nodata, sea, too little relief); "
-                               "lower --min-relief or add sources")
     shards = _shards(planned, params.shard_size)
     pending = [(name, items) for name, items in shards.items() if not (out / f"{name}.json").exists()]
     todo = sum(len(items) for _, items in pending)
@@ -247,17 +253,61 @@ def _check_existing(out: Path, build_key: dict, overwrite: bool) -> None:
             f.unlink()
 
 
-def _plan(dems: list[Dem], min_reliefs: list[float], params: BuildParams) -> list[_Planned]:
-    planned = []
+def _plan_every_split(dems: list[Dem], min_reliefs: list[float], params: BuildParams,
+                      progress: bool = False) -> tuple[list[_Planned], BuildParams]:
+    """The patches and their splits, every split that should have patches having some: when
+    the asked block size leaves one empty (a small folder of DEMs: a few blocks, all drawn
+    for training), smaller blocks are tried, down to the smallest that still fits the buffer,
+    and the parameters used are returned (the manifest records them). If even those leave a
+    split empty, the build is refused with what to do."""
+    sizes = [b for b in range(params.block_patches, 0, -1)
+             if b == params.block_patches or not replace(params, block_patches=b).problems()]
+    wanted = [s for s, share in zip(SPLITS, (1 - params.val_fraction - params.test_fraction,
+                                             params.val_fraction, params.test_fraction)) if share > 0]
+    # as asked; smaller blocks; all DEMs' blocks together; one block set aside for each held-out split
+    attempts = ([(False, False, b) for b in sizes] + [(True, False, b) for b in sizes if len(dems) > 1]
+                + [(len(dems) > 1, True, b) for b in sizes])
+    for joint, every, b in attempts:
+        tried = replace(params, block_patches=b)
+        planned = _plan(dems, min_reliefs, tried, joint, every)
+        if not planned:
+            raise TerrasketchError("no patch passed the filters (nodata, sea, too little relief); "
+                                   "lower --min-relief or add sources")
+        counts = {s: sum(1 for p in planned if p.split == s) for s in SPLITS}
+        if all(counts[s] for s in wanted):
+            if (b != params.block_patches or joint or every) and progress:
+                print(f"split blocks of {params.block_patches} patches per DEM left a split empty; used blocks "
+                      f"of {b}{' over all DEMs together' if joint else ''}{', one set aside per held-out split' if every else ''} "
+                      f"({counts['train']} train, "
+                      f"{counts['val']} val, {counts['test']} test)")
+            return planned, tried
+    found = ", ".join(f"{counts[s]} {s}" for s in SPLITS)
+    raise TerrasketchError(
+        f"{len(planned)} usable patches ({found}, with blocks as small as {sizes[-1]} patches) cannot be split "
+        "into train, val and test by place; add DEMs or larger ones, lower --stride or --min-relief, "
+        "or build without held-out splits (--val 0 --test 0)")
+
+
+def _plan(dems: list[Dem], min_reliefs: list[float], params: BuildParams,
+          joint: bool = False, every_split: bool = False) -> list[_Planned]:
+    """Accepted windows and their splits: blocks split per source (each source in every split),
+    or with ``joint`` over all sources' blocks together (for a few small DEMs), ``every_split``
+    as for :func:`split_blocks`."""
+    kept = []
     for si, (dem, min_relief) in enumerate(zip(dems, min_reliefs)):
         windows = block_windows(dem.shape, params.size, params.stride, params.block, params.buffer_px)
-        kept = [w for w in windows if accept(dem.window(w.row, w.col, w.size, w.size), min_relief, params)]
-        per_block: dict[tuple[int, int], int] = {}
-        for w in kept:
-            per_block[w.block] = per_block.get(w.block, 0) + 1
-        assignment = split_blocks(per_block, params.val_fraction, params.test_fraction,
-                                  params.seed + si)
-        planned.extend(_Planned(si, w, assignment[w.block]) for w in kept)
+        kept.extend((si, w) for w in windows
+                    if accept(dem.window(w.row, w.col, w.size, w.size), min_relief, params))
+    groups = [kept] if joint else [[k for k in kept if k[0] == si] for si in range(len(dems))]
+    planned = []
+    for gi, group in enumerate(groups):
+        per_block: dict[tuple, int] = {}
+        for si, w in group:
+            per_block[(si, *w.block)] = per_block.get((si, *w.block), 0) + 1
+        assignment = split_blocks(per_block, params.val_fraction, params.test_fraction, params.seed + gi,
+                                  every_split)
+        planned.extend(_Planned(si, w, assignment[(si, *w.block)]) for si, w in group)
+    planned.sort(key=lambda p: p.source)
     return planned
 
 

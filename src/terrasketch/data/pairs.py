@@ -88,11 +88,18 @@ def import_pairs(src: str | Path, out: str | Path, val: float = 0.1, test: float
     return manifest
 
 
+def _split_counts(store: DatasetStore) -> str:
+    return ", ".join(f"{len(store.records(s))} {s}" for s in SPLITS)
+
+
 def export_pairs(dataset: str | Path, out: str | Path, split: str | None = None,
                  progress: bool = True) -> int:
     store = DatasetStore(dataset)
     out = Path(out)
     splits = [split] if split else list(SPLITS)
+    if not any(store.records(s) for s in splits):
+        raise TerrasketchError(f"{dataset} has no {split + ' ' if split else ''}patches to export"
+                               + (f" (its splits: {_split_counts(store)})" if split else ""))
     n = 0
     for s in splits:
         recs = store.records(s)
