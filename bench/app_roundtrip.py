@@ -22,7 +22,6 @@ import time
 import urllib.request
 
 import numpy as np
-
 from _server import serving
 
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",

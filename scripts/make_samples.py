@@ -53,7 +53,7 @@ def main() -> None:
     for i in order:
         by_source.setdefault(records[i]["source"], []).append(records[i])
     picked = []
-    for src, recs in sorted(by_source.items()):
+    for _src, recs in sorted(by_source.items()):
         k = max(1, round(a.n * len(recs) / len(records)))
         picked += recs[:k]
     picked = picked[: a.n]

@@ -43,6 +43,7 @@ def load(name):
     if name == "tsynthnet" and old.exists():
         # no same-budget TSynthNet run yet: the comparison's 0.1-budget row, RMSE from its MSE
         import csv
+
         from terrasketch.evaluate.metrics import summarise
         rows = list(csv.DictReader(old.open()))
         s = json.loads((ROOT / "compare" / name / "summary.json").read_text())
@@ -62,27 +63,28 @@ def main():
     print("| real terrain (the truth, same rules) | 0 | 0 | 0 | 1 | 1 | "
           f"{fmt(ref['real_ridge_share_one_band'], 3)} | {fmt(ref['real_valley_share_one_band'], 3)} | "
           f"{fmt(ref['real_roughness'], 4)} |")
-    for name, label, s in rows:
+    for _name, label, s in rows:
         m = s["metrics"]
         print(f"| {label} | " + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in MAIN) + " |")
     print("\n| row | " + " | ".join(h for _, h, _ in EXTRA) + " |")
     print("|---|" + "---|" * len(EXTRA))
     print("| real terrain | " + " | ".join(fmt(ref[f"real_{k}"], d) if f"real_{k}" in ref else ""
                                           for k, _, d in EXTRA) + " |")
-    for name, label, s in rows:
+    for _name, label, s in rows:
         m = s["metrics"]
         print(f"| {label} | " + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in EXTRA) + " |")
 
     print("\n### Stage 1: the maps the VAEs decode (z = mu), against the input maps\n")
-    print("| row | pixels in their band | band 1 (lowest) | band 2 | band 3 | band 4 (top) | ridge F1 (2 px) | valley F1 (2 px) |")
+    print("| row | pixels in their band | band 1 (lowest) | band 2 | band 3 | band 4 (top) | ridge F1 (2 px) "
+          "| valley F1 (2 px) |")
     print("|---|---|---|---|---|---|---|---|")
-    for name, label, s in rows:
+    for _name, label, s in rows:
         if "stage1" in s:
             st, m = s["stage1"], s["metrics"]
             print(f"| {label} | {st['band_accuracy']:.4f} | " + " | ".join(f"{x:.4f}" for x in st["per_band_accuracy"])
                   + f" | {fmt(m['s1_ridge_f1'], 3)} | {fmt(m['s1_valley_f1'], 3)} |")
 
-    for name, label, s in rows:
+    for _name, label, s in rows:
         if "variants" not in s:
             continue
         print(f"\n### Variants: {label} (12 test maps, {s['variants'][0].get('variants', 4)} variants each)\n")
@@ -102,17 +104,19 @@ def main():
     if hd:
         cases = list(hd[0][2]["cases"])
         print(f"\n### The hand-drawn protocol ({hd[0][2]['patches']} test maps per case)\n")
-        for key, title, d in (("sketch_f1", "sketch F1", 3), ("obedience", "stroke obedience (mean of ridge and valley, one-band rule)", 3),
+        for key, title, d in (("sketch_f1", "sketch F1", 3),
+                              ("obedience", "stroke obedience (mean of ridge and valley, one-band rule)", 3),
                               ("band_agreement", "band agreement", 3), ("rmse_255", "RMSE 0..255 against the real DEM", 1)):
             print(f"\n{title}:\n\n| row | " + " | ".join(cases) + " |\n|---|" + "---|" * len(cases))
-            for n, label, h in hd:
+            for _n, label, h in hd:
                 print(f"| {label} | " + " | ".join(fmt(h["cases"][c][key], d) if h["cases"][c][key]["n"] else "n/a"
                                                    for c in cases) + " |")
         print("\nSingle strokes on plain fields (a stroke is continuous when >= 90 % of its pixels stand "
               "0.03 above / below their ring):\n")
-        print("| row | ridges continuous | ridge pixels passing | ridge contrast | valleys continuous | valley pixels passing | valley contrast |")
+        print("| row | ridges continuous | ridge pixels passing | ridge contrast | valleys continuous "
+              "| valley pixels passing | valley contrast |")
         print("|---|---|---|---|---|---|---|")
-        for n, label, h in hd:
+        for _n, label, h in hd:
             r, v = h["single_strokes"]["ridge"], h["single_strokes"]["valley"]
             print(f"| {label} | {r['continuous']:.3f} | {r['pixels_passing']:.3f} | {r['mean_contrast']:.4f} | "
                   f"{v['continuous']:.3f} | {v['pixels_passing']:.3f} | {v['mean_contrast']:.4f} |")
@@ -185,15 +189,18 @@ def targets(rows, hd) -> None:
     var = [v for v in s.get("variants", []) if v["temperature"] == 1.0]
     if var:
         v = var[0]
-        check("variants at T = 1: diversity", f"{v['diversity_rmse01']['mean']:.4f}", v["diversity_rmse01"]["mean"] >= 0.05, ">= 0.05")
+        check("variants at T = 1: diversity", f"{v['diversity_rmse01']['mean']:.4f}",
+              v["diversity_rmse01"]["mean"] >= 0.05, ">= 0.05")
         check("variants at T = 1: sketch F1", f"{v['sketch_f1']['mean']:.3f}", v["sketch_f1"]["mean"] >= 0.75, ">= 0.75")
         if "band_agreement" in v:
-            check("variants at T = 1: band agreement", f"{v['band_agreement']['mean']:.3f}", v["band_agreement"]["mean"] >= 0.9, ">= 0.9")
+            check("variants at T = 1: band agreement", f"{v['band_agreement']['mean']:.3f}",
+                  v["band_agreement"]["mean"] >= 0.9, ">= 0.9")
     it = s.get("interpolation")
     if it:
         check("interpolation: largest step / mean step", f"{it['max_over_mean_step']['mean']:.3f}",
               it["max_over_mean_step"]["mean"] <= 1.5, "<= 1.5")
-        check("interpolation: endpoints exact", f"{it['endpoint_max_abs_error']:.1e}", it["endpoint_max_abs_error"] < 1e-4, "< 1e-4")
+        check("interpolation: endpoints exact", f"{it['endpoint_max_abs_error']:.1e}",
+              it["endpoint_max_abs_error"] < 1e-4, "< 1e-4")
         if "midway_stroke_ratio" in it:
             check("interpolation: strokes at g = 0.5 / endpoints' mean", f"{it['midway_stroke_ratio']['mean']:.3f}",
                   it["midway_stroke_ratio"]["mean"] >= 0.5, ">= 0.5")

@@ -3,9 +3,9 @@ real uploads, real exporters)."""
 
 import base64
 import io
-from pathlib import Path
 import json
 import zipfile
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -340,6 +340,7 @@ def test_a_request_whose_client_left_is_dropped_before_the_model(live_server, re
     whose client has disconnected (the page aborts superseded terrain requests) is skipped."""
     import threading
     import time
+
     from terrasketch.sketch.drawing import resize_map
     port = live_server
     big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()
@@ -365,6 +366,7 @@ def test_a_request_whose_client_left_is_dropped_before_the_model(live_server, re
 def test_concurrent_terrain_requests_share_model_calls(live_server, shipped_pipeline, real_maps):
     import threading
     import time
+
     from terrasketch.sketch.drawing import resize_map
     port = live_server
     big = json.dumps({"map": data_url(resize_map(real_maps[1], 1024, 4))}).encode()

@@ -10,8 +10,8 @@ import time
 from pathlib import Path
 
 import numpy as np
-import rasterio
 import pytest
+import rasterio
 from PIL import Image
 
 from terrasketch.app.server import create_app

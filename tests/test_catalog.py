@@ -5,8 +5,7 @@ import time
 
 import pytest
 
-from terrasketch.data.catalog import (catalog, fetch, fetch_source, get_source, load_source,
-                                      local_path, sha256_file)
+from terrasketch.data.catalog import catalog, fetch, fetch_source, get_source, load_source, local_path, sha256_file
 from terrasketch.errors import TerrasketchError
 
 

@@ -167,6 +167,7 @@ def test_web_mercator_pixels_are_measured_on_the_ground(srtm_path, tmp_path):
     assert dem.pixel_size[1] * dem.shape[0] == pytest.approx(src_h, rel=0.02)
     # and a mesh of it is as wide as the ground (it was 1.24x too wide at the projected size)
     import trimesh
+
     from terrasketch.export import export_dem
     export_dem(dem, tmp_path / "merc.obj")
     mesh = trimesh.load(tmp_path / "merc.obj", force="mesh")

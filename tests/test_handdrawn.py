@@ -8,10 +8,15 @@ from scipy import ndimage
 
 from terrasketch.data.augment import AugmentParams, SketchDataset, augment_pair
 from terrasketch.data.store import DatasetStore
-from terrasketch.evaluate.metrics import band_agreement, minmax01
+from terrasketch.evaluate.metrics import minmax01
 from terrasketch.sketch import handdrawn as hd
-from terrasketch.sketch.contour import (band_blur_surface, carve_strokes, carved_surface,
-                                        contour_fraction, contour_surface)
+from terrasketch.sketch.contour import (
+    band_blur_surface,
+    carve_strokes,
+    carved_surface,
+    contour_fraction,
+    contour_surface,
+)
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_index, decode_bands
 
 
@@ -96,7 +101,7 @@ def test_augmented_pairs_are_valid_and_repeatable(tiny_dataset):
     assert all(all(np.array_equal(x, y) for x, y in zip(p, q)) for p, q in zip(a, b))
     weights = {float(w) for _, _, w in a}
     assert 1.0 in weights and len(weights) > 1   # some maps were rebanded
-    for m, d, w in a:
+    for m, d, _ in a:
         bands = decode_bands((m[BAND].numpy() * 255).round().astype(np.uint8))
         assert (bands >= 0).all()
         assert 0 <= float(d.min()) and float(d.max()) <= 1 + 1e-6
@@ -116,8 +121,7 @@ def test_augment_pair_single_stroke_case(real):
 
 
 def test_protocol_cases_and_single_strokes(tiny_spatial, tiny_dataset):
-    from terrasketch.evaluate.handdrawn import (CASES, evaluate_handdrawn, redraw, single_stroke_map,
-                                                stroke_continuity)
+    from terrasketch.evaluate.handdrawn import CASES, evaluate_handdrawn, redraw, single_stroke_map, stroke_continuity
     _, pipe = tiny_spatial
     store = DatasetStore(tiny_dataset)
     topo, elev = store.pair(store.records("test")[0])

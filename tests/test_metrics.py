@@ -6,10 +6,24 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from terrasketch.evaluate import (band_agreement, gaussian_blur5_u8, mae, mae_m, mse_255,
-                                  mse_paper_protocol, patch_metrics, rmse, rmse_m,
-                                  sketch_fidelity, slope_deg, slope_error_deg, ssim,
-                                  stroke_scores, summarise, summarise_table)
+from terrasketch.evaluate import (
+    band_agreement,
+    gaussian_blur5_u8,
+    mae,
+    mae_m,
+    mse_255,
+    mse_paper_protocol,
+    patch_metrics,
+    rmse,
+    rmse_m,
+    sketch_fidelity,
+    slope_deg,
+    slope_error_deg,
+    ssim,
+    stroke_scores,
+    summarise,
+    summarise_table,
+)
 from terrasketch.geo import read_dem
 from terrasketch.sketch import extract_map
 

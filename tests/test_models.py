@@ -11,10 +11,24 @@ from safetensors.torch import load_file
 from torch import nn
 
 from terrasketch.errors import TerrasketchError
-from terrasketch.models import (ConfigError, PatchConfig, PatchDiscriminator, TopoVAE, UNetConfig,
-                                UNetGenerator, VAEConfig, adversarial_loss, gan_step, load_model,
-                                dem_to_signed, read_model_info, save_model, signed_to_dem,
-                                vae_dem_loss, vae_loss)
+from terrasketch.models import (
+    ConfigError,
+    PatchConfig,
+    PatchDiscriminator,
+    TopoVAE,
+    UNetConfig,
+    UNetGenerator,
+    VAEConfig,
+    adversarial_loss,
+    dem_to_signed,
+    gan_step,
+    load_model,
+    read_model_info,
+    save_model,
+    signed_to_dem,
+    vae_dem_loss,
+    vae_loss,
+)
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY
 
 W = 0.125  # toy width: 4..128 VAE channels, ngf 8

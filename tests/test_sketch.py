@@ -4,8 +4,16 @@ from scipy import ndimage
 
 from terrasketch.geo import Dem, read_dem
 from terrasketch.geo.tiling import centre_square, resize_dem
-from terrasketch.sketch import (BAND, RIDGE, VALLEY, band_index, band_levels, decode_bands,
-                                extract_map, ridge_valley_lines)
+from terrasketch.sketch import (
+    BAND,
+    RIDGE,
+    VALLEY,
+    band_index,
+    band_levels,
+    decode_bands,
+    extract_map,
+    ridge_valley_lines,
+)
 
 
 def test_band_levels_follow_the_authors_samples():

@@ -171,7 +171,9 @@ def test_device_option_cpu_path_and_a_missing_gpu(tiny_dataset, tmp_path):
 
 def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
     import json
+
     import numpy as np
+
     from terrasketch.kinds import get_kind
     from terrasketch.train.loop import selected_epoch
     run_dir, _ = tiny_spatial

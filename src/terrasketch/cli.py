@@ -189,7 +189,8 @@ def _parser() -> argparse.ArgumentParser:
     va = sub.add_parser("variants", help="N terrain variants of one map, plus a contact sheet",
                         description="Sample N terrains that all keep the map's bands and strokes "
                         "(z = mu + T*sigma*eps in the latent space): variant-NN.tif GeoTIFFs with "
-                        "previews, and variants.png, a contact sheet. The same map, seed and temperature always give the same terrains.")
+                        "previews, and variants.png, a contact sheet. The same map, seed and temperature "
+                        "always give the same terrains.")
     va.add_argument("map", metavar="MAP", help="topographic map PNG (G bands, R ridges, B valleys)")
     va.add_argument("-n", type=int, default=6, help="number of variants (default 6)")
     va.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write the variants into")
@@ -199,7 +200,8 @@ def _parser() -> argparse.ArgumentParser:
     it = sub.add_parser("interpolate", help="terrains between two maps in latent space",
                         description="Blend two maps of the same size in the latent space "
                         "(z = g*z_a + (1-g)*z_b) and write the terrain of each step (step-NN.tif and a "
-                        "preview) and interpolation.png, all steps side by side. The first and last frames are A's and B's own terrains.")
+                        "preview) and interpolation.png, all steps side by side. The first and last frames "
+                        "are A's and B's own terrains.")
     it.add_argument("map_a", metavar="A", help="topographic map PNG of the first terrain")
     it.add_argument("map_b", metavar="B", help="topographic map PNG of the last terrain (same size as A)")
     it.add_argument("--steps", type=int, default=6, help="frames from A to B inclusive (default 6)")
@@ -393,6 +395,7 @@ def cmd_interpolate(a) -> None:
     if problems:
         raise TerrasketchError("; ".join(problems))
     import numpy as np
+
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     gammas = np.linspace(1.0, 0.0, a.steps)
@@ -546,6 +549,7 @@ def cmd_serve(a) -> None:
         raise TerrasketchError(f"cannot listen on {a.host}:{a.port} ({e.strerror or e}); "
                                "pick another with --port") from None
     import uvicorn
+
     from terrasketch.app.server import create_app
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)

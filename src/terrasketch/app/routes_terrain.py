@@ -13,8 +13,14 @@ from starlette.concurrency import run_in_threadpool
 
 from terrasketch.app.context import AppContext, context, heights
 from terrasketch.app.gate import ClientGone
-from terrasketch.app.schemas import (AnimationRequest, ExportRequest, GenerateAnswer, Terrain, VariantsAnswer,
-                                     VariantsRequest)
+from terrasketch.app.schemas import (
+    AnimationRequest,
+    ExportRequest,
+    GenerateAnswer,
+    Terrain,
+    VariantsAnswer,
+    VariantsRequest,
+)
 from terrasketch.app.uploads import UploadError
 
 router = APIRouter()

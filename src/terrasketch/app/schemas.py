@@ -25,8 +25,10 @@ class Terrain(BaseModel):
 
 class Units(BaseModel):
     min_elevation: float = Field(0.0, ge=-12000, le=9000, allow_inf_nan=False, description="metres at height 0")
-    max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False, description="metres at height 1 (default: min + the model's typical relief)")
-    pixel_size: float | None = Field(None, gt=0, le=1e5, allow_inf_nan=False, description="ground metres per pixel (default: the model's)")
+    max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False,
+                                        description="metres at height 1 (default: min + the model's typical relief)")
+    pixel_size: float | None = Field(None, gt=0, le=1e5, allow_inf_nan=False,
+                                     description="ground metres per pixel (default: the model's)")
 
 
 class ExportRequest(Terrain, Units):

@@ -276,8 +276,9 @@ def _plan_every_split(dems: list[Dem], min_reliefs: list[float], params: BuildPa
         counts = {s: sum(1 for p in planned if p.split == s) for s in SPLITS}
         if all(counts[s] for s in wanted):
             if (b != params.block_patches or joint or every) and progress:
+                how = (" over all DEMs together" if joint else "") + (", one set aside per held-out split" if every else "")
                 print(f"split blocks of {params.block_patches} patches per DEM left a split empty; used blocks "
-                      f"of {b}{' over all DEMs together' if joint else ''}{', one set aside per held-out split' if every else ''} "
+                      f"of {b}{how} "
                       f"({counts['train']} train, "
                       f"{counts['val']} val, {counts['test']} test)")
             return planned, tried

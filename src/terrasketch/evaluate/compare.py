@@ -27,9 +27,9 @@ from terrasketch.atomic import write_bytes, write_json
 from terrasketch.data.store import DatasetStore
 from terrasketch.evaluate.metrics import summarise_table
 from terrasketch.evaluate.run import evaluate_model, write_rows
+from terrasketch.kinds import get_kind
 from terrasketch.render import grid, hillshade, save_png
 from terrasketch.train.checkpoint import load_state
-from terrasketch.kinds import get_kind
 from terrasketch.train.config import TrainConfig, config_from_dict, load_config
 from terrasketch.train.loop import resolve_dataset, run, seed_first_stage
 
@@ -136,8 +136,10 @@ def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: l
 def markdown_table(table: dict) -> str:
     head = ("| row | MSE 0..255 | paper protocol | RMSE m | MAE m | slope err deg | SSIM | sketch F1 "
             "| band agreement | train time |\n|---|---|---|---|---|---|---|---|---|---|\n")
-    fmt = lambda s: f"{s['mean']:.2f} [{s['ci_low']:.2f}, {s['ci_high']:.2f}]"
-    fmt3 = lambda s: f"{s['mean']:.3f} [{s['ci_low']:.3f}, {s['ci_high']:.3f}]"
+    def fmt(s):
+        return f"{s['mean']:.2f} [{s['ci_low']:.2f}, {s['ci_high']:.2f}]"
+    def fmt3(s):
+        return f"{s['mean']:.3f} [{s['ci_low']:.3f}, {s['ci_high']:.3f}]"
     lines = []
     for r in table["rows"]:
         lines.append(f"| {r['label']} | {fmt(r['mse_255'])} | {fmt(r['mse_paper'])} | {fmt(r['rmse_m'])} | "

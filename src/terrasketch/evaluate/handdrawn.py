@@ -35,8 +35,14 @@ from scipy import ndimage
 from tqdm import tqdm
 
 from terrasketch.data.store import DatasetStore
-from terrasketch.evaluate.metrics import (band_agreement, minmax01, ring_difference, sketch_fidelity,
-                                          stroke_obedience, summarise_table)
+from terrasketch.evaluate.metrics import (
+    band_agreement,
+    minmax01,
+    ring_difference,
+    sketch_fidelity,
+    stroke_obedience,
+    summarise_table,
+)
 from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, decode_bands, encode_map
 

@@ -23,9 +23,17 @@ from tqdm import tqdm
 from terrasketch.atomic import write_bytes, write_json
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.evaluate.metrics import (band_agreement, minmax01, patch_metrics,
-                                          reconstruction_scores, roughness, sketch_fidelity,
-                                          stroke_obedience, summarise, summarise_table)
+from terrasketch.evaluate.metrics import (
+    band_agreement,
+    minmax01,
+    patch_metrics,
+    reconstruction_scores,
+    roughness,
+    sketch_fidelity,
+    stroke_obedience,
+    summarise,
+    summarise_table,
+)
 from terrasketch.sketch.encoding import RIDGE, VALLEY
 
 

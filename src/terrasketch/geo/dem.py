@@ -173,7 +173,7 @@ class Dem:
         ``.r16``/``.raw``, ``.obj``, ``.glb``, ``.stl``) or ``fmt``; ``options`` as for
         :func:`terrasketch.export.export_dem` (``unity=True``, ``size=``, ``mesh_step=``...).
         Atomic; returns the paths written (a heightmap's sidecar too)."""
-        from terrasketch.export import export_dem   # export builds on Dem, so not at the top
+        from terrasketch.export import export_dem  # export builds on Dem, so not at the top
         return export_dem(self, path, fmt, **options)
 
     def with_name(self, name: str) -> "Dem":

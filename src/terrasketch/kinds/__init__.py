@@ -12,7 +12,7 @@ from __future__ import annotations
 from terrasketch.errors import TerrasketchError
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig
 from terrasketch.kinds.classical import BandBlur, Contour, ContourStrokes
-from terrasketch.kinds.paper import OnlyVAE, TSynthNet, TwoVAEs, VAECGAN
+from terrasketch.kinds.paper import VAECGAN, OnlyVAE, TSynthNet, TwoVAEs
 from terrasketch.kinds.spatial import SpatialKind
 
 KINDS: dict[str, type[Kind]] = {k.name: k for k in (SpatialKind, VAECGAN, TSynthNet, OnlyVAE, TwoVAEs,

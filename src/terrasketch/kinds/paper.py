@@ -21,9 +21,19 @@ import numpy as np
 import torch
 
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
-from terrasketch.models import (PatchConfig, PatchDiscriminator, TopoVAE, UNetConfig, UNetGenerator,
-                                VAEConfig, dem_to_signed, gan_step, signed_to_dem, vae_dem_loss,
-                                vae_loss)
+from terrasketch.models import (
+    PatchConfig,
+    PatchDiscriminator,
+    TopoVAE,
+    UNetConfig,
+    UNetGenerator,
+    VAEConfig,
+    dem_to_signed,
+    gan_step,
+    signed_to_dem,
+    vae_dem_loss,
+    vae_loss,
+)
 from terrasketch.models.io import unwrap
 from terrasketch.sketch.drawing import resize_map
 

@@ -33,9 +33,15 @@ import torch.nn.functional as F
 from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
-from terrasketch.models.band_generator import (BandGenerator, BandGeneratorConfig, DemEncoder,
-                                               DemEncoderConfig, band_argmax, local_roughness,
-                                               roughness_l1)
+from terrasketch.models.band_generator import (
+    BandGenerator,
+    BandGeneratorConfig,
+    DemEncoder,
+    DemEncoderConfig,
+    band_argmax,
+    local_roughness,
+    roughness_l1,
+)
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import carve_strokes, contour_fraction

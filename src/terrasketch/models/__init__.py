@@ -14,8 +14,14 @@ from terrasketch.models._config import ConfigError
 from terrasketch.models.gan_step import gan_step
 from terrasketch.models.io import ModelInfo, build_model, load_model, read_model_info, save_model
 from terrasketch.models.losses import adversarial_loss, kl_per_image, l1_loss, vae_dem_loss, vae_loss
-from terrasketch.models.pix2pix import (PatchConfig, PatchDiscriminator, UNetConfig, UNetGenerator,
-                                        dem_to_signed, signed_to_dem)
+from terrasketch.models.pix2pix import (
+                                        PatchConfig,
+                                        PatchDiscriminator,
+                                        UNetConfig,
+                                        UNetGenerator,
+                                        dem_to_signed,
+                                        signed_to_dem,
+)
 from terrasketch.models.vae import TopoVAE, VAEConfig
 
 __all__ = [

@@ -6,10 +6,18 @@ import numpy as np
 
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem
-from terrasketch.sketch.encoding import (BAND, CHANNELS, DEFAULT_BANDS, RIDGE, VALLEY,
-                                         band_index, band_levels, decode_bands, encode_map)
+from terrasketch.sketch.encoding import (
+    BAND,
+    CHANNELS,
+    DEFAULT_BANDS,
+    RIDGE,
+    VALLEY,
+    band_index,
+    band_levels,
+    decode_bands,
+    encode_map,
+)
 from terrasketch.sketch.lines import LineParams, ridge_valley_lines
-
 
 #: Smallest DEM a map is made of, pixels a side.
 MIN_SIDE = 8

@@ -3,8 +3,9 @@
 Method, the same for valleys and (on the inverted surface) ridges:
 
 1. ``pyflwdir.from_dem``: priority-flood depression filling (Wang & Liu 2006) and D8 flow
-   directions; flow may leave across the patch edge and into invalid cells (sea, nodata); the transform is passed so that D8 slopes use the
-   true (possibly non-square, geographic) cell sizes.
+   directions; flow may leave across the patch edge and into invalid cells (sea, nodata);
+   the transform is passed so that D8 slopes use the true (possibly non-square,
+   geographic) cell sizes.
 2. Upstream area in cells (flow accumulation).
 3. Centrelines: cells whose upstream area is at least ``accum_fraction`` of the patch's valid
    cells.  A fraction of the patch, not a cell count, so the same terrain gives the same
@@ -62,7 +63,7 @@ def _network(surface: np.ndarray, valid: np.ndarray, transform: Affine, latlon: 
     sink = np.float32(vals.min() - (vals.max() - vals.min()) - 1)
     data = np.full((surface.shape[0] + 2, surface.shape[1] + 2), sink, np.float32)
     data[1:-1, 1:-1] = np.where(valid, surface, sink)
-    import pyflwdir   # here, not at the top: it loads numba (~1 s), and --help should not wait
+    import pyflwdir  # here, not at the top: it loads numba (~1 s), and --help should not wait
     flw = pyflwdir.from_dem(data, nodata=_NODATA, transform=transform @ Affine.translation(-1, -1),
                             latlon=latlon, outlets="edge")
     upa = flw.upstream_area(unit="cell")[1:-1, 1:-1]

@@ -95,7 +95,8 @@ def resolve_device(spec: str | None) -> torch.device:
 def val_picture(batch, n: int = 4) -> np.ndarray:
     maps, recon, gen, dems = batch
     cells, labels = [], []
-    to_img = lambda t: (t.permute(1, 2, 0).clamp(0, 1).numpy() * 255).astype(np.uint8)
+    def to_img(t):
+        return (t.permute(1, 2, 0).clamp(0, 1).numpy() * 255).astype(np.uint8)
     for i in range(min(n, maps.shape[0])):
         row = [to_img(maps[i]), to_img(recon[i]) if recon is not None else np.zeros_like(to_img(maps[i]))]
         row.append(hillshade(gen[i, 0].numpy()) if gen is not None else np.zeros_like(row[0]))
