@@ -490,6 +490,12 @@ def test_the_default_exaggeration_keeps_real_proportions(page, srtm_path):
     page.set_input_files("#load-dem", str(srtm_path))     # 30 m SRTM hills: near true scale
     wait_generation(page, n + 1)
     assert check() <= 2
+    # one range for the slider, the page's automatic choice and the server's hillshades
+    from terrasketch.limits import MAX_EXAGGERATION, MIN_EXAGGERATION
+    assert page.evaluate("window.terrasketch.info.exaggeration_range") == [MIN_EXAGGERATION, MAX_EXAGGERATION]
+    slider = page.locator("#exaggeration")
+    assert (float(slider.get_attribute("min")), float(slider.get_attribute("max"))) == (MIN_EXAGGERATION,
+                                                                                      MAX_EXAGGERATION)
 
 
 @pytest.mark.parametrize("width,height", [(900, 800), (1920, 1080)])

@@ -88,6 +88,7 @@ from terrasketch.atomic import atomic_path
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo.dem import Dem
 from terrasketch.geo.io import geotiff_bytes, sidecar_path, write_geotiff
+from terrasketch.limits import MAX_EXPORT_SIDE as MAX_SIZE
 
 #: Format name -> file suffixes (the first is the default one, and the key :func:`encode` uses).
 FORMATS: dict[str, tuple[str, ...]] = {
@@ -102,8 +103,6 @@ MESHES = ("obj", "glb", "stl")
 HEIGHTMAPS = ("png16", "r16")
 #: The square sizes Unity terrains accept: 2^n + 1.
 UNITY_SIZES = tuple(2 ** n + 1 for n in range(5, 13))
-#: Largest side ``size`` may ask for.
-MAX_SIZE = 16384
 
 
 def format_for(path: str | os.PathLike, fmt: str | None = None) -> str:

@@ -15,6 +15,7 @@ from matplotlib.colors import LightSource
 from PIL import Image, ImageDraw
 
 from terrasketch.atomic import atomic_path
+from terrasketch.limits import MAX_EXAGGERATION, MIN_EXAGGERATION
 
 _LIGHT = LightSource(azdeg=315, altdeg=45)
 
@@ -45,7 +46,7 @@ def hillshade(elevation: np.ndarray, valid: np.ndarray | None = None,
         dx, dy = pixel_size
     if vert_exag is None:
         extent = max(elev.shape) * max(dx, dy)
-        vert_exag = float(np.clip(extent / 6 / span, 1.0, 10.0))
+        vert_exag = float(np.clip(extent / 6 / span, MIN_EXAGGERATION, MAX_EXAGGERATION))
     norm = np.clip((filled - lo) / span, 0, 1)
     if colour:
         rgb = colormaps["terrain"](0.25 + 0.75 * norm)[..., :3]

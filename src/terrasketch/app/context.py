@@ -17,11 +17,10 @@ from PIL import Image
 from terrasketch.app.gate import ModelGate
 from terrasketch.app.schemas import Terrain
 from terrasketch.app.uploads import UploadError, data_url_bytes, map_array, open_png
+from terrasketch.limits import MAX_CANVAS
 from terrasketch.pipeline import TerrainPipeline, TerrainResult
 
 SAMPLES = Path(str(resources.files("terrasketch.app").joinpath("samples.npz")))
-#: Largest canvas the page offers (terrain from overlapping model tiles past the model's size).
-MAX_CANVAS = 2048
 
 
 class Samples:

@@ -94,6 +94,8 @@ class Info(BaseModel):
     max_side: int
     max_variants: int
     max_canvas: int
+    exaggeration_range: list[float] = Field(description="the vertical exaggeration's range; the automatic "
+                                            "choice stays in it too")
 
 
 class Stats(BaseModel):

@@ -32,6 +32,7 @@ from terrasketch.app.routes_terrain import DOWNLOADS
 from terrasketch.app.schemas import MAX_VARIANTS, Info, Stats
 from terrasketch.app.uploads import MAX_BYTES, MAX_SIDE
 from terrasketch.errors import TerrasketchError
+from terrasketch.limits import MAX_EXAGGERATION, MIN_EXAGGERATION
 from terrasketch.pipeline import TerrainPipeline
 from terrasketch.sketch.encoding import band_levels
 
@@ -98,7 +99,8 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                 "latent": p.latent, "typical_relief_m": p.default_relief,
                 "typical_pixel_size_m": p.default_pixel_size, "formats": list(DOWNLOADS),
                 "samples": len(ctx.real), "max_upload_bytes": MAX_BYTES, "max_side": MAX_SIDE,
-                "max_variants": MAX_VARIANTS, "max_canvas": MAX_CANVAS}
+                "max_variants": MAX_VARIANTS, "max_canvas": MAX_CANVAS,
+                "exaggeration_range": [MIN_EXAGGERATION, MAX_EXAGGERATION]}
 
     @app.get("/api/stats", response_model=Stats)
     def stats(request: Request):

@@ -14,12 +14,11 @@ import numpy as np
 from PIL import Image
 
 from terrasketch.errors import TerrasketchError
+from terrasketch.limits import MAX_MAP_SIDE as MAX_SIDE
 from terrasketch.sketch.drawing import load_map
 
 #: Largest upload accepted, bytes.
 MAX_BYTES = 10 * 1024 * 1024
-#: Largest image or raster side accepted, pixels.
-MAX_SIDE = 4096
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

@@ -42,6 +42,7 @@ from rasterio.io import MemoryFile
 from terrasketch.atomic import atomic_path
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo.dem import Dem
+from terrasketch.limits import MAX_RASTER_SIDE as MAX_SIDE
 
 #: File suffixes treated as elevation rasters when a folder is given.
 RASTER_SUFFIXES = (".tif", ".tiff", ".hgt", ".nc", ".asc", ".img", ".dem", ".bil", ".vrt",
@@ -53,8 +54,6 @@ RAW_SUFFIXES = (".r16", ".raw")
 #: GeoTIFF tags holding the ground pixel size (metres) of a raster without a CRS.
 PIXEL_SIZE_TAGS = ("TERRASKETCH_PIXEL_SIZE_X", "TERRASKETCH_PIXEL_SIZE_Y")
 
-#: Largest raster side accepted by the image readers (guards against decompression bombs).
-MAX_SIDE = 65536
 
 
 def read_dem(path: str | os.PathLike, *, key: str | None = None, band: int = 1,

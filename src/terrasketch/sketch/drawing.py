@@ -23,10 +23,10 @@ from scipy import ndimage
 from skimage.morphology import skeletonize
 
 from terrasketch.errors import TerrasketchError
+from terrasketch.limits import MAX_MAP_SIDE as MAX_SIDE
 from terrasketch.sketch.encoding import BAND, DEFAULT_BANDS, RIDGE, VALLEY, band_levels, decode_bands
 from terrasketch.sketch.lines import LineParams, _disc
 
-MAX_SIDE = 4096
 #: PIL modes that can hold a map (palette images convert to RGB losslessly).
 MAP_MODES = ("RGB", "RGBA", "P", "PA")
 

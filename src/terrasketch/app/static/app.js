@@ -26,14 +26,16 @@ function setUnits(min, max, px) {
   autoExaggeration();
 }
 // The vertical exaggeration for the units: true scale (1x) unless the relief is under a
-// twelfth of the terrain's width, then just enough to show it at a twelfth, at most 10x.
-// (Relief forced to a large share of the width, as before, made every plain a mountain range.)
-const MAX_AUTO_EXAGGERATION = 10, SHOWN_RELIEF = 1 / 12;
+// twelfth of the terrain's width, then just enough to show it at a twelfth, within the
+// server's exaggeration range (/api/info). (Relief forced to a large share of the width, as
+// before, made every plain a mountain range.)
+const SHOWN_RELIEF = 1 / 12;
 function autoExaggeration() {
   let u;
   try { u = units(); } catch (_) { return; }
+  const [lo, hi] = state.info.exaggeration_range;
   const extent = u.pixel_size * (canvas ? canvas.size : state.info.size), relief = u.max_elevation - u.min_elevation;
-  setExaggeration(Math.min(MAX_AUTO_EXAGGERATION, Math.max(1, (SHOWN_RELIEF * extent) / relief)));
+  setExaggeration(Math.min(hi, Math.max(lo, (SHOWN_RELIEF * extent) / relief)));
 }
 function setExaggeration(x) {
   $("exaggeration").value = x.toFixed(1);
@@ -330,6 +332,7 @@ async function main() {
   const info = state.info;
   $("model").textContent = `model ${info.model} · ${info.size} px`;
   $("pixel-size").value = +info.typical_pixel_size_m.toPrecision(4);
+  [$("exaggeration").min, $("exaggeration").max] = info.exaggeration_range;
   $("max-elev").value = Math.round(info.typical_relief_m);
   autoExaggeration();
   if (!info.latent) {
