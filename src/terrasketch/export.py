@@ -84,6 +84,7 @@ from typing import NamedTuple
 import numpy as np
 from affine import Affine
 
+from terrasketch.arrays import resize_corners
 from terrasketch.atomic import atomic_path
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo.dem import Dem
@@ -302,14 +303,6 @@ def unity_square(dem: Dem) -> tuple[Dem, dict]:
     return out, notes
 
 
-def _axis(n_in: int, n_out: int):
-    x = np.linspace(0.0, n_in - 1, n_out)
-    i0 = np.minimum(np.floor(x).astype(np.intp), max(n_in - 2, 0))
-    i1 = np.minimum(i0 + 1, n_in - 1)
-    f = (x - i0).astype(np.float32)
-    return i0, i1, f
-
-
 def resample(dem: Dem, height: int, width: int) -> Dem:
     """Bilinear resampling with corners aligned (the outer pixel centres stay in place).
 
@@ -320,15 +313,8 @@ def resample(dem: Dem, height: int, width: int) -> Dem:
         return dem
     if min(h0, w0) < 2:
         raise TerrasketchError(f"cannot resample a {w0}x{h0} DEM; it needs 2 px a side")
-    r0, r1, fr = _axis(h0, height)
-    c0, c1, fc = _axis(w0, width)
-
-    def interp(a):
-        a = a[r0] * (1 - fr)[:, None] + a[r1] * fr[:, None]
-        return a[:, c0] * (1 - fc) + a[:, c1] * fc
-
-    elev = interp(np.where(dem.valid, dem.elevation, np.float32(0)))
-    bad = interp((~dem.valid).astype(np.float32)) > 1e-6
+    elev = resize_corners(np.where(dem.valid, dem.elevation, np.float32(0)), height, width)
+    bad = resize_corners((~dem.valid).astype(np.float32), height, width) > 1e-6
     sx, sy = (w0 - 1) / (width - 1), (h0 - 1) / (height - 1)
     tr = None
     if dem.transform is not None:

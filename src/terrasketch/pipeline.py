@@ -31,13 +31,14 @@ import numpy as np
 import torch
 from affine import Affine
 
+from terrasketch.arrays import resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem, Georef
 from terrasketch.kinds import BUILTIN, get_kind
 from terrasketch.kinds.classical import builtin_info
 from terrasketch.models import load_model
 from terrasketch.models.io import read_pipeline_info
-from terrasketch.sketch.drawing import _resize_float, load_map, resize_map
+from terrasketch.sketch.drawing import load_map, resize_map
 from terrasketch.tiles import TileParams, band_anchor, blend_anchor, generate_tiled
 
 SHIPPED = "spatial-128"
@@ -149,7 +150,7 @@ class TerrainPipeline:
         if self.runtime.fully_convolutional:
             h = h[m:m + shape[0], m:m + shape[1]]
         elif h.shape != tuple(shape):
-            h = _resize_float(h, *shape)
+            h = resize_cells(h, *shape)
         zz = None if z is None else np.asarray(z.cpu()).copy()
         return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
                              self.default_pixel_size)

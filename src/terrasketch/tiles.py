@@ -37,6 +37,7 @@ import numpy as np
 from scipy import sparse
 from scipy.sparse.linalg import spsolve
 
+from terrasketch.arrays import minmax01
 from terrasketch.sketch.encoding import BAND, decode_bands
 
 
@@ -228,9 +229,7 @@ def generate_tiled(topo: np.ndarray, size: int, bands: int,
         progress(total_calls, total_calls)
     g = np.divide(num, den, out=num)   # in place: the output is the only full-size array left
     del den
-    lo, hi = float(g.min()), float(g.max())
-    out = (g - lo) / (hi - lo) if hi > lo else np.zeros_like(g)
-    return out, TileReport(n, (ny, nx), overlap, not keep, a.reshape(ny, nx), b.reshape(ny, nx))
+    return minmax01(g, g.dtype), TileReport(n, (ny, nx), overlap, not keep, a.reshape(ny, nx), b.reshape(ny, nx))
 
 
 def seam_ratio(height: np.ndarray, size: int, overlap: int) -> float:

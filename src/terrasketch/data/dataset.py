@@ -16,6 +16,7 @@ import numpy as np
 import torch
 from torch.utils.data import Dataset
 
+from terrasketch.arrays import minmax01
 from terrasketch.data.build import SPLITS
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
@@ -29,8 +30,8 @@ def dihedral(x: torch.Tensor, k: int) -> torch.Tensor:
 
 
 def normalise(elevation: np.ndarray) -> np.ndarray:
-    lo, hi = float(elevation.min()), float(elevation.max())
-    return ((elevation - lo) / (hi - lo if hi > lo else 1.0)).astype(np.float32)
+    """A patch's heights to 0..1, float32 (the DEM side of a training pair)."""
+    return minmax01(elevation, np.float32)
 
 
 class PairDataset(Dataset):

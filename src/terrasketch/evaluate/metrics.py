@@ -58,6 +58,7 @@ from affine import Affine
 from scipy import ndimage
 from skimage.metrics import structural_similarity
 
+from terrasketch.arrays import minmax01
 from terrasketch.geo import Dem
 from terrasketch.sketch.encoding import BAND, DEFAULT_BANDS, RIDGE, VALLEY, band_index, decode_bands
 from terrasketch.sketch.lines import LineParams, ridge_valley_lines
@@ -98,15 +99,6 @@ def _pixel_xy(pixel_size) -> tuple[float, float]:
         return float(pixel_size), float(pixel_size)
     px, py = pixel_size
     return float(px), float(py)
-
-
-def minmax01(x) -> np.ndarray:
-    """Per-patch min-max normalisation to 0..1 in float64; a constant patch gives zeros."""
-    a = np.asarray(x, dtype=np.float64)
-    lo, hi = a.min(), a.max()
-    if hi > lo:
-        return (a - lo) / (hi - lo)
-    return np.zeros_like(a)
 
 
 # ----------------------------------------------------------------------------- 0..255 MSEs

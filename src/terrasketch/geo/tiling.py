@@ -12,8 +12,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from PIL import Image
 
+from terrasketch.arrays import resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo.dem import Dem, Georef
 
@@ -61,12 +61,8 @@ def resize_dem(dem: Dem, height: int, width: int) -> Dem:
     """
     if dem.shape == (height, width):
         return dem
-    fill = np.where(dem.valid, dem.elevation, 0).astype(np.float32)
-    shrinking = height <= dem.shape[0] and width <= dem.shape[1]
-    method = Image.Resampling.BOX if shrinking else Image.Resampling.BILINEAR
-    elev = np.asarray(Image.fromarray(fill, mode="F").resize((width, height), method))
-    inval = np.asarray(Image.fromarray((~dem.valid).astype(np.float32), mode="F")
-                       .resize((width, height), method)) > 1e-6
+    elev = resize_cells(np.where(dem.valid, dem.elevation, 0), height, width)
+    inval = resize_cells((~dem.valid).astype(np.float32), height, width) > 1e-6
     tr = None
     if dem.transform is not None:
         from affine import Affine

@@ -23,6 +23,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from terrasketch.arrays import minmax01
 from terrasketch.errors import TerrasketchError
 
 
@@ -141,9 +142,7 @@ class Runtime:
     def finish(self, height: np.ndarray, recon: np.ndarray | None, blended: bool = False) -> np.ndarray:
         """A cropped terrain to exactly 0..1 (float32): min-max normalisation by default.
         ``blended``: an interpolation frame between its endpoints."""
-        h = np.asarray(height, np.float64)
-        lo, hi = float(h.min()), float(h.max())
-        return ((h - lo) / (hi - lo) if hi > lo else np.zeros_like(h)).astype(np.float32)
+        return minmax01(height, np.float32)
 
     def tensor(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
         """Maps as a ``N x 3 x H x W`` float tensor in 0..1 on the model's device."""

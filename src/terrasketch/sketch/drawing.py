@@ -22,6 +22,7 @@ from PIL import Image
 from scipy import ndimage
 from skimage.morphology import skeletonize
 
+from terrasketch.arrays import resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.limits import MAX_MAP_SIDE as MAX_SIDE
 from terrasketch.sketch.encoding import BAND, DEFAULT_BANDS, RIDGE, VALLEY, band_levels, decode_bands
@@ -120,12 +121,6 @@ def _refuse_non_maps(arr: np.ndarray, name: str) -> None:
                                "elevation bands in green, ridges in red and valleys in blue on black")
 
 
-def _resize_float(a: np.ndarray, h: int, w: int) -> np.ndarray:
-    shrinking = h <= a.shape[0] and w <= a.shape[1]
-    method = Image.Resampling.BOX if shrinking else Image.Resampling.BILINEAR
-    return np.asarray(Image.fromarray(a.astype(np.float32), mode="F").resize((w, h), method))
-
-
 def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAULT_BANDS,
                params: LineParams = LineParams(), stroke_width: int | None = None) -> np.ndarray:
     """The map at ``size x size`` (or ``(rows, cols)``), bands snapped to their levels,
@@ -134,7 +129,7 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
     h, w = topo.shape[:2]
     oh, ow = (size, size) if isinstance(size, int) else size
     out = np.zeros((oh, ow, 3), np.uint8)
-    g = topo[..., BAND] if (oh, ow) == (h, w) else np.clip(np.round(_resize_float(topo[..., BAND], oh, ow)), 0, 255)
+    g = topo[..., BAND] if (oh, ow) == (h, w) else np.clip(np.round(resize_cells(topo[..., BAND], oh, ow)), 0, 255)
     idx = decode_bands(g.astype(np.uint8), bands)
     levels = band_levels(bands)
     out[..., BAND] = np.where(idx >= 0, levels[np.maximum(idx, 0)], 0)
@@ -144,7 +139,7 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
         if not stroke.any():
             continue
         if (h, w) != (oh, ow):
-            stroke = _resize_float(stroke, oh, ow) > 0.0
+            stroke = resize_cells(stroke, oh, ow) > 0.0
         centre = skeletonize(stroke)
         if width > 1:
             centre = ndimage.binary_dilation(centre, _disc(width))

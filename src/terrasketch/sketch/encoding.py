@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from terrasketch.arrays import minmax01
+
 #: Channel order of a topographic map, R, G, B.
 CHANNELS = ("ridges", "bands", "valleys")
 RIDGE, BAND, VALLEY = 0, 1, 2
@@ -31,9 +33,7 @@ def band_index(elevation: np.ndarray, valid: np.ndarray, k: int = DEFAULT_BANDS)
     out = np.full(elevation.shape, -1, dtype=np.int8)
     if not valid.any():
         return out
-    vals = elevation[valid].astype(np.float64)
-    lo, hi = vals.min(), vals.max()
-    norm = (vals - lo) / (hi - lo) if hi > lo else np.zeros_like(vals)
+    norm = minmax01(elevation[valid])
     out[valid] = np.minimum((norm * k).astype(np.int64), k - 1)
     return out
 

@@ -1,0 +1,50 @@
+"""Array operations every layer shares, each in one place: min-max normalisation and the two
+ways of resampling a grid.
+
+*Cells* (:func:`resize_cells`): each value is the mean over a pixel's area, as in a raster
+or a map; shrinking averages whole areas (box filter), growing is bilinear between pixel
+centres (PIL's conventions). Extraction, map resizing and DEM patches use it.
+
+*Corners* (:func:`resize_corners`): each value sits on a grid point, as in a heightmap or a
+mesh; the outer points stay where they are (bilinear, corners aligned), so the grid's
+extent is kept and its spacing changes. Exports use it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from PIL import Image
+
+
+def minmax01(x, dtype=np.float64) -> np.ndarray:
+    """``x`` scaled to exactly 0..1 (computed in float64, returned as ``dtype``); a constant
+    array gives zeros."""
+    a = np.asarray(x, dtype=np.float64)
+    lo, hi = (float(a.min()), float(a.max())) if a.size else (0.0, 0.0)
+    out = (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
+    return out.astype(dtype, copy=False)
+
+
+def resize_cells(a: np.ndarray, height: int, width: int) -> np.ndarray:
+    """A float32 array resampled as pixel areas: box-averaged when shrinking, bilinear when
+    growing (either axis growing counts as growing)."""
+    shrinking = height <= a.shape[0] and width <= a.shape[1]
+    method = Image.Resampling.BOX if shrinking else Image.Resampling.BILINEAR
+    return np.asarray(Image.fromarray(np.asarray(a, np.float32), mode="F").resize((width, height), method))
+
+
+def corner_axis(n_in: int, n_out: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For corner-aligned bilinear resampling of one axis: the lower and upper source index of
+    each output point and the weight of the upper one."""
+    x = np.linspace(0.0, n_in - 1, n_out)
+    i0 = np.minimum(np.floor(x).astype(np.intp), max(n_in - 2, 0))
+    i1 = np.minimum(i0 + 1, n_in - 1)
+    return i0, i1, (x - i0).astype(np.float32)
+
+
+def resize_corners(a: np.ndarray, height: int, width: int) -> np.ndarray:
+    """``a`` resampled as grid points: bilinear with the corners aligned (see the module)."""
+    r0, r1, fr = corner_axis(a.shape[0], height)
+    c0, c1, fc = corner_axis(a.shape[1], width)
+    a = a[r0] * (1 - fr)[:, None] + a[r1] * fr[:, None]
+    return a[:, c0] * (1 - fc) + a[:, c1] * fc
