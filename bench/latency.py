@@ -20,7 +20,7 @@ import torch
 
 from terrasketch import TerrainPipeline
 from terrasketch.geo import read_dem
-from terrasketch.geo.tiling import centre_square, resize_dem
+from terrasketch.geo.windows import centre_square, resize_dem
 from terrasketch.models import TopoVAE, UNetConfig, UNetGenerator, VAEConfig
 from terrasketch.sketch import extract_map
 

@@ -26,10 +26,10 @@ import numpy as np
 
 from terrasketch.data.catalog import resolve_dem
 from terrasketch.geo import Dem
+from terrasketch.mosaic import TileParams, seam_ratio
 from terrasketch.pipeline import TerrainPipeline
 from terrasketch.render import hillshade, save_png, side_by_side
 from terrasketch.sketch import extract_map
-from terrasketch.tiles import TileParams, seam_ratio
 
 
 def naive(pipe: TerrainPipeline, topo: np.ndarray) -> np.ndarray:

@@ -271,7 +271,7 @@ def test_large_canvas_is_tiled(page):
     wait_generation(page, n + 1, timeout=30000)
     h = terrain(page)
     assert h.shape == (512, 512)
-    from terrasketch.tiles import seam_ratio
+    from terrasketch.mosaic import seam_ratio
     assert seam_ratio(h, 128, 64) < 1.3
     shot(page, "10-large-canvas")
 

@@ -12,7 +12,7 @@ from terrasketch.data.dataset import PairDataset, dihedral
 from terrasketch.data.pairs import export_pairs, group_key, import_pairs
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.geo.tiling import block_windows
+from terrasketch.geo.windows import block_windows
 from terrasketch.sketch.pairs import read_pair, write_pair
 
 SMALL = BuildParams(size=64, stride=32, block_patches=2, buffer=16, min_relief=50,

@@ -10,7 +10,7 @@ from PIL import Image
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem, ground_pixel_size, read_dem, write_geotiff
 from terrasketch.geo.dem import metres_per_degree
-from terrasketch.geo.tiling import centre_square, resize_dem
+from terrasketch.geo.windows import centre_square, resize_dem
 
 
 def test_geotiff_fixture_reads_as_float32_metres_with_mask(srtm_path):
@@ -206,7 +206,7 @@ def test_srtm_hgt_tile_reads_georeferenced_with_voids_masked(srtm_path, tmp_path
 
 def test_georef_over_a_dem_follows_how_maps_are_made_from_it(srtm_path):
     from terrasketch.geo import Georef
-    from terrasketch.geo.tiling import centre_square, georef_over, resize_dem
+    from terrasketch.geo.windows import centre_square, georef_over, resize_dem
     dem = read_dem(srtm_path).window(0, 0, 384, 300)          # not square
     # a square map of it is its centred square, as `extract --size` and the app make it
     g = georef_over(dem, (128, 128))

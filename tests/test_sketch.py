@@ -3,7 +3,7 @@ import pytest
 from scipy import ndimage
 
 from terrasketch.geo import Dem, read_dem
-from terrasketch.geo.tiling import centre_square, resize_dem
+from terrasketch.geo.windows import centre_square, resize_dem
 from terrasketch.sketch import (
     BAND,
     RIDGE,

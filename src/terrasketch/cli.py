@@ -362,7 +362,7 @@ def _placement(map_path, shape, like, a):
     extracted from (unless ``--pixel-size`` asks for a local grid), else nowhere (None)."""
     from terrasketch.sketch.drawing import map_georef
     if like is not None:
-        from terrasketch.geo.tiling import georef_over
+        from terrasketch.geo.windows import georef_over
         return georef_over(like, shape)
     return None if a.pixel_size is not None else map_georef(map_path)
 
@@ -452,7 +452,7 @@ def cmd_extract(a) -> None:
     if problems:
         raise TerrasketchError("; ".join(problems))
     from terrasketch.data.catalog import resolve_dem
-    from terrasketch.geo.tiling import centre_square, resize_dem
+    from terrasketch.geo.windows import centre_square, resize_dem
     from terrasketch.render import hillshade, save_png, side_by_side
     from terrasketch.sketch import extract_map
 

@@ -16,7 +16,7 @@ equals ``generate(map, seed=s, temperature=T)`` bit for bit, at any map size.
 The model's kind (:mod:`terrasketch.kinds`) supplies the networks behind this; the pipeline
 is the same for all of them. Fully convolutional kinds (the default) run any map in one
 pass at its own scale; patch kinds (the paper's) resize maps up to one patch and tile
-larger ones (:mod:`terrasketch.tiles`). Every terrain comes back spanning exactly 0..1
+larger ones (:mod:`terrasketch.mosaic`). Every terrain comes back spanning exactly 0..1
 (the kind's ``finish``), so ``to_dem`` / ``metres`` give exactly the elevation range asked for.
 """
 
@@ -38,8 +38,8 @@ from terrasketch.kinds import BUILTIN, get_kind
 from terrasketch.kinds.classical import builtin_info
 from terrasketch.models import load_model
 from terrasketch.models.io import read_pipeline_info
+from terrasketch.mosaic import TileParams, band_anchor, blend_anchor, generate_tiled
 from terrasketch.sketch.drawing import load_map, resize_map
-from terrasketch.tiles import TileParams, band_anchor, blend_anchor, generate_tiled
 
 SHIPPED = "spatial-128"
 
@@ -209,7 +209,7 @@ class TerrainPipeline:
 
         One-pass models take any map at its own scale. For patch models, maps larger than
         the patch (and at least a patch on each side) are made from overlapping tiles,
-        aligned and blended into one seamless DEM (:mod:`terrasketch.tiles`);
+        aligned and blended into one seamless DEM (:mod:`terrasketch.mosaic`);
         ``tiled=False`` instead resizes the whole map to one patch. ``progress(done,
         total)`` is called as tiles finish.
         """

@@ -51,7 +51,7 @@ async def map_from_dem(request: Request,
     """The topographic map of an uploaded DEM file (the body): GeoTIFF or another GDAL
     raster, .npz, 16-bit PNG.  Its centre square is resampled to ``size`` px."""
     from terrasketch.geo import read_dem_bytes
-    from terrasketch.geo.tiling import centre_square, resize_dem
+    from terrasketch.geo.windows import centre_square, resize_dem
     from terrasketch.sketch import extract_map
     n = ctx.canvas_size(size)
     data = await body(request, "DEM file")

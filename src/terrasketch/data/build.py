@@ -3,7 +3,7 @@
 Steps (``terrasketch data build``):
 
 1. Sources: catalogue names or the user's files/folders, read as :class:`~terrasketch.geo.Dem`.
-2. Candidate windows inside spatial blocks (:func:`terrasketch.geo.tiling.block_windows`).
+2. Candidate windows inside spatial blocks (:func:`terrasketch.geo.windows.block_windows`).
 3. Rejected: any invalid pixel (nodata, sea), relief under ``min_relief`` metres (by default
    the catalogue's value per packaged source, since the right threshold depends on how much
    ground a patch spans: 500 m for GLOBE's ~120 km patches, 150 m for SRTM's ~4 km ones;
@@ -37,7 +37,7 @@ from terrasketch.atomic import sha256_file, write_json, write_npy
 from terrasketch.data.catalog import expand_specs, fetch, get_source, is_packaged, resolve_dem
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem
-from terrasketch.geo.tiling import PatchWindow, block_windows
+from terrasketch.geo.windows import PatchWindow, block_windows
 from terrasketch.sketch import DEFAULT_BANDS, LineParams, extract_map
 
 SPLITS = ("train", "val", "test")

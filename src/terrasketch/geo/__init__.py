@@ -1,4 +1,5 @@
-"""Elevation rasters in and out: the :class:`Dem` value type, readers, writers, tiling.
+"""Elevation rasters in and out: the :class:`Dem` value type, readers, writers, and patch
+windows (windows in spatial blocks, crops, resampling).
 
 This package is the only place that imports rasterio.
 """

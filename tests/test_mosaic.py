@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from terrasketch.geo import read_dem
+from terrasketch.mosaic import TileParams, generate_tiled, positions, ramp, seam_ratio
 from terrasketch.sketch import extract_map
 from terrasketch.sketch.encoding import band_levels
-from terrasketch.tiles import TileParams, generate_tiled, positions, ramp, seam_ratio
 
 
 def test_positions_cover_and_ramps_sum_to_one():
