@@ -39,15 +39,18 @@ def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
 
 
 def write_bytes(target: str | os.PathLike, data: bytes) -> None:
+    """Write ``data`` to ``target`` atomically (temporary file, then rename)."""
     with atomic_path(target) as tmp:
         tmp.write_bytes(data)
 
 
 def write_json(target: str | os.PathLike, obj) -> None:
+    """Write ``obj`` as indented JSON to ``target`` atomically."""
     write_bytes(target, (json.dumps(obj, indent=1, sort_keys=False) + "\n").encode())
 
 
 def write_npy(target: str | os.PathLike, array: np.ndarray) -> None:
+    """Write ``array`` as ``.npy`` to ``target`` atomically."""
     with atomic_path(target) as tmp:
         with open(tmp, "wb") as f:
             np.save(f, array)

@@ -247,6 +247,8 @@ SHOWN = ("rmse_255", "mse_255", "mse_paper", "rmse_m", "slope_err_deg", "ssim", 
 
 
 def cmd_evaluate(a) -> None:
+    """``terrasketch evaluate``: score a model or a classical surface on a split (and the hand-
+    drawn protocol), or run the paper's comparison."""
     problems = []
     if a.budget <= 0:
         problems.append("--budget must be positive")
@@ -326,6 +328,8 @@ def _tile_bar(name: str):
 
 
 def cmd_generate(a) -> None:
+    """``terrasketch generate``: terrain (GeoTIFF + hillshade) of each map, placed where the map
+    says or ``--like`` puts it."""
     problems = []
     _check_units(a, problems)
     if a.temperature < 0:
@@ -368,6 +372,7 @@ def _placement(map_path, shape, like, a):
 
 
 def cmd_variants(a) -> None:
+    """``terrasketch variants``: N sampled terrains of one map and their contact sheet."""
     problems = []
     _check_units(a, problems)
     if a.n < 1 or a.n > 64:
@@ -388,6 +393,7 @@ def cmd_variants(a) -> None:
 
 
 def cmd_interpolate(a) -> None:
+    """``terrasketch interpolate``: the terrains between two maps in latent space, and their strip."""
     problems = []
     _check_units(a, problems)
     if not 2 <= a.steps <= 64:
@@ -408,6 +414,8 @@ def cmd_interpolate(a) -> None:
 
 
 def cmd_train(a) -> None:
+    """``terrasketch train``: train a config's stages into a run folder (resumable, DDP under
+    torchrun)."""
     from terrasketch.train import load_config, run
     cfg = load_config(a.config)
     if a.dataset:
@@ -441,6 +449,8 @@ def _need_png(path: str, what: str, problems: list[str]) -> None:
 
 
 def cmd_extract(a) -> None:
+    """``terrasketch extract``: the topographic map of a DEM (window, size), with where it lies in
+    its PNG."""
     problems = []
     _need_png(a.output, "--output", problems)
     if a.preview:
@@ -480,6 +490,8 @@ def cmd_extract(a) -> None:
 
 
 def cmd_export(a) -> None:
+    """``terrasketch export``: a DEM in another format (GeoTIFF, heightmaps, meshes), options
+    checked first."""
     from terrasketch import export
     options = {k: v for k, v in (("unity", a.unity or None), ("size", a.size), ("mesh_step", a.mesh_step),
                                  ("max_triangles", a.max_triangles), ("max_error", a.max_error),
@@ -503,6 +515,8 @@ def cmd_export(a) -> None:
 
 
 def cmd_data(a) -> None:
+    """``terrasketch data``: the catalogue, fetching, dataset builds, pair import/export, contact
+    sheets."""
     from terrasketch.data import catalog as cat
     if a.data_command == "list":
         for name, s in cat.catalog().items():
@@ -539,6 +553,8 @@ def cmd_data(a) -> None:
 
 
 def cmd_serve(a) -> None:
+    """``terrasketch serve``: the authoring app on a model, on 127.0.0.1 unless ``--host`` says
+    otherwise."""
     import socket
     if not 0 < a.port < 65536:
         raise TerrasketchError(f"--port {a.port}: give a port in 1..65535")
@@ -570,6 +586,7 @@ COMMANDS = {"serve": cmd_serve, "extract": cmd_extract, "data": cmd_data, "train
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; user mistakes print one line and return 2."""
     args = _parser().parse_args(argv)
     try:
         COMMANDS[args.command](args)

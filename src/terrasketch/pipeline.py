@@ -45,6 +45,7 @@ SHIPPED = "spatial-128"
 
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:
+    """The folder of a model that ships with the package (default: the default model)."""
     return Path(str(resources.files("terrasketch").joinpath("weights", name)))
 
 
@@ -59,7 +60,8 @@ class TerrainResult:
     default_pixel_size: float   # ground metres per pixel unless told otherwise
 
     def metres(self, min_elevation: float = 0.0, max_elevation: float | None = None) -> np.ndarray:
-        """Heights in metres: ``min_elevation`` at the lowest point, ``max_elevation`` at the highest."""
+        """Heights in metres: ``min_elevation`` at the lowest point, ``max_elevation`` at the
+        highest."""
         top = min_elevation + self.default_relief if max_elevation is None else max_elevation
         if top <= min_elevation:
             raise TerrasketchError(f"the maximum elevation ({top}) must be above the minimum "
@@ -94,7 +96,8 @@ def _check_temperature(temperature: float) -> None:
 
 
 class TerrainPipeline:
-    """A loaded model: ``generate``, ``samples``, ``variants``, ``interpolate``, ``encode``, ``decode``."""
+    """A loaded model: ``generate``, ``samples``, ``variants``, ``interpolate``, ``encode``,
+    ``decode``."""
 
     def __init__(self, runtime, info: dict, folder: Path | None = None):
         self.runtime = runtime

@@ -59,6 +59,7 @@ def hillshade(elevation: np.ndarray, valid: np.ndarray | None = None,
 
 
 def side_by_side(images: list[np.ndarray], gap: int = 4) -> np.ndarray:
+    """RGB images in a row, top-aligned, with white gaps."""
     h = max(im.shape[0] for im in images)
     parts = []
     for i, im in enumerate(images):

@@ -56,6 +56,7 @@ class AppContext:
         return self.pipe.generate(a, seed=t.seed, temperature=t.temperature)
 
     def canvas_size(self, size: int | None) -> int:
+        """A canvas size asked for (None: the model's patch), checked against the app's range."""
         if size is None:
             return self.pipe.size
         if not self.pipe.size <= size <= MAX_CANVAS:
@@ -69,12 +70,14 @@ def context(request: Request) -> AppContext:
 
 
 def png_data_url(arr: np.ndarray) -> str:
+    """An image array as a ``data:image/png;base64,...`` URL (how maps travel to the page)."""
     buf = io.BytesIO()
     Image.fromarray(arr).save(buf, format="PNG")
     return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
 
 
 def heights(result: TerrainResult) -> dict:
+    """A terrain's 0..1 heights for the page: width, height and little-endian float32 rows, base64."""
     h = np.ascontiguousarray(result.height, dtype="<f4")
     return {"width": int(h.shape[1]), "height": int(h.shape[0]),
             "data": base64.b64encode(h.tobytes()).decode()}

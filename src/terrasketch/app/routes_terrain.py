@@ -65,6 +65,8 @@ async def export(x: ExportRequest, request: Request, ctx: AppContext = Depends(c
 
 
 def export_file(ctx: AppContext, x: ExportRequest) -> Response:
+    """The file of an export request: the terrain in metres, placed by its georef if it has one, in
+    the asked format; a heightmap's sidecar rides in a header."""
     from terrasketch.export import encode
     georef = None
     if x.georef is not None:
@@ -100,6 +102,8 @@ async def animation(x: AnimationRequest, request: Request, ctx: AppContext = Dep
 
 
 def animation_file(ctx: AppContext, x: AnimationRequest, stop: threading.Event) -> Response:
+    """An interpolation animation (GIF, or a ZIP of PNG frames), stopped between frames when
+    ``stop`` is set (the client left)."""
     from terrasketch.render import animation_bytes, animation_frames
     a, b = ctx.the_map(x.map), ctx.the_map(x.map_b, "map_b")
     gammas = np.linspace(1.0, 0.0, x.frames)

@@ -50,6 +50,8 @@ def _one_line(e: RequestValidationError) -> str:
 
 
 def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None = None) -> FastAPI:
+    """The FastAPI app over a pipeline (default: the shipped model) and the real patches it offers:
+    the page, ``/docs``, and the routers of ``routes_terrain`` and ``routes_maps``."""
     pipe = pipeline or TerrainPipeline.from_pretrained()
     app = FastAPI(title="terrasketch", version=__version__, docs_url=None, redoc_url=None,
                   description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "

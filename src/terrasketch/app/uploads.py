@@ -32,6 +32,7 @@ class UploadError(TerrasketchError):
 
 
 def check_size(data: bytes, what: str) -> None:
+    """Refuse an empty upload (400) or one over :data:`MAX_BYTES` (413)."""
     if len(data) == 0:
         raise UploadError(f"the {what} is empty", 400)
     if len(data) > MAX_BYTES:

@@ -48,6 +48,8 @@ DEFAULT_MIN_RELIEF = 150.0
 
 @dataclass(frozen=True)
 class BuildParams:
+    """How a dataset is built: patch size and stride, bands, filters, split blocks and shares,
+    seed, shard size, line extraction."""
     size: int = 128
     stride: int = 64
     bands: int = DEFAULT_BANDS
@@ -63,13 +65,18 @@ class BuildParams:
 
     @property
     def block(self) -> int:
+        """The side of a split block, in pixels."""
         return self.block_patches * self.size
 
     @property
     def buffer_px(self) -> int:
+        """Pixels dropped around each block, so no held-out patch touches a training one (default:
+        a quarter patch)."""
         return self.size // 4 if self.buffer is None else self.buffer
 
     def problems(self) -> list[str]:
+        """Everything wrong with these parameters, as the CLI's options name them (empty when
+        usable)."""
         out = []
         if self.size not in (64, 128, 256, 512):
             out.append(f"--size must be 64, 128, 256 or 512 (got {self.size})")
@@ -91,6 +98,7 @@ class BuildParams:
         return out
 
     def to_dict(self) -> dict:
+        """The parameters as JSON-ready values, the buffer resolved (for the manifest)."""
         d = asdict(self)
         d["buffer"] = self.buffer_px
         return d
@@ -125,6 +133,8 @@ def split_blocks(block_counts: dict[tuple[int, int], int], val: float, test: flo
 
 
 def source_min_relief(spec: str, params: BuildParams) -> float:
+    """The relief (m) a patch of ``spec`` needs: the option, else the packaged source's own, else
+    the default."""
     if params.min_relief is not None:
         return params.min_relief
     if is_packaged(spec):
@@ -133,6 +143,8 @@ def source_min_relief(spec: str, params: BuildParams) -> float:
 
 
 def accept(patch: Dem, min_relief: float, params: BuildParams) -> bool:
+    """Whether a candidate patch is kept: no invalid cells, at least ``min_relief`` metres of
+    relief, at most ``max_flat_fraction`` of its pixels at its minimum (flat sea or lakes)."""
     if not patch.valid.all():
         return False
     e = patch.elevation

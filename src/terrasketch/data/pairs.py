@@ -26,6 +26,8 @@ DEFAULT_GROUP_REGEX = r"^(.*?)(?:[_-](?:rot\d*|r\d|flip\w*|[hv]flip|mirror\w*|au
 
 
 def group_key(stem: str, regex: str = DEFAULT_GROUP_REGEX) -> str:
+    """The group of a pair file's stem (augmented copies of one terrain share it): ``regex``'s
+    first group, else the stem."""
     m = re.match(regex, stem)
     return m.group(1) if m and m.group(1) else stem
 
@@ -33,6 +35,8 @@ def group_key(stem: str, regex: str = DEFAULT_GROUP_REGEX) -> str:
 def import_pairs(src: str | Path, out: str | Path, val: float = 0.1, test: float = 0.1,
                  seed: int = 0, group_regex: str = DEFAULT_GROUP_REGEX,
                  progress: bool = True) -> dict:
+    """A folder of aligned-pair PNGs (map left, DEM right) as a dataset in ``out``, split by group;
+    returns the manifest."""
     src, out = Path(src), Path(out)
     if not src.is_dir():
         raise TerrasketchError(f"{src} is not a folder of aligned-pair PNGs")
@@ -94,6 +98,8 @@ def _split_counts(store: DatasetStore) -> str:
 
 def export_pairs(dataset: str | Path, out: str | Path, split: str | None = None,
                  progress: bool = True) -> int:
+    """A dataset's patches (one split, or all) as aligned-pair PNGs in ``out``; returns how many
+    were written."""
     store = DatasetStore(dataset)
     out = Path(out)
     splits = [split] if split else list(SPLITS)

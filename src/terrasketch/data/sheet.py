@@ -13,6 +13,7 @@ from terrasketch.render import grid, hillshade, save_png, side_by_side
 
 def contact_sheet(dataset: str | Path, out: str | Path, split: str = "train", n: int = 16,
                   seed: int = 0, columns: int = 4) -> Path:
+    """A PNG of ``n`` random (map, hillshade) pairs of a dataset's split, ``columns`` pairs a row."""
     store = DatasetStore(dataset)
     records = store.records(split)
     if not records:

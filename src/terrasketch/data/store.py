@@ -24,9 +24,11 @@ class DatasetStore:
 
     @property
     def size(self) -> int:
+        """The dataset's patch size in pixels."""
         return int(self.manifest["params"]["size"])
 
     def records(self, split: str) -> list[dict]:
+        """The manifest records of one split's patches, in order."""
         return [r for r in self.manifest["patches"] if r["split"] == split]
 
     @cached_property

@@ -81,6 +81,9 @@ def _seed_from_stage1(row_dir: Path, shared: Path, cfg: TrainConfig) -> None:
 
 def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: list[str] | None = None,
             dataset: str | None = None, progress: bool = True, limit: int | None = None) -> dict:
+    """The paper's comparison: every row trained on one split at ``budget`` of its config (rows
+    with an identical stage 1 share it), evaluated on the test split, tabled (``table.json``,
+    ``table.md``) and charted in ``out``."""
     from terrasketch.pipeline import TerrainPipeline
     out = Path(out)
     base_cfg = load_config(base)
@@ -134,6 +137,7 @@ def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: l
 
 
 def markdown_table(table: dict) -> str:
+    """The comparison table as Markdown, each score with its 95 % interval."""
     head = ("| row | MSE 0..255 | paper protocol | RMSE m | MAE m | slope err deg | SSIM | sketch F1 "
             "| band agreement | train time |\n|---|---|---|---|---|---|---|---|---|---|\n")
     def fmt(s):
@@ -149,6 +153,7 @@ def markdown_table(table: dict) -> str:
 
 
 def bar_chart(table: dict, path: Path) -> None:
+    """A PNG bar chart of the rows' MSE, RMSE and sketch F1 with their intervals."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -174,6 +179,7 @@ def bar_chart(table: dict, path: Path) -> None:
 
 
 def sample_grid(out: Path, names: list[str], data_root: Path, path: Path, n: int = 4) -> None:
+    """A PNG of ``n`` test maps, the real terrain and each row's terrain of them."""
     from terrasketch.pipeline import TerrainPipeline
     store = DatasetStore(data_root)
     recs = store.records("test")

@@ -133,6 +133,7 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
 
 
 def write_rows(path: Path, rows: list[dict]) -> None:
+    """Dict rows as a CSV file, atomically (the columns are the first row's keys)."""
     buf = io.StringIO()
     w = csv.DictWriter(buf, fieldnames=list(rows[0]))
     w.writeheader()

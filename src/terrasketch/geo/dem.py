@@ -83,11 +83,13 @@ class Georef:
     transform: Affine
 
     def to_json(self) -> dict:
+        """The georeference as JSON values: the CRS as WKT and the transform's six numbers."""
         return {"crs": self.crs.to_wkt(), "transform": [float(v) for v in tuple(self.transform)[:6]]}
 
     @classmethod
     def from_json(cls, data) -> "Georef":
-        """From :meth:`to_json`'s form (``crs``: WKT, PROJ or "EPSG:n"; ``transform``: six numbers)."""
+        """From :meth:`to_json`'s form (``crs``: WKT, PROJ or "EPSG:n"; ``transform``: six
+        numbers)."""
         try:
             crs = CRS.from_user_input(data["crs"])
             t = [float(v) for v in data["transform"]]
@@ -139,10 +141,12 @@ class Dem:
 
     @property
     def shape(self) -> tuple[int, int]:
+        """(rows, columns)."""
         return self.elevation.shape
 
     @property
     def has_data(self) -> bool:
+        """Whether any cell is valid."""
         return bool(self.valid.any())
 
     def elevation_range(self) -> tuple[float, float]:
@@ -177,4 +181,5 @@ class Dem:
         return export_dem(self, path, fmt, **options)
 
     def with_name(self, name: str) -> "Dem":
+        """The same DEM under another name."""
         return replace(self, name=name)

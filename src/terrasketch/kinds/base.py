@@ -52,14 +52,17 @@ class TrainConfig:
     gan: Any = None
 
     def to_dict(self) -> dict:
+        """The config as JSON-ready values (what a run folder's ``config.json`` holds)."""
         return asdict(self)
 
     def section(self, stage: str):
+        """The config section of a stage (``vae``, ``gan``...)."""
         return getattr(self, stage)
 
 
 def parse_section(cls: type, data: Any, where: str, origin: str):
-    """A stage dataclass from a JSON object; unknown keys are errors (typos never train the default)."""
+    """A stage dataclass from a JSON object; unknown keys are errors (typos never train the
+    default)."""
     if not isinstance(data, dict):
         raise TerrasketchError(f"{origin}: {where} must be an object")
     names = {f.name for f in fields(cls)}
@@ -104,12 +107,14 @@ class Runtime:
 
     @property
     def device(self) -> torch.device:
+        """The device the networks are on."""
         for m in self.parts.values():
             for p in m.parameters():
                 return p.device
         return torch.device("cpu")
 
     def to(self, device) -> "Runtime":
+        """Move the networks to ``device``; returns the runtime."""
         for m in self.parts.values():
             m.to(device)
         return self
@@ -178,9 +183,11 @@ class Kind:
 
     # ------------------------------------------------------------------ training
     def build(self) -> dict[str, nn.Module]:
+        """Fresh networks for training, by name (seeded by the caller)."""
         raise TerrasketchError(f"the {self.name} kind has nothing to train")
 
     def optimisers(self, nets: dict[str, nn.Module]) -> tuple[dict, dict]:
+        """The optimisers and learning-rate schedulers of the networks, by name."""
         raise NotImplementedError
 
     def dataset(self, root, split: str, stage: str):
@@ -189,15 +196,19 @@ class Kind:
         return PairDataset(root, split)
 
     def train_epoch(self, stage: str, nets: dict, loader, opts: dict, bar=None) -> dict:
+        """One epoch of ``stage`` over ``loader``; the epoch's mean losses."""
         raise NotImplementedError
 
     def step_schedulers(self, stage: str, scheds: dict) -> None:
+        """Step the learning-rate schedulers of ``stage`` at the end of an epoch."""
         raise NotImplementedError
 
     def lr(self, stage: str, opts: dict) -> float:
+        """The learning rate ``stage`` trains at now (for the log)."""
         raise NotImplementedError
 
     def validate(self, stage: str, nets: dict, loader) -> tuple[dict, tuple | None]:
+        """Validation losses of ``stage``, and a first batch to draw (or None)."""
         raise NotImplementedError
 
     def export_parts(self, nets: dict, trained: Sequence[str]) -> dict[str, nn.Module]:
@@ -211,6 +222,7 @@ class Kind:
     # ------------------------------------------------------------------ inference
     @classmethod
     def runtime(cls, parts: dict[str, nn.Module], info: dict) -> Runtime:
+        """The inference side of this kind over a model folder's loaded parts."""
         return cls.runtime_class(parts, info)
 
 

@@ -67,6 +67,7 @@ class GANStage(StageConfig):
 
 
 def decoder_parameters(vae: TopoVAE) -> list:
+    """The parameters of a VAE's decoder side (the ones the modified loss trains)."""
     return [*vae.from_latent.parameters(), *vae.decoder.parameters(), *vae.head.parameters()]
 
 
@@ -133,6 +134,7 @@ class PaperKind(Kind):
             yield maps.to(self.device), dems.to(self.device)
 
     def train_vae_epoch(self, vae, loader, opt, bar=None) -> dict:
+        """One epoch of the VAE on maps (channel-weighted BCE + KL); mean losses."""
         vae.train()
         rows = []
         for maps, dems in self._batches(loader, self.cfg.vae.max_steps_per_epoch):
@@ -158,6 +160,8 @@ class PaperKind(Kind):
             return unwrap(vae).decode(mu)
 
     def train_gan_epoch(self, vae, g, d, loader, opt_g, opt_d, bar=None) -> dict:
+        """One epoch of pix2pix on the frozen VAE's reconstructions (D, then G with D frozen); mean
+        losses."""
         vae.eval()
         g.train()
         d.train()
@@ -341,6 +345,7 @@ class PatchRuntime(Runtime):
 
     @property
     def vae(self):
+        """The VAE part, or None for kinds without one (TSynthNet)."""
         return self.parts.get("vae")
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:

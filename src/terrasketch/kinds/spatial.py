@@ -174,6 +174,7 @@ class SpatialKind(Kind):
 
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
+        """The stage-1 network's config from the training config."""
         c = self.cfg
         return SpatialVAEConfig(image_size=c.image_size, latent_channels=c.vae.latent_channels,
                                 factor=c.vae.factor, width=c.vae.width, inner_width=c.vae.inner_width)
@@ -259,6 +260,7 @@ class SpatialKind(Kind):
         return (self.train_vae_epoch if stage == "vae" else self.train_gan_epoch)(nets, loader, opts, bar)
 
     def train_vae_epoch(self, nets, loader, opts, bar=None) -> dict:
+        """One epoch of the spatial VAE (band cross-entropy, stroke BCE, KL); mean losses."""
         vae = nets["vae"]
         vae.train()
         rows = []
@@ -276,13 +278,16 @@ class SpatialKind(Kind):
     # ------------------------------------------------------------------ stage 2
     @torch.no_grad()
     def condition(self, vae, maps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Stage 2's input: the frozen VAE's soft decode(mu) of the maps, and its contour fractions."""
+        """Stage 2's input: the frozen VAE's soft decode(mu) of the maps, and its contour
+        fractions."""
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
         return soft, fractions(soft, 4, self.carve)
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
+        """One epoch of stage 2 on the frozen VAE's decoded maps (cvae_gan_step), the EMA generator
+        updated after each step; mean losses."""
         c = self.cfg.gan
         vae, g, e, d, ema = nets["vae"], nets["g"], nets["e"], nets["d"], unwrap(nets["g_ema"])
         vae.eval()
@@ -354,6 +359,7 @@ class SpatialKind(Kind):
 
 
 def latent_shape(hw, factor: int) -> tuple[int, int]:
+    """The latent grid of a ``(height, width)`` map at one cell per ``factor`` pixels."""
     return hw[0] // factor, hw[1] // factor
 
 

@@ -21,6 +21,7 @@ def scaled(channels: int, width: float, minimum: int = MIN_CHANNELS) -> int:
 
 
 def require(condition: bool, message: str) -> None:
+    """Raise :class:`ConfigError` with ``message`` unless ``condition`` holds."""
     if not condition:
         raise ConfigError(message)
 

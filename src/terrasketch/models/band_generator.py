@@ -86,14 +86,17 @@ class BandGeneratorConfig:
 
     @property
     def map_channels(self) -> int:
+        """Channels of the soft map: one per band, then ridge and valley."""
         return self.bands + 2
 
     @property
     def in_channels(self) -> int:
+        """Channels the first layer sees: the soft map, the guide, the variation latent, the noise."""
         return self.map_channels + int(self.use_contour) + self.z_channels + self.noise_channels
 
     @property
     def widths(self) -> list[int]:
+        """Channels per level, outermost first (doubling, capped at 8x ``width``)."""
         return [self.width * min(2 ** i, 8) for i in range(self.levels + 1)]
 
 
@@ -165,7 +168,8 @@ class BandGenerator(nn.Module):
 
     def residual(self, soft: torch.Tensor, fraction: torch.Tensor | None,
                  v: torch.Tensor | None) -> torch.Tensor:
-        """The network's logit ``r`` (``B x 1 x H x W``); ``fraction`` is the guide's first channel."""
+        """The network's logit ``r`` (``B x 1 x H x W``); ``fraction`` is the guide's first
+        channel."""
         c = self.config
         m = 2 ** c.levels
         if soft.ndim != 4 or soft.shape[1] != c.map_channels or soft.shape[-1] % m or soft.shape[-2] % m:

@@ -64,7 +64,8 @@ class ModelInfo:
 
 
 def unwrap(module: nn.Module) -> nn.Module:
-    """The plain module inside DDP / DataParallel (``.module``) and ``torch.compile`` (``._orig_mod``)."""
+    """The plain module inside DDP / DataParallel (``.module``) and ``torch.compile``
+    (``._orig_mod``)."""
     while True:
         if isinstance(module, (nn.parallel.DistributedDataParallel, nn.DataParallel)):
             module = module.module

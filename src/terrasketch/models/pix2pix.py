@@ -152,6 +152,7 @@ class PatchConfig:
 
     @property
     def widths(self) -> list[int]:
+        """Channels of the discriminator's conv layers, first to last."""
         base = scaled(self.ndf, self.width)
         return [base * min(2 ** i, 8) for i in range(self.n_layers + 1)]
 

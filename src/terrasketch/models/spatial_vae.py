@@ -52,10 +52,13 @@ class SpatialVAEConfig:
 
     @property
     def in_channels(self) -> int:
+        """Channels of the encoder's input: one per band, then ridge and valley."""
         return self.bands + 2
 
     @property
     def downs(self) -> int:
+        """Stride-2 levels after the patch embedding, down to one latent cell per ``factor``
+        pixels."""
         return (self.factor // self.patch).bit_length() - 1
 
 

@@ -29,7 +29,8 @@ def band_levels(k: int = DEFAULT_BANDS) -> np.ndarray:
 
 
 def band_index(elevation: np.ndarray, valid: np.ndarray, k: int = DEFAULT_BANDS) -> np.ndarray:
-    """Band 0..k-1 of each valid pixel (min-max normalised height in k equal intervals); -1 elsewhere."""
+    """Band 0..k-1 of each valid pixel (min-max normalised height in k equal intervals); -1
+    elsewhere."""
     out = np.full(elevation.shape, -1, dtype=np.int8)
     if not valid.any():
         return out

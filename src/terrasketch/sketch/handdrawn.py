@@ -52,6 +52,7 @@ def blob_bands(band_idx: np.ndarray, bands: int, sigma: float) -> np.ndarray:
 
 
 def components(mask: np.ndarray) -> tuple[np.ndarray, int]:
+    """8-connected components of a mask: (labels, count), as ``scipy.ndimage.label``."""
     return ndimage.label(mask, structure=_EIGHT)
 
 

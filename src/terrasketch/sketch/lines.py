@@ -39,6 +39,7 @@ class LineParams:
     stroke_fraction: float = 1 / 64
 
     def to_dict(self) -> dict:
+        """The parameters as a dict (for manifests)."""
         return asdict(self)
 
 

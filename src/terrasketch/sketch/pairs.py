@@ -38,6 +38,7 @@ def read_pair(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
 
 
 def pair_image(sketch: np.ndarray, elevation: np.ndarray) -> np.ndarray:
+    """The aligned pair of a map and its DEM: the map left, the DEM's min-max grey levels right."""
     e = np.asarray(elevation, dtype=np.float64)
     lo, hi = np.nanmin(e), np.nanmax(e)
     gray = np.round((e - lo) / (hi - lo if hi > lo else 1.0) * 255).astype(np.uint8)
@@ -45,4 +46,5 @@ def pair_image(sketch: np.ndarray, elevation: np.ndarray) -> np.ndarray:
 
 
 def write_pair(path: str | os.PathLike, sketch: np.ndarray, elevation: np.ndarray) -> Path:
+    """Write a map and its DEM as an aligned-pair PNG, atomically."""
     return save_png(path, pair_image(sketch, elevation))

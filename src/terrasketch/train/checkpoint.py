@@ -19,11 +19,14 @@ FILE = "checkpoint.pt"
 
 
 def save_state(run_dir: Path, state: dict) -> None:
+    """Write a run's training state to its checkpoint file, atomically."""
     with atomic_path(run_dir / FILE) as tmp:
         torch.save(state, tmp)
 
 
 def load_state(run_dir: Path) -> dict:
+    """A run's training state (tensors and plain values only), or a one-line error when it is
+    missing or unreadable."""
     path = run_dir / FILE
     if not path.exists():
         raise TerrasketchError(f"{run_dir} has no {FILE} to resume from; start without --resume")

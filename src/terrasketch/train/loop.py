@@ -51,6 +51,8 @@ STAGES = ("vae", "gan")
 
 
 def epoch_seed(seed: int, stage: str, epoch: int) -> int:
+    """The seed of one stage's epoch: distinct per (seed, stage, epoch), so a resumed run draws
+    what an uninterrupted one would."""
     return seed * 1_000_003 + STAGES.index(stage) * 10_007 + epoch
 
 
@@ -93,6 +95,7 @@ def resolve_device(spec: str | None) -> torch.device:
 
 
 def val_picture(batch, n: int = 4) -> np.ndarray:
+    """A grid of validation rows: map, decoded map, generated and real hillshade."""
     maps, recon, gen, dems = batch
     cells, labels = [], []
     def to_img(t):
@@ -110,6 +113,8 @@ def val_picture(batch, n: int = 4) -> np.ndarray:
 # --------------------------------------------------------------------------- run
 
 def resolve_dataset(spec: str, image_size: int) -> Path:
+    """A dataset folder from a config's name or path, building the default dataset first when it is
+    missing."""
     from terrasketch.data.catalog import cache_dir
     if spec in ("default", "default-256"):
         path = cache_dir() / "datasets" / spec
