@@ -435,3 +435,34 @@ def test_roughness_l1_ignores_where_bumps_sit_but_not_how_strong_they_are():
     assert roughness_l1(moved, rough) < 0.25 * roughness_l1(torch.zeros_like(rough), rough)
     assert roughness_l1(rough, rough) == 0
     assert roughness_l1(2 * rough, rough) > 0.5 * roughness_l1(torch.zeros_like(rough), rough)
+
+
+@pytest.mark.parametrize("model", ["spatial-128", "cpu-128"])
+def test_folding_batchnorm_keeps_the_shipped_networks_outputs(model):
+    from terrasketch.models import load_model
+    from terrasketch.models.fuse import fold_batchnorm
+    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
+    folder = shipped_model_dir(model)
+    pipe = TerrainPipeline.from_pretrained(folder)
+    for name, folded in pipe.runtime.parts.items():
+        assert not any(isinstance(m, nn.BatchNorm2d) for m in folded.modules())   # the pipeline folds
+        plain = load_model(folder / name).eval()
+        again = copy.deepcopy(plain)
+        assert fold_batchnorm(again) > 0
+        torch.manual_seed(0)
+        for m_plain, m_fold in ((plain, again), (plain, folded)):
+            if name == "generator" and model == "spatial-128":
+                c = plain.config
+                soft = torch.softmax(torch.randn(2, c.map_channels, 64, 64), 1)
+                args = (soft, torch.rand(2, 2, 64, 64), torch.randn(2, c.z_channels, 8, 8))
+            elif name == "vae" and model == "spatial-128":
+                args = (torch.randn(2, plain.config.in_channels, 64, 64),)
+                m_plain, m_fold = m_plain.encode, m_fold.encode
+            elif name == "generator":                      # the paper's pix2pix U-Net
+                args = (torch.rand(2, plain.config.in_channels, 128, 128),)
+            else:
+                continue
+            with torch.no_grad():
+                a, b = m_plain(*args), m_fold(*args)
+            for x, y in zip(a if isinstance(a, tuple) else (a,), b if isinstance(b, tuple) else (b,)):
+                assert torch.allclose(x, y, atol=1e-5)

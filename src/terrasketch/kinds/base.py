@@ -25,6 +25,7 @@ from torch import nn
 
 from terrasketch.arrays import minmax01
 from terrasketch.errors import TerrasketchError
+from terrasketch.models.fuse import fold_batchnorm
 
 
 @dataclass
@@ -101,6 +102,8 @@ class Runtime:
 
     def __init__(self, parts: dict[str, nn.Module], info: dict):
         self.parts = {k: m.eval() for k, m in parts.items()}
+        for m in self.parts.values():   # inference only: BatchNorm folded into its conv
+            fold_batchnorm(m)
         self.info = info
         self.size = int(info["sketch"]["image_size"])
         self.bands = int(info["sketch"]["bands"])
