@@ -43,6 +43,7 @@ terrain and ``v ~ N(0, T^2)`` gives variants that keep the sketch.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import torch
@@ -111,9 +112,13 @@ def texture_noise(n: int, channels: int, height: int, width: int, *, device=None
     call with the same size and ``seed`` (``None``: fresh noise, as in training)."""
     if seed is None:
         return torch.randn(n, channels, height, width, device=device, dtype=dtype)
-    gen = torch.Generator().manual_seed(seed)
-    field = torch.randn(1, channels, height, width, generator=gen)
-    return field.to(device=device, dtype=dtype).expand(n, -1, -1, -1)
+    return _fixed_field(channels, height, width, seed).to(device=device, dtype=dtype).expand(n, -1, -1, -1)
+
+
+@functools.lru_cache(maxsize=4)
+def _fixed_field(channels: int, height: int, width: int, seed: int) -> torch.Tensor:
+    """The fixed noise of a size, drawn once (a 2048 px map's takes ~30 ms to draw)."""
+    return torch.randn(1, channels, height, width, generator=torch.Generator().manual_seed(seed))
 
 
 LAPLACE = torch.tensor([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
