@@ -148,3 +148,35 @@ def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
         assert np.array_equal(a[0], b[0]) and np.array_equal(a[-1], b[-1])
     assert np.mean([evenness(f) for f in now]) < np.mean([evenness(f) for f in band_rule]), \
         ([evenness(f) for f in now], [evenness(f) for f in band_rule])
+
+
+def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_pipeline):
+    """The live editor's path (an edit cache): stroke, erase, band and edge edits of real
+    maps give what a full regeneration gives, to float rounding, made from regions."""
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.drawing import resize_map
+    cache = shipped_pipeline.edit_cache()
+    maps = Samples().maps
+    for size, src in ((256, maps[5]), (384, maps[9])):
+        m = resize_map(src, size)
+        edits, e = [], m.copy()
+        for rows, cols, ch, value in ((slice(size // 2, size // 2 + 3), slice(size // 4, size // 2), 0, 255),  # ridge
+                                      (slice(size // 3, size // 3 + 3), slice(size // 2, size - 20), 2, 255),  # valley
+                                      (slice(size // 2, size // 2 + 3), slice(size // 4, size // 3), 0, 0),    # erased
+                                      (slice(10, 50), slice(10, 50), 1, 255),                                 # top band
+                                      (slice(size - 6, size), slice(0, 40), 1, 63)):                          # at the edge
+            e = e.copy()
+            e[rows, cols, ch] = value
+            edits.append(e)
+        shipped_pipeline.generate(m, edits=cache)
+        before = cache.regions
+        for e in edits:
+            got = shipped_pipeline.generate(e, edits=cache)
+            want = shipped_pipeline.generate(e)
+            assert np.abs(got.height - want.height).max() < 1e-4
+            assert np.array_equal(got.reconstruction, want.reconstruction)
+        assert cache.regions == before + len(edits)
+    # an edit of most of the map is made whole
+    whole = cache.whole
+    shipped_pipeline.generate(np.ascontiguousarray(m[::-1]), edits=cache)
+    assert cache.whole == whole + 1

@@ -206,7 +206,7 @@ class TerrainPipeline:
     @torch.inference_mode()
     def generate(self, topo, seed: int | None = None, temperature: float = 1.0, *,
                  tiled: bool | None = None, tile_params: TileParams = TileParams(),
-                 progress=None) -> TerrainResult:
+                 progress=None, edits=None) -> TerrainResult:
         """The terrain of a map: z = mu (``seed=None``), or the sample mu + temperature*sigma*eps
         with eps drawn from ``seed`` (the same seed gives the same terrain).
 
@@ -214,7 +214,8 @@ class TerrainPipeline:
         the patch (and at least a patch on each side) are made from overlapping tiles,
         aligned and blended into one seamless DEM (:mod:`terrasketch.mosaic`);
         ``tiled=False`` instead resizes the whole map to one patch. ``progress(done,
-        total)`` is called as tiles finish.
+        total)`` is called as tiles finish. ``edits``: an :meth:`edit_cache`, through which
+        a map at z = mu is regenerated only where it differs from one made before.
         """
         m = load_map(topo)
         if seed is not None:
@@ -229,10 +230,23 @@ class TerrainPipeline:
             h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
                                   tile_params, progress)
             return TerrainResult(h, None, None, self.default_relief, self.default_pixel_size)
-        result = self._one_pass([m], [seed], [temperature])[0]
+        if seed is None and edits is not None:
+            h, recon, z = edits.decode_mu(self.runtime.prepare(m))
+            result = self._result(h[0], m.shape[:2], recon[0], z[0])
+        else:
+            result = self._one_pass([m], [seed], [temperature])[0]
         if progress:
             progress(1, 1)
         return result
+
+    def edit_cache(self, size: int = 4):
+        """A memory of the last ``size`` terrains made at z = mu, for ``generate(...,
+        edits=cache)``: a map that differs from one of them is regenerated only where the
+        difference reaches (the same terrain, to float rounding; see
+        :class:`~terrasketch.kinds.spatial.EditCache`). For a live editor. None for models
+        that are not one-pass."""
+        make = getattr(self.runtime, "edit_cache", None)
+        return make(size) if make is not None else None
 
     def _one_pass(self, maps, seeds, temperatures) -> list[TerrainResult]:
         """Maps of one shape in one model call, each at z = mu or its seed's sample."""

@@ -41,6 +41,8 @@ class AppContext:
     real: Samples
     gate: ModelGate
     model_name: str
+    #: the pipeline's edit cache (None for patch models): a stroke regenerates only what it reaches
+    edits: object = None
 
     def the_map(self, text: str, what: str = "map") -> np.ndarray:
         """A map sent as a PNG data URL, checked, as an array."""
@@ -53,7 +55,7 @@ class AppContext:
             if t.map_b is None or t.g is None:
                 raise UploadError("interpolation needs both map_b and g", 422)
             return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g])[0]
-        return self.pipe.generate(a, seed=t.seed, temperature=t.temperature)
+        return self.pipe.generate(a, seed=t.seed, temperature=t.temperature, edits=self.edits)
 
     def canvas_size(self, size: int | None) -> int:
         """A canvas size asked for (None: the model's patch), checked against the app's range."""

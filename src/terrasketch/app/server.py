@@ -57,11 +57,16 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
                   description="Sketch-to-terrain authoring: topographic maps in, DEMs out. "
                               "Conventions (map encoding, heights, units, errors): docs/api.md.")
 
+    edits = pipe.edit_cache(8)   # a stroke regenerates what it reaches, not the whole map
+
     def batch(items):
+        if len(items) == 1:
+            m, s, t = items[0]
+            return [pipe.generate(m, s, t, edits=edits)]
         return pipe.generate_batch([m for m, _, _ in items], [s for _, s, _ in items], [t for _, _, t in items])
 
     app.state.ctx = AppContext(pipe, samples or Samples(), ModelGate(batch),
-                               pipe.folder.name if pipe.folder else "model")
+                               pipe.folder.name if pipe.folder else "model", edits)
 
     @app.exception_handler(ClientGone)
     async def _gone(request: Request, e: ClientGone):

@@ -23,6 +23,7 @@ height inside the drawn bands. The paper's framework, rebuilt so the terrain obe
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass, field
 from typing import Sequence
 
@@ -41,6 +42,7 @@ from terrasketch.models.band_generator import (
     band_argmax,
     local_roughness,
     roughness_l1,
+    texture_noise,
 )
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
@@ -535,6 +537,11 @@ class SpatialRuntime(Runtime):
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
+    def edit_cache(self, size: int = 4) -> "EditCache":
+        """A cache of the last terrains made at z = mu, for regenerating only what an edit
+        changed (:class:`EditCache`)."""
+        return EditCache(self, size)
+
     def finish(self, height, recon, blended: bool = False):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
         :func:`band_space_to_unit`); the bands are those the terrain was placed in.
@@ -579,3 +586,177 @@ def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> 
     lo, hi = float(out.min()), float(out.max())   # exact ends (terrains that stay off an end)
     return ((out - lo) / (hi - lo) if hi > lo else np.zeros_like(out)).astype(np.float32)
 
+
+
+# ---------------------------------------------------------------------- editing
+
+def _reach(fn, inputs: list[torch.Tensor], size: int) -> int:
+    """How far (pixels, Chebyshev) the output of ``fn`` at the centre of a ``size`` px input
+    looks: the extent of the nonzero gradient of that output pixel over every input."""
+    xs = [t.detach().clone().requires_grad_(True) for t in inputs]
+    with torch.enable_grad():
+        out = fn(*xs)
+        out[..., size // 2, size // 2].sum().backward()
+    reach = 0
+    for x in xs:
+        g = x.grad.abs().sum(dim=tuple(range(x.ndim - 2)))
+        ys, cols = torch.nonzero(g, as_tuple=True)
+        if len(ys):
+            reach = max(reach, int((ys - size // 2).abs().max()), int((cols - size // 2).abs().max()))
+    return reach
+
+
+@dataclass(eq=False)   # found by identity: comparing tensors field by field is meaningless
+class _Made:
+    """What a map's terrain was made of, at the padded size: the map, the stage-1 latent and
+    soft map, the generator's guide, and the raw (band-space) heights."""
+    x: torch.Tensor
+    mu: torch.Tensor
+    soft: torch.Tensor
+    guide: torch.Tensor | None
+    h: torch.Tensor
+
+    @property
+    def nbytes(self) -> int:
+        return sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
+                   if t is not None)
+
+
+class EditCache:
+    """The last terrains made at z = mu, so that a map differing from one of them in a region
+    is regenerated there only: exact, because every network here is convolutional.
+
+    An edit changes the stage-1 soft map only within the VAE's reach of the changed pixels,
+    so stage 1 runs on a crop around them (twice the reach: the crop's own edges are a reach
+    away from what is kept). The guide (contour interpolation) is global, so it is made for
+    the whole map, and stage 2 then runs on a crop around whatever changed in the soft map or
+    the guide, with the texture noise cut from the whole map's field. Crops are aligned to the
+    networks' strides, so every kept value is what a full regeneration computes (to float
+    rounding). Edits larger than ``max_share`` of the map are regenerated whole. At most
+    ``size`` terrains are kept, and fewer when they would take over ``max_bytes``."""
+
+    def __init__(self, runtime: "SpatialRuntime", size: int = 4, max_share: float = 0.4,
+                 max_bytes: int = 512 * 2 ** 20):
+        self.rt, self.size, self.max_share, self.max_bytes = runtime, size, max_share, max_bytes
+        self.made: list[_Made] = []
+        self.regions = 0          # edits made by regenerating a region
+        self.whole = 0            # maps made whole
+        rt = runtime
+        g = rt.generator.config
+        self.align = math.lcm(2 ** g.levels, rt.factor * rt.pack)
+        n = 8 * self.align
+        feat = torch.zeros(1, rt.vae.config.in_channels, n, n, device=rt.device)
+        self.vae_reach = _reach(lambda f: rt.vae.decode_map(rt.vae.encode(f)[0]), [feat], n)
+        gen_in = [torch.rand(1, g.map_channels, n, n, device=rt.device), torch.rand(1, 2, n, n, device=rt.device)]
+        if g.noise_channels:
+            gen_in.append(torch.zeros(1, g.noise_channels, n, n, device=rt.device))
+
+        def gen(soft, guide, noise=None):
+            return rt.generator.residual(soft, guide, self._zero_v(soft), noise)
+        self.gen_reach = _reach(gen, gen_in, n)
+
+    def _zero_v(self, soft):
+        rt = self.rt
+        if not rt.v_channels:
+            return None
+        return torch.zeros(soft.shape[0], rt.v_channels, soft.shape[-2] // (rt.factor * rt.pack),
+                           soft.shape[-1] // (rt.factor * rt.pack), device=soft.device, dtype=soft.dtype)
+
+    # -- regions
+    def _crop(self, box, reach: int, shape) -> tuple[slice, slice, slice, slice]:
+        """The aligned crop around ``box`` (r0, r1, c0, c1) that holds ``box`` grown by two
+        reaches, and the part of it that is kept (grown by one reach), as slices."""
+        a, (h, w) = self.align, shape
+        r0, r1, c0, c1 = box
+
+        def grow(lo, hi, n, k):
+            return max(0, (lo - k) // a * a), min(n, -(-(hi + k) // a) * a)
+        cr0, cr1 = grow(r0, r1, h, 2 * reach)
+        cc0, cc1 = grow(c0, c1, w, 2 * reach)
+        kr0, kr1 = max(cr0, r0 - reach), min(cr1, r1 + reach)
+        kc0, kc1 = max(cc0, c0 - reach), min(cc1, c1 + reach)
+        return slice(cr0, cr1), slice(cc0, cc1), slice(kr0, kr1), slice(kc0, kc1)
+
+    @staticmethod
+    def _box(changed: torch.Tensor) -> tuple[int, int, int, int] | None:
+        ys, xs = torch.nonzero(changed, as_tuple=True)
+        if not len(ys):
+            return None
+        return int(ys.min()), int(ys.max()) + 1, int(xs.min()), int(xs.max()) + 1
+
+    # -- making
+    def _whole(self, x: torch.Tensor) -> _Made:
+        rt = self.rt
+        mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
+        soft = rt.vae.decode_map(mu)
+        idx = band_argmax(soft, rt.bands)
+        guide = fractions(soft, rt.bands, rt.carve, idx) if rt.generator.config.use_contour else None
+        h = rt.generator(soft, guide, self._zero_v(soft), idx[:, None].to(soft.dtype))
+        self.whole += 1
+        return _Made(x, mu, soft, guide, h)
+
+    def _edit(self, prev: _Made, x: torch.Tensor, box) -> _Made:
+        rt = self.rt
+        shape = x.shape[-2:]
+        # stage 1 on a crop around the changed pixels
+        cr, cc, kr, kc = self._crop(box, self.vae_reach, shape)
+        mu_c, _ = rt.vae.encode(rt.vae.features(*split_map(x[..., cr, cc], rt.bands)))
+        soft_c = rt.vae.decode_map(mu_c)
+        soft = prev.soft.clone()
+        soft[..., kr, kc] = soft_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+        f = rt.factor      # the latent grid: keep the cells whose pixels are kept
+        mu = prev.mu.clone()
+        lr = slice(-(-kr.start // f), kr.stop // f)
+        lc = slice(-(-kc.start // f), kc.stop // f)
+        mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
+                               lc.start - cc.start // f:lc.stop - cc.start // f]
+        idx = band_argmax(soft, rt.bands)
+        guide = fractions(soft, rt.bands, rt.carve, idx) if rt.generator.config.use_contour else None
+        changed = (soft != prev.soft).any(1)[0]
+        if guide is not None:
+            changed |= (guide != prev.guide).any(1)[0]
+        box2 = self._box(changed)
+        h = prev.h.clone()
+        if box2 is not None:   # stage 2 on a crop around what changed in its inputs
+            cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
+            soft_c = soft[..., cr, cc]
+            noise = None
+            g = rt.generator.config
+            if g.noise_channels:
+                noise = texture_noise(1, g.noise_channels, *shape, device=soft.device, dtype=soft.dtype)[..., cr, cc]
+            h_c = rt.generator(soft_c, None if guide is None else guide[..., cr, cc], self._zero_v(soft_c),
+                               idx[:, None, cr, cc].to(soft.dtype), noise)
+            h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+        self.regions += 1
+        return _Made(x, mu, soft, guide, h)
+
+    @torch.inference_mode()
+    def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
+        """The terrain of one prepared map at z = mu, as :meth:`SpatialRuntime.decode` gives it
+        (heights at the padded size, the reconstructed map), and mu."""
+        x = self.rt._padded([prepared])
+        best, box = None, None
+        for made in self.made:
+            if made.x.shape != x.shape:
+                continue
+            b = self._box((made.x != x).any(1)[0])
+            if b is None:
+                best, box = made, None
+                break
+            if best is None or (b[1] - b[0]) * (b[3] - b[2]) < (box[1] - box[0]) * (box[3] - box[2]):
+                best, box = made, b
+        if best is not None and box is None:
+            out = best
+        elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * x.shape[-1] * x.shape[-2]:
+            out = self._edit(best, x, box)
+        else:
+            out = self._whole(x)
+        if best is not None:
+            self.made.remove(best)
+        self.made = [out, *self.made][:self.size]
+        while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
+            self.made.pop()   # a 2048 px map's parts take ~210 MB: few of them are kept
+        idx = band_argmax(out.soft, self.rt.bands)
+        recon = soft_to_map(out.soft, self.rt.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
+        v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)
+        return out.h[:, 0], (recon * 255).round().astype(np.uint8), torch.cat([out.mu, v], 1)

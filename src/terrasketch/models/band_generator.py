@@ -172,9 +172,9 @@ class BandGenerator(nn.Module):
         nn.init.zeros_(self.out.bias)
 
     def residual(self, soft: torch.Tensor, fraction: torch.Tensor | None,
-                 v: torch.Tensor | None) -> torch.Tensor:
+                 v: torch.Tensor | None, noise: torch.Tensor | None = None) -> torch.Tensor:
         """The network's logit ``r`` (``B x 1 x H x W``); ``fraction`` is the guide's first
-        channel."""
+        channel; ``noise`` overrides the texture noise (a crop of a larger map's field)."""
         c = self.config
         m = 2 ** c.levels
         if soft.ndim != 4 or soft.shape[1] != c.map_channels or soft.shape[-1] % m or soft.shape[-2] % m:
@@ -186,7 +186,8 @@ class BandGenerator(nn.Module):
         if c.z_channels:
             parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False))
         if c.noise_channels:
-            parts.append(texture_noise(soft.shape[0], c.noise_channels, *soft.shape[-2:], device=soft.device,
+            parts.append(noise if noise is not None else
+                         texture_noise(soft.shape[0], c.noise_channels, *soft.shape[-2:], device=soft.device,
                                        dtype=soft.dtype, seed=None if self.training else TEXTURE_SEED))
         h = self.inc(torch.cat(parts, 1))
         skips = [h]
@@ -199,16 +200,17 @@ class BandGenerator(nn.Module):
         return self.out(torch.cat([h, skips[0]], 1))
 
     def forward(self, soft: torch.Tensor, guide: torch.Tensor | None = None,
-                v: torch.Tensor | None = None, band: torch.Tensor | None = None) -> torch.Tensor:
+                v: torch.Tensor | None = None, band: torch.Tensor | None = None,
+                noise: torch.Tensor | None = None) -> torch.Tensor:
         """Heights 0..1 (``B x 1 x H x W``). ``guide``: the starting fraction ``t`` and the
         strokes' weight ``w`` (``B x 2 x H x W``; ``w`` may be left out); ``band`` overrides
-        the decoded band (``B x 1 x H x W``)."""
+        the decoded band (``B x 1 x H x W``). ``noise``: the texture noise, as in :meth:`residual`."""
         c = self.config
         if c.use_contour:
             base = torch.logit(guide[:, :1].clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
         else:
             base = torch.zeros_like(soft[:, :1])
-        r = self.residual(soft, guide, v)
+        r = self.residual(soft, guide, v, noise)
         if c.stroke_lock and guide is not None and guide.shape[1] > 1:
             r = r * (1 - c.stroke_lock * guide[:, 1:2])
         k = decoded_band(soft, c.bands) if band is None else band
