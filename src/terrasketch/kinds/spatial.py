@@ -590,6 +590,10 @@ def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> 
 
 # ---------------------------------------------------------------------- editing
 
+#: the carving of a stroke, exp(-d^2 / 2 sigma^2), is under 1e-9 past this many sigma:
+#: below float32 rounding of the guide
+CARVE_REACH = 6.5
+
 def _reach(fn, inputs: list[torch.Tensor], size: int) -> int:
     """How far (pixels, Chebyshev) the output of ``fn`` at the centre of a ``size`` px input
     looks: the extent of the nonzero gradient of that output pixel over every input."""
@@ -615,11 +619,14 @@ class _Made:
     soft: torch.Tensor
     guide: torch.Tensor | None
     h: torch.Tensor
+    idx: np.ndarray                 # the decoded bands
+    base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
 
     @property
     def nbytes(self) -> int:
-        return sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
-                   if t is not None)
+        arrays = sum(a.nbytes for a in (self.idx, self.base) if a is not None)
+        return arrays + sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
+                            if t is not None)
 
 
 class EditCache:
@@ -685,15 +692,41 @@ class EditCache:
         return int(ys.min()), int(ys.max()) + 1, int(xs.min()), int(xs.max()) + 1
 
     # -- making
+    def _guide(self, soft: torch.Tensor, idx: torch.Tensor, prev: _Made | None):
+        """The generator's guide (as :func:`fractions`) and its uncarved contour part. The
+        contour part is global, but it depends on the decoded bands only: when they are those
+        of ``prev``, it is reused and only the strokes' carving, which fades within a few
+        sigma, is redone around the strokes that changed."""
+        rt = self.rt
+        if not rt.generator.config.use_contour:
+            return None, None
+        bands = idx[0].cpu().numpy()
+        strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
+        if prev is None or prev.base is None or not np.array_equal(bands, prev.idx):
+            base = contour_fraction(bands, rt.bands)
+            guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True))
+            return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base
+        before = (prev.soft[0, rt.bands:] > 0.5).cpu().numpy()
+        box = self._box(torch.from_numpy((strokes != before).any(0)))
+        guide = prev.guide.clone()
+        if box is not None:
+            reach = math.ceil(CARVE_REACH * rt.carve)
+            cr, cc, kr, kc = self._crop(box, reach, bands.shape)
+            part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rt.carve,
+                                          with_weight=True))
+            keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+            guide[0, :, kr, kc] = torch.from_numpy(keep).to(guide.device, guide.dtype)
+        return guide, prev.base
+
     def _whole(self, x: torch.Tensor) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = rt.vae.decode_map(mu)
         idx = band_argmax(soft, rt.bands)
-        guide = fractions(soft, rt.bands, rt.carve, idx) if rt.generator.config.use_contour else None
+        guide, base = self._guide(soft, idx, None)
         h = rt.generator(soft, guide, self._zero_v(soft), idx[:, None].to(soft.dtype))
         self.whole += 1
-        return _Made(x, mu, soft, guide, h)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base)
 
     def _edit(self, prev: _Made, x: torch.Tensor, box) -> _Made:
         rt = self.rt
@@ -711,7 +744,7 @@ class EditCache:
         mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
                                lc.start - cc.start // f:lc.stop - cc.start // f]
         idx = band_argmax(soft, rt.bands)
-        guide = fractions(soft, rt.bands, rt.carve, idx) if rt.generator.config.use_contour else None
+        guide, base = self._guide(soft, idx, prev)
         changed = (soft != prev.soft).any(1)[0]
         if guide is not None:
             changed |= (guide != prev.guide).any(1)[0]
@@ -728,7 +761,7 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
