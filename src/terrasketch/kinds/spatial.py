@@ -643,7 +643,7 @@ class EditCache:
     ``size`` terrains are kept, and fewer when they would take over ``max_bytes``."""
 
     def __init__(self, runtime: "SpatialRuntime", size: int = 4, max_share: float = 0.4,
-                 max_bytes: int = 512 * 2 ** 20):
+                 max_bytes: int = 256 * 2 ** 20):
         self.rt, self.size, self.max_share, self.max_bytes = runtime, size, max_share, max_bytes
         self.made: list[_Made] = []
         self.regions = 0          # edits made by regenerating a region
