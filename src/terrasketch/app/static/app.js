@@ -327,9 +327,8 @@ async function openProject(text, name) {
 let changeCanvasSize = null;
 
 // ------------------------------------------------------------------ start
-async function main() {
-  state.info = await call("/api/info");
-  const info = state.info;
+// The model's facts in the page: its name, units, exaggeration range, and what a model without a latent cannot do.
+function showModel(info) {
   $("model").textContent = `model ${info.model} · ${info.size} px`;
   $("pixel-size").value = +info.typical_pixel_size_m.toPrecision(4);
   [$("exaggeration").min, $("exaggeration").max] = info.exaggeration_range;
@@ -338,8 +337,10 @@ async function main() {
   if (!info.latent) {
     for (const id of ["sample", "seed", "temperature", "show-variants", "a-from-canvas", "b-from-canvas"]) $(id).disabled = true;
   }
+}
 
-  // one brush per elevation band, lowest first
+// One brush per elevation band, lowest first.
+function makeBandButtons(info) {
   const tools = $("tool-buttons");
   info.band_levels.slice().reverse().forEach((level, r) => {
     const k = info.band_levels.length - 1 - r;
@@ -349,7 +350,10 @@ async function main() {
     b.innerHTML = `<i class="swatch" style="background:rgb(0,${level},0)"></i>Band ${k + 1}${k === 0 ? " (low)" : k === info.bands - 1 ? " (high)" : ""} <kbd>${k + 1}</kbd>`;
     tools.prepend(b);
   });
+}
 
+// The map canvas and the 3D view, wired to regeneration, undo and the page's extras.
+function makeCanvas(info) {
   canvas = new MapCanvas($("map"), info.size, info.band_levels);
   canvas.diameter = () => sizes[canvas.tool.kind];
   canvas.onchange = () => { state.editAt = performance.now(); leaveBlend(); dropVariants(); regenerate(true); };
@@ -361,7 +365,10 @@ async function main() {
   state.mapDataURL = () => canvas.dataURL();
   view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
+}
 
+// The canvas sizes the model offers, and what a change of size resets.
+function makeCanvasSizes(info) {
   for (let k = 1; info.size * k <= info.max_canvas; k *= 2) {
     const o = document.createElement("option"), tiles = 2 * k - 1;   // half-overlapping tiles
     o.value = info.size * k;
@@ -383,6 +390,11 @@ async function main() {
     const placed = dropGeoref("canvas size changed");
     status(`canvas ${n} px: ${n > info.size ? "terrain from overlapping model tiles" : "one model patch"} (undo history starts afresh${hadSlots ? "; interpolation slots emptied" : ""}${placed})`);
   };
+}
+
+// Tools, brush size, band fill, smoothing and the brush outline.
+function wireTools() {
+  const tools = $("tool-buttons");
   tools.addEventListener("click", (e) => { const b = e.target.closest("button"); if (b) selectTool(toolFromButton(b)); });
   $("brush-size").addEventListener("input", (e) => { sizes[canvas.tool.kind] = +e.target.value; $("brush-size-out").textContent = e.target.value; });
   $("fill-mode").onchange = () => setFillMode($("fill-mode").checked);
@@ -396,6 +408,10 @@ async function main() {
     o.style.left = `${p.x * k}px`; o.style.top = `${p.y * k}px`;
     o.style.width = o.style.height = `${Math.max(3, d * k)}px`;
   };
+}
+
+// Projects, first-run hints, undo/redo, the map file, real patches (random, gallery, your DEM).
+async function wireFiles() {
   $("save-project").onclick = () => download(new Blob([projectJSON()], { type: "application/json" }), "terrain.terrasketch.json");
   $("load-project").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
@@ -430,7 +446,10 @@ async function main() {
       await applyReal(r.map, r.meta, `${f.name}${r.meta.cropped ? " (centre square)" : ""}`);
     } catch (err) { report(err); }
   };
+}
 
+// Sampling (seed, temperature, variants), the views, the units.
+function wireSamplingAndView() {
   $("sample").onchange = () => { leaveBlend(); regenerate(); };
   $("seed").onchange = () => { if ($("sample").checked) { leaveBlend(); regenerate(); } };
   $("temperature").oninput = (e) => { $("temperature-out").textContent = (+e.target.value).toFixed(2); dropVariants(); if ($("sample").checked && state.mode === "map") regenerate(); };
@@ -440,7 +459,10 @@ async function main() {
   $("sun").oninput = (e) => { $("sun-out").textContent = `${e.target.value}°`; view.setSun(+e.target.value); paint(); };
   $("reset-view").onclick = () => view.resetCamera();
   for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status(`units updated${id === "pixel-size" ? dropGeoref("pixel size changed") : ""}`); } catch (e) { report(e); } };
+}
 
+// Interpolation slots, animation, export, help and Cancel.
+function wireSlotsAndExport() {
   $("a-from-canvas").onclick = () => { setSlot("a", canvas.dataURL()); blend(); };
   $("b-from-canvas").onclick = () => { setSlot("b", canvas.dataURL()); blend(); };
   for (const w of ["a", "b"]) {
@@ -457,7 +479,10 @@ async function main() {
   $("download").onclick = () => exportTerrain().catch(report);
   $("help-button").onclick = () => $("help").showModal();
   $("cancel").onclick = () => cancelJob();
+}
 
+// Keyboard shortcuts (a focused dropdown keeps its own keys; the help dialog has the keyboard).
+function wireKeys(info) {
   document.addEventListener("keydown", (e) => {
     if ($("help").open) return;   // the help dialog has the keyboard (Esc closes it)
     if (e.key === "Escape" && jobRunning()) { e.preventDefault(); cancelJob(); return; }
@@ -485,7 +510,20 @@ async function main() {
     else if (k === "d") exportTerrain().catch(report);
     else if (e.key === "?") $("help").showModal();
   });
+}
 
+async function main() {
+  state.info = await call("/api/info");
+  const info = state.info;
+  showModel(info);
+  makeBandButtons(info);
+  makeCanvas(info);
+  makeCanvasSizes(info);
+  wireTools();
+  await wireFiles();
+  wireSamplingAndView();
+  wireSlotsAndExport();
+  wireKeys(info);
   selectTool({ kind: "band", band: 0 });
   await realPatch(0);   // open on a real held-out patch, so there is terrain to look at at once
   canvas.forget();      // ... which is where undo stops (not at the blank canvas before it)
