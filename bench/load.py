@@ -10,6 +10,11 @@ throughput, p50/p99 latency, the error count (anything but HTTP 200; must be 0) 
 server's resident memory (VmRSS) after the round, which must stay steady from round to round.
 ``--live-only`` sends only live-terrain requests (z = mu and seeded samples, 128 px), the
 traffic the server batches: the case of many people drawing at once.
+
+Every z = mu request sends a map no request sent before (its real map with one more random
+ridge or valley stroke, as people drawing do), so the server's memory of recent terrains
+(the edit cache) cannot answer from a repeat; ``--repeat-maps`` sends the same maps again
+and again instead (how this bench ran before the cache existed).
 """
 
 from __future__ import annotations
@@ -23,6 +28,22 @@ import urllib.request
 
 import numpy as np
 from _server import serving
+
+
+def with_stroke(data_url: str, rng) -> str:
+    """A map (PNG data URL) with one random straight ridge or valley, 2 px wide, added."""
+    import base64
+    import io
+
+    from PIL import Image, ImageDraw
+    im = Image.open(io.BytesIO(base64.b64decode(data_url.split(",", 1)[1]))).convert("RGB")
+    r, g, b = im.split()
+    w, h = im.size
+    pts = [tuple(int(v) for v in rng.integers(0, min(w, h), 2)) for _ in range(2)]
+    ImageDraw.Draw(r if rng.random() < 0.5 else b).line(pts, fill=255, width=2)
+    buf = io.BytesIO()
+    Image.merge("RGB", (r, g, b)).save(buf, format="PNG")
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()
 
 
 def rss_mb(pid: int) -> float:
@@ -39,6 +60,7 @@ def main() -> None:
     ap.add_argument("--requests", type=int, default=400)
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--live-only", action="store_true", help="only live terrain requests (z = mu, samples)")
+    ap.add_argument("--repeat-maps", action="store_true", help="resend the same maps (no fresh stroke per request)")
     a = ap.parse_args()
     with serving() as (url, proc):
         base = url.rstrip("/")
@@ -77,8 +99,16 @@ def main() -> None:
                 out.append(((time.perf_counter() - t0) * 1e3, ok))
             conn.close()
 
+        rng = np.random.default_rng(0)
+
+        def fresh(path, body):
+            """``body`` with one more random stroke on its map, when it asks for z = mu."""
+            if a.repeat_maps or path != "/api/generate" or "seed" in body or "map_b" in body:
+                return path, json.dumps(body).encode()
+            return path, json.dumps(dict(body, map=with_stroke(body["map"], rng))).encode()
+
         def round_(n):
-            jobs = [bodies[i % len(bodies)] for i in range(n)]
+            jobs = [fresh(*mix[i % len(mix)]) for i in range(n)]   # made before the clock starts
             per = [jobs[c::a.clients] for c in range(a.clients)]
             outs = [[] for _ in range(a.clients)]
             threads = [threading.Thread(target=client, args=(per[c], outs[c])) for c in range(a.clients)]
