@@ -37,3 +37,19 @@ def serving(timeout: float = 60) -> Iterator[tuple[str, subprocess.Popen]]:
     finally:
         proc.terminate()
         proc.wait(10)
+
+
+def with_stroke(data_url: str, rng) -> str:
+    """A map (PNG data URL) with one random straight ridge or valley, 2 px wide, added."""
+    import base64
+    import io
+
+    from PIL import Image, ImageDraw
+    im = Image.open(io.BytesIO(base64.b64decode(data_url.split(",", 1)[1]))).convert("RGB")
+    r, g, b = im.split()
+    w, h = im.size
+    pts = [tuple(int(v) for v in rng.integers(0, min(w, h), 2)) for _ in range(2)]
+    ImageDraw.Draw(r if rng.random() < 0.5 else b).line(pts, fill=255, width=2)
+    buf = io.BytesIO()
+    Image.merge("RGB", (r, g, b)).save(buf, format="PNG")
+    return "data:image/png;base64," + base64.b64encode(buf.getvalue()).decode()

@@ -4,7 +4,8 @@
 
 Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then measures:
 
-* HTTP: POST /api/generate with a real held-out map at 128 px, from Python (server + transport);
+* HTTP: POST /api/generate with a real held-out map at 128 px and one fresh random stroke per
+  request, from Python (server + transport);
 * browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws strokes
   with the mouse; the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
@@ -22,7 +23,7 @@ import time
 import urllib.request
 
 import numpy as np
-from _server import serving
+from _server import serving, with_stroke
 
 ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
         "--disable-component-update", "--disable-sync", "--no-first-run"]
@@ -41,9 +42,12 @@ def main() -> None:
     a = ap.parse_args()
     with serving() as (url, _):
         sample = json.load(urllib.request.urlopen(url + "api/samples/random?seed=0"))
-        body = json.dumps({"map": sample["map"]}).encode()
+        rng = np.random.default_rng(0)
+        # each request a map not sent before (one more random stroke): the server's edit
+        # cache would answer an exact repeat without running the model
+        bodies = [json.dumps({"map": with_stroke(sample["map"], rng)}).encode() for _ in range(a.requests + 5)]
         times, server = [], []
-        for i in range(a.requests + 5):
+        for i, body in enumerate(bodies):
             req = urllib.request.Request(url + "api/generate", body, {"Content-Type": "application/json"})
             t0 = time.perf_counter()
             r = json.load(urllib.request.urlopen(req))
