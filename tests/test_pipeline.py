@@ -110,7 +110,9 @@ def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_p
         assert src.dtypes[0] == "float32" and z.shape == val_maps[0].shape[:2]
         assert src.transform.a == 30 and src.transform.e == -30
     assert abs(z.min() - 100) < 1e-3 and abs(z.max() - 1900) < 1e-3   # the range asked for, exactly
-    assert (tmp_path / "a.png").exists()
+    # a.tif's hillshade would be a.png, the map itself: it goes beside it, the map is kept
+    assert (tmp_path / "a.hillshade.png").exists()
+    assert np.array_equal(np.asarray(Image.open(tmp_path / "a.png")), val_maps[0])
     r = _run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in (tmp_path / "many").glob("*.tif")) == ["a.tif", "b.tif"]

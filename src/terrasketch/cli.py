@@ -171,7 +171,8 @@ def _parser() -> argparse.ArgumentParser:
 
     ge = sub.add_parser("generate", help="DEM (GeoTIFF + hillshade preview) from topographic maps",
                         description="Generate terrain from maps. One map and a file name: OUT.tif "
-                        "and OUT.png (hillshade). Several maps and a folder: <stem>.tif/.png each.")
+                        "and OUT.png (hillshade; OUT.hillshade.png if OUT.png is the map itself). Several maps and a "
+                        "folder: <stem>.tif/.png each.")
     ge.add_argument("maps", nargs="+", metavar="MAP", help="topographic map PNG(s)")
     ge.add_argument("-o", "--output", required=True, metavar="OUT",
                     help="file name without suffix (one map), or a folder (several)")
@@ -289,13 +290,21 @@ def _check_units(a, problems: list[str]) -> None:
         problems.append("--pixel-size must be positive")
 
 
-def _write_terrain(result, base: Path, a, name: str, georef=None) -> Path:
+def _preview_path(base: Path, inputs=()) -> Path:
+    """Where a terrain's hillshade goes: ``OUT.png``, or ``OUT.hillshade.png`` when ``OUT.png``
+    is one of the input maps (``generate sketch.png -o sketch.tif`` must not overwrite it)."""
+    png = base.with_suffix(".png")
+    given = {Path(m).resolve() for m in inputs}
+    return base.with_suffix(".hillshade.png") if png.resolve() in given else png
+
+
+def _write_terrain(result, base: Path, a, name: str, georef=None, inputs=()) -> tuple[Path, Path]:
     from terrasketch.geo import write_geotiff
     from terrasketch.render import hillshade, save_png
     dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name, georef=georef)
     tif = write_geotiff(base.with_suffix(".tif"), dem)
-    save_png(base.with_suffix(".png"), hillshade(dem.elevation, dem.valid, dem.pixel_size))
-    return tif
+    preview = save_png(_preview_path(base, inputs), hillshade(dem.elevation, dem.valid, dem.pixel_size))
+    return tif, preview
 
 
 def _sheet(results, labels, path: Path, a) -> None:
@@ -358,7 +367,8 @@ def cmd_generate(a) -> None:
         base = out if len(a.maps) == 1 else out / Path(m).stem
         georef = _placement(m, result.height.shape, like, a)
         where = f" ({georef.crs.to_string()})" if georef else ""
-        print(f"wrote {_write_terrain(result, base, a, Path(m).stem, georef)}{where} and {base.with_suffix('.png')}")
+        tif, preview = _write_terrain(result, base, a, Path(m).stem, georef, inputs=a.maps)
+        print(f"wrote {tif}{where} and {preview}")
 
 
 def _placement(map_path, shape, like, a):
@@ -387,7 +397,7 @@ def cmd_variants(a) -> None:
     out = Path(a.output)
     georef = _placement(a.map, results[0].height.shape, None, a)
     for i, r in enumerate(results):
-        _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}", georef)
+        _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}", georef, inputs=[a.map])
     _sheet(results, [f"variant {i}" for i in range(len(results))], out / "variants.png", a)
     print(f"wrote {len(results)} variants and {out / 'variants.png'}")
 
@@ -408,7 +418,7 @@ def cmd_interpolate(a) -> None:
     results = pipe.interpolate(a.map_a, a.map_b, gammas)
     out = Path(a.output)
     for i, r in enumerate(results):
-        _write_terrain(r, out / f"step-{i:02d}", a, f"g={gammas[i]:.3f}")
+        _write_terrain(r, out / f"step-{i:02d}", a, f"g={gammas[i]:.3f}", inputs=[a.map_a, a.map_b])
     _sheet(results, [f"g={g:.2f}" for g in gammas], out / "interpolation.png", a)
     print(f"wrote {len(results)} steps and {out / 'interpolation.png'}")
 
