@@ -175,7 +175,7 @@ def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_
         for e in edits:
             got = shipped_pipeline.generate(e, edits=cache)
             want = shipped_pipeline.generate(e)
-            assert np.abs(got.height - want.height).max() < 1e-4
+            assert np.abs(got.height - want.height).max() < 1e-5
             assert np.array_equal(got.reconstruction, want.reconstruction)
         assert cache.regions == before + len(edits)
     # an edit of most of the map is made whole

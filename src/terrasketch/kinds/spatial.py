@@ -651,16 +651,22 @@ class EditCache:
         rt = runtime
         g = rt.generator.config
         self.align = math.lcm(2 ** g.levels, rt.factor * rt.pack)
-        n = 8 * self.align
-        feat = torch.zeros(1, rt.vae.config.in_channels, n, n, device=rt.device)
-        self.vae_reach = _reach(lambda f: rt.vae.decode_map(rt.vae.encode(f)[0]), [feat], n)
-        gen_in = [torch.rand(1, g.map_channels, n, n, device=rt.device), torch.rand(1, 2, n, n, device=rt.device)]
-        if g.noise_channels:
-            gen_in.append(torch.zeros(1, g.noise_channels, n, n, device=rt.device))
+
+        def vae(f):
+            return rt.vae.decode_map(rt.vae.encode(f)[0])
 
         def gen(soft, guide, noise=None):
             return rt.generator.residual(soft, guide, self._zero_v(soft), noise)
-        self.gen_reach = _reach(gen, gen_in, n)
+
+        def reach(fn, channels: list[int]) -> int:
+            n = 8 * self.align
+            while True:   # an input too small to hold the reach would cut it short
+                got = _reach(fn, [torch.rand(1, c, n, n, device=rt.device) for c in channels], n)
+                if got < n // 2 - self.align:
+                    return got
+                n *= 2
+        self.vae_reach = reach(vae, [rt.vae.config.in_channels])
+        self.gen_reach = reach(gen, [g.map_channels, 2] + ([g.noise_channels] if g.noise_channels else []))
 
     def _zero_v(self, soft):
         rt = self.rt
