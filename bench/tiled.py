@@ -53,7 +53,9 @@ def main() -> None:
     a = ap.parse_args()
     globe = resolve_dem("globe")
     pipe = TerrainPipeline.from_pretrained(a.model)
-    pipe.generate(np.zeros((256, 256, 3), np.uint8) + 63)   # warm-up
+    warm = np.zeros((256, 256, 3), np.uint8)
+    warm[..., 1] = 63                  # a plain field of band 1
+    pipe.generate(warm)   # warm-up
     S = pipe.size
     ov = int(round(TileParams().overlap_fraction * S))
     one_pass = pipe.runtime.fully_convolutional
