@@ -107,13 +107,21 @@ MAX_RED_AND_BLUE = 0.05
 MAX_OFF_PALETTE = 0.5
 
 
+_LEVELS = np.array([0, 63, 127, 191, 255])
+#: per value 0..255: off every band level (G) / neither off nor on (R, B)
+_G_OFF = np.abs(np.arange(256)[:, None] - _LEVELS).min(1) > 20
+_RB_OFF = (np.arange(256) > 48) & (np.arange(256) < 207)
+#: pixels looked at (a strided sample of larger maps: shares to a fraction of a per cent)
+_SAMPLE = 2 ** 18
+
+
 def _refuse_non_maps(arr: np.ndarray, name: str) -> None:
     """A photo is not a topographic map: refuse what looks like none (a JPEG *of* a map passes)."""
-    r, g, b = (arr[..., i].astype(np.int16) for i in range(3))
+    step = max(1, int(math.sqrt(arr.shape[0] * arr.shape[1] / _SAMPLE)))
+    px = arr[::step, ::step]
+    r, g, b = px[..., 0], px[..., 1], px[..., 2]
     both = float(np.mean((r > 100) & (b > 100)))
-    levels = np.array([0, 63, 127, 191, 255], np.int16)
-    g_off = np.abs(g[..., None] - levels).min(-1) > 20
-    off = float(np.mean(g_off | ((r > 48) & (r < 207)) | ((b > 48) & (b < 207))))
+    off = float(np.mean(_G_OFF[g] | _RB_OFF[r] | _RB_OFF[b]))
     if both > MAX_RED_AND_BLUE or off > MAX_OFF_PALETTE:
         why = (f"{both:.0%} of its pixels are both red and blue" if both > MAX_RED_AND_BLUE
                else f"{off:.0%} of its pixels are off the map colours")
