@@ -45,7 +45,7 @@ def _check_map(m: np.ndarray, size: int) -> None:
 def test_any_rgb_array_decodes_to_a_valid_map_or_is_refused_as_no_map(arr, size):
     try:
         topo = load_map(arr)
-    except TerrasketchError as e:          # noise is mostly off the map colours: said so
+    except TerrasketchError as e:          # noise is mostly half red or blue: said so
         assert "does not look like a topographic map" in str(e)
         return
     _check_map(resize_map(topo, size), size)

@@ -227,3 +227,16 @@ def test_a_jpeg_of_a_map_still_makes_its_terrain(bad, tmp_path):
     png = pipe.generate(bad / "good.png").height
     jpg = pipe.generate(tmp_path / "map.jpg").height
     assert np.corrcoef(png.ravel(), jpg.ravel())[0, 1] > 0.99
+
+
+def test_maps_of_any_band_count_are_maps(srtm_path_module, tmp_path):
+    """The photo check looks at the strokes only: bands of 2..16 levels are all maps (a
+    16-band map's green levels sit far from the 4-band ones)."""
+    from terrasketch.sketch.drawing import load_map
+    for k in (2, 8, 16):
+        out = tmp_path / f"m{k}.png"
+        assert main(["extract", str(srtm_path_module), "-o", str(out), "--bands", str(k), "--size", "128"]) == 0
+        assert load_map(out).shape == (128, 128, 3)
+        flat = np.asarray(Image.open(out)).copy()
+        flat[..., 1] = np.uint8(round(255 * 1.5 / 16))   # every pixel at an off-4-band level
+        assert load_map(flat).shape == (128, 128, 3)

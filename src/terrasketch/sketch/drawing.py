@@ -102,15 +102,12 @@ def load_map(source) -> np.ndarray:
 #: (held-out maps: at most 0.07 %, 0.2 % saved as JPEG at quality 15); in photos, most
 #: bright pixels are bright in both
 MAX_RED_AND_BLUE = 0.05
-#: pixels off the map's colours (G off every band level, R or B neither 0 nor 255): none in
-#: a map, at most 30 % in JPEGs of held-out maps at quality 15, 62 % in a photo
-MAX_OFF_PALETTE = 0.5
-
-
-_LEVELS = np.array([0, 63, 127, 191, 255])
-#: per value 0..255: off every band level (G) / neither off nor on (R, B)
-_G_OFF = np.abs(np.arange(256)[:, None] - _LEVELS).min(1) > 20
-_RB_OFF = (np.arange(256) > 48) & (np.arange(256) < 207)
+#: pixels whose ridge or valley channel is neither off nor on (a map's strokes are 0 or 255;
+#: its bands may sit at any level, K being 2..16): none in a map, at most 15 % in JPEGs of
+#: held-out maps at quality 15, 54 % in a photo
+MAX_OFF_PALETTE = 0.35
+#: per value 0..255: neither off nor on
+_HALF_ON = (np.arange(256) > 48) & (np.arange(256) < 207)
 #: pixels looked at (a strided sample of larger maps: shares to a fraction of a per cent)
 _SAMPLE = 2 ** 18
 
@@ -119,12 +116,12 @@ def _refuse_non_maps(arr: np.ndarray, name: str) -> None:
     """A photo is not a topographic map: refuse what looks like none (a JPEG *of* a map passes)."""
     step = max(1, int(math.sqrt(arr.shape[0] * arr.shape[1] / _SAMPLE)))
     px = arr[::step, ::step]
-    r, g, b = px[..., 0], px[..., 1], px[..., 2]
+    r, b = px[..., 0], px[..., 2]
     both = float(np.mean((r > 100) & (b > 100)))
-    off = float(np.mean(_G_OFF[g] | _RB_OFF[r] | _RB_OFF[b]))
+    off = float(np.mean(_HALF_ON[r] | _HALF_ON[b]))
     if both > MAX_RED_AND_BLUE or off > MAX_OFF_PALETTE:
         why = (f"{both:.0%} of its pixels are both red and blue" if both > MAX_RED_AND_BLUE
-               else f"{off:.0%} of its pixels are off the map colours")
+               else f"{off:.0%} of its pixels are half red or half blue")
         raise TerrasketchError(f"{name}does not look like a topographic map ({why}; a photo?): a map is "
                                "elevation bands in green, ridges in red and valleys in blue on black")
 
