@@ -87,15 +87,12 @@ def map_array(im: Image.Image, what: str = "map", canvas: bool = False) -> np.nd
     """An uploaded map image as HxWx3 uint8, of any shape.  For the canvas (``canvas``),
     it must be square, or an aligned pair (sketch left, DEM right, twice as wide as high),
     which gives its left half."""
+    w, h = im.size
+    if canvas and w == 2 * h:
+        im = im.crop((0, 0, h, h))   # the sketch half: the DEM half is no map, and is not checked as one
+    elif canvas and w != h:
+        raise UploadError(f"the {what} is {w}x{h} px; a map is square, or a pair twice as wide as high", 422)
     try:
-        arr = load_map(im)
+        return load_map(im)
     except TerrasketchError as e:
         raise UploadError(str(e).replace("the map ", f"the {what} ", 1), 422) from None
-    if not canvas:
-        return arr
-    h, w = arr.shape[:2]
-    if w == 2 * h:
-        arr = arr[:, :h]
-    elif w != h:
-        raise UploadError(f"the {what} is {w}x{h} px; a map is square, or a pair twice as wide as high", 422)
-    return np.ascontiguousarray(arr)
