@@ -12,29 +12,51 @@ from terrasketch.evaluate.compare import ROWS, compare, row_config
 from terrasketch.train import load_config, run
 
 
-@pytest.fixture(scope="module")
-def tiny_cfg(tiny_dataset, tmp_path_factory):
-    cfg = load_config("tiny").to_dict()
-    cfg["dataset"] = str(tiny_dataset)
+def _tiny(name, dataset, folder):
+    cfg = load_config(name).to_dict()
+    cfg["dataset"] = str(dataset)
     cfg["vae"]["max_steps_per_epoch"] = cfg["gan"]["max_steps_per_epoch"] = 2
-    path = tmp_path_factory.mktemp("cfg") / "tiny.json"
+    path = folder / f"{name}.json"
     path.write_text(json.dumps(cfg))
     return path
 
 
+@pytest.fixture(scope="module")
+def tiny_cfg(tiny_dataset, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("cfg")
+    return _tiny("tiny", tiny_dataset, folder), _tiny("tiny-spatial", tiny_dataset, folder)
+
+
 def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
-    table = compare(tmp_path / "cmp", str(tiny_cfg), budget=1.0, progress=False)
+    paper, own = map(str, tiny_cfg)
+    table = compare(tmp_path / "cmp", paper, budget=1.0, progress=False, default_base=own)
     assert [r["row"] for r in table["rows"]] == [r[0] for r in ROWS]
+    by = {r["row"]: r for r in table["rows"]}
+    assert by["contour"]["train_seconds"] == 0 and "s1_band_accuracy" not in by["contour"]
+    assert by["spatial"]["epochs"] == {"vae": 2, "gan": 2} and by["spatial"]["train_seconds"] > 0
+    for name in ("vae_cgan", "spatial"):
+        assert 0 <= by[name]["s1_band_accuracy"]["mean"] <= 1
+    for name in ("contour", "tsynthnet", "spatial"):
+        assert 0 <= by[name]["ridge_share_all"]["mean"] <= 1
     for r in table["rows"]:
         for m in ("mse_255", "rmse_m", "sketch_f1", "band_agreement"):
             s = r[m]
             assert s["n"] == table["test_patches"] and s["ci_low"] <= s["mean"] <= s["ci_high"]
     for f in ("table.json", "table.md", "bars.png", "samples.png", "vae_cgan/patches.csv"):
         assert (tmp_path / "cmp" / f).exists()
-    assert table["rows"][0]["mse_255"]["mean"] != table["rows"][2]["mse_255"]["mean"]
+    assert by["tsynthnet"]["mse_255"]["mean"] != by["vae_cgan"]["mse_255"]["mean"]
+    md = (tmp_path / "cmp" / "table.md").read_text()
+    assert sum(line.startswith("| ") for line in md.splitlines()) == 3 * (len(ROWS) + 1) and "ridge obedience, all" in md
+
+    # run again: finished rows are read back, neither trained nor scored again
+    before = {n: (tmp_path / "cmp" / n / "summary.json").stat().st_mtime_ns for n in by}
+    again = compare(tmp_path / "cmp", paper, budget=1.0, progress=False, default_base=own)
+    assert again == table
+    assert all((tmp_path / "cmp" / n / "summary.json").stat().st_mtime_ns == t for n, t in before.items())
 
     # a row seeded from the shared stage 1 ends exactly where training it alone ends
-    cfg = row_config(load_config(str(tiny_cfg)), ROWS[6][2], 1.0, "l1_only")
+    cfg = row_config(load_config(paper), next(r[2] for r in ROWS if r[0] == "l1_only"),
+                     1.0, "l1_only")
     run(cfg, tmp_path / "alone", progress=False)
     a = load_file(tmp_path / "alone" / "model" / "generator" / "model.safetensors")
     b = load_file(tmp_path / "cmp" / "runs" / "l1_only" / "model" / "generator" / "model.safetensors")

@@ -234,7 +234,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="also run the hand-drawn protocol (test maps redrawn as people draw, "
                     "single strokes on plain fields): handdrawn.json and handdrawn.png")
     ev.add_argument("--compare", action="store_true", help="train and evaluate every row of the comparison")
-    ev.add_argument("--config", default="cpu-128", help="--compare: the base config (default cpu-128)")
+    ev.add_argument("--config", default="cpu-128", help="--compare: the paper rows' base config (default cpu-128)")
+    ev.add_argument("--default-config", default="spatial-128",
+                    help="--compare: the default model row's config (default spatial-128)")
     ev.add_argument("--budget", type=float, default=1.0,
                     help="--compare: fraction of the base config's epochs each row trains (default 1)")
     ev.add_argument("--rows", help="--compare: comma-separated subset of rows")
@@ -263,7 +265,8 @@ def cmd_evaluate(a) -> None:
         unknown = [r for r in rows or [] if r not in [x[0] for x in ROWS]]
         if unknown:
             raise TerrasketchError(f"unknown row(s) {', '.join(unknown)}; rows: {', '.join(x[0] for x in ROWS)}")
-        table = compare(a.output, a.config, a.budget, rows, a.dataset, limit=a.limit)
+        table = compare(a.output, a.config, a.budget, rows, a.dataset, limit=a.limit,
+                        default_base=a.default_config)
         from terrasketch.evaluate.compare import markdown_table
         print(markdown_table(table))
         return

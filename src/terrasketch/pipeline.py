@@ -122,8 +122,7 @@ class TerrainPipeline:
         from terrasketch.train.loop import resolve_device
         dev = resolve_device(device)
         if isinstance(folder, str) and folder in BUILTIN and not Path(folder).exists():
-            info = builtin_info(folder)
-            return cls(get_kind(folder).runtime({}, info), info, None)
+            return cls.classical(folder)
         folder = shipped_model_dir() if folder is None else Path(folder)
         info = read_pipeline_info(folder)
         kind = get_kind(info["kind"])
@@ -132,6 +131,13 @@ class TerrainPipeline:
             raise TerrasketchError(f"{folder} is not fully trained yet (missing: {', '.join(missing)})")
         runtime = kind.runtime({p: load_model(folder / p) for p in kind.parts}, info).to(dev)
         return cls(runtime, info, folder)
+
+    @classmethod
+    def classical(cls, kind: str, size: int = 128) -> "TerrainPipeline":
+        """A built-in classical kind (``"contour"``, ``"band_blur"``, ``"contour_strokes"``)
+        working at ``size`` px."""
+        info = builtin_info(kind, size)
+        return cls(get_kind(kind).runtime({}, info), info, None)
 
     # ---------------------------------------------------------------- building blocks
 
