@@ -8,7 +8,7 @@ import pytest
 import torch
 from safetensors.torch import load_file
 
-from terrasketch.evaluate.compare import ROWS, compare, row_config
+from terrasketch.evaluate.compare import CLAIMS, ROWS, compare, row_config
 from terrasketch.train import load_config, run
 
 
@@ -45,8 +45,14 @@ def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
     for f in ("table.json", "table.md", "bars.png", "samples.png", "vae_cgan/patches.csv"):
         assert (tmp_path / "cmp" / f).exists()
     assert by["tsynthnet"]["mse_255"]["mean"] != by["vae_cgan"]["mse_255"]["mean"]
+    claims = {(c["a"], c["b"]): c for c in table["claims"]}
+    assert len(claims) == len(CLAIMS)
+    c = claims[("vae_cgan", "tsynthnet")]["mse_255"]
+    assert c["mean"] == pytest.approx(by["vae_cgan"]["mse_255"]["mean"] - by["tsynthnet"]["mse_255"]["mean"])
+    assert c["verdict"] == ("holds" if c["ci_high"] < 0 else "reversed" if c["ci_low"] > 0 else "unresolved")
     md = (tmp_path / "cmp" / "table.md").read_text()
-    assert sum(line.startswith("| ") for line in md.splitlines()) == 3 * (len(ROWS) + 1) and "ridge obedience, all" in md
+    assert sum(line.startswith("| ") for line in md.splitlines()) == 3 * (len(ROWS) + 1) + len(CLAIMS) + 1
+    assert "ridge obedience, all" in md and "A beats B" in md
 
     # run again: finished rows are read back, neither trained nor scored again
     before = {n: (tmp_path / "cmp" / n / "summary.json").stat().st_mtime_ns for n in by}

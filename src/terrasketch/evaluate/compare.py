@@ -33,8 +33,8 @@ import numpy as np
 from terrasketch.atomic import write_bytes, write_json
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.evaluate.metrics import summarise_table
-from terrasketch.evaluate.run import evaluate_model, write_rows
+from terrasketch.evaluate.metrics import summarise, summarise_table
+from terrasketch.evaluate.run import evaluate_model, read_rows, write_rows
 from terrasketch.kinds import BUILTIN as CLASSICAL
 from terrasketch.kinds import get_kind
 from terrasketch.pipeline import TerrainPipeline
@@ -63,6 +63,23 @@ ROWS = [
 TABLE_METRICS = ("rmse_255", "mse_255", "mse_paper", "rmse_m", "mae_m", "slope_err_deg", "ssim", "sketch_f1",
                  "band_agreement", "ridge_share_one_band", "valley_share_one_band", "ridge_share_all",
                  "valley_share_all", "roughness", "s1_band_accuracy", "s1_ridge_f1", "s1_valley_f1")
+
+
+#: The claims the table tests, as (row A, row B, the claim that A beats B): the paper's
+#: (the method against TSynthNet and each ablation) and the default model's.
+CLAIMS = (
+    ("vae_cgan", "tsynthnet", "the method beats TSynthNet (the paper: MSE 28.40 against 30.157)"),
+    ("vae_cgan", "only_vae", "a cGAN stage beats the VAE decoding DEMs itself"),
+    ("vae_cgan", "alpha_1", "the modified, channel-weighted loss (alpha 5) beats alpha = 1"),
+    ("vae_cgan", "decoder_ft", "a frozen VAE decoder beats one the cGAN trains"),
+    ("vae_cgan", "two_vaes", "one VAE + cGAN beats two VAEs"),
+    ("vae_cgan", "l1_only", "the adversarial term beats the L1-only generator of the authors' code"),
+    ("spatial", "contour", "the default model beats contour interpolation"),
+    ("spatial", "tsynthnet", "the default model beats TSynthNet at the same budget"),
+    ("spatial", "vae_cgan", "the default model beats the paper's method at the same budget"),
+)
+#: The claims' metrics: (metric, True where lower is better).
+CLAIM_METRICS = (("mse_255", True), ("rmse_255", True), ("sketch_f1", False), ("band_agreement", False))
 
 
 def row_config(base: TrainConfig, overrides: dict, budget: float, name: str) -> TrainConfig:
@@ -123,8 +140,8 @@ def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: l
             row_base = own_cfg if overrides.get("base") == DEFAULT_BASE else base_cfg
             cfg = row_config(row_base, {k: v for k, v in overrides.items() if k != "base"}, budget, name)
             results[name] = _train_row(out, name, label, cfg, stage1_done, data_root, limit, progress)
-        _write_table(out, results, base, budget, base_cfg.dataset, data_root)
-    return _table(results, base, budget, base_cfg.dataset)
+        table = _write_table(out, results, base, budget, base_cfg.dataset, data_root)
+    return table
 
 
 def _done(out: Path, name: str, config: dict, limit: int | None) -> dict | None:
@@ -167,7 +184,8 @@ def _train_row(out: Path, name: str, label: str, cfg: TrainConfig, stage1_done: 
     if resume and load_state(run_dir)["config"] != cfg.to_dict():
         raise TerrasketchError(f"{run_dir} holds another config; remove it to retrain")
     if progress:
-        print(f"== {name}: {label} (stage 1 {cfg.vae.epochs} epochs, stage 2 {cfg.gan.epochs} epochs)", flush=True)
+        stages = ", ".join(f"{st} {cfg.section(st).epochs} epochs" for st in get_kind(cfg.kind).stages)
+        print(f"== {name}: {label} ({stages})", flush=True)
     if key is not None and key not in stage1_done:
         run(cfg, run_dir, resume=resume, progress=progress, stop_after=("vae", cfg.vae.epochs))
         shared = out / "runs" / f"_stage1_{hashlib.sha1(key.encode()).hexdigest()[:10]}"
@@ -186,18 +204,42 @@ def _train_row(out: Path, name: str, label: str, cfg: TrainConfig, stage1_done: 
     return s
 
 
+def paired_differences(out: Path, names) -> list[dict]:
+    """Each claim whose two rows are done: per metric, the mean over test patches of
+    (A - B) with a 95 % bootstrap interval of that mean (the rows score the same patches, so
+    the pairing removes the patches' own spread), and a verdict: ``holds`` (the interval
+    lies on A's better side), ``reversed`` (on B's) or ``unresolved`` (it contains 0)."""
+    found = []
+    for a, b, claim in CLAIMS:
+        if a not in names or b not in names:
+            continue
+        ra, rb = read_rows(out / a / "patches.csv"), read_rows(out / b / "patches.csv")
+        if [(r["shard"], r["index"]) for r in ra] != [(r["shard"], r["index"]) for r in rb]:
+            raise TerrasketchError(f"{a} and {b} were scored on different patches; run both again")
+        per = {}
+        for metric, lower in CLAIM_METRICS:
+            s = summarise([x[metric] - y[metric] for x, y in zip(ra, rb)])
+            better = (s["ci_high"] < 0) if lower else (s["ci_low"] > 0)
+            worse = (s["ci_low"] > 0) if lower else (s["ci_high"] < 0)
+            per[metric] = dict(s, verdict="holds" if better else "reversed" if worse else "unresolved")
+        found.append({"a": a, "b": b, "claim": claim, **per})
+    return found
+
+
 def _table(results: dict, base: str, budget: float, dataset) -> dict:
     return {"base_config": base, "budget": budget, "dataset": str(dataset),
             "test_patches": next(iter(results.values()))["patches"] if results else 0,
             "rows": [{"row": n, "label": r["label"], "train_seconds": r["train_seconds"],
-                      "epochs": {st: r["config"][st]["epochs"] for st in ("vae", "gan") if st in r["config"]},
+                      "epochs": {st: r["config"][st]["epochs"] for st in get_kind(r["config"]["kind"]).stages},
                       **{m: r["metrics"][m] for m in TABLE_METRICS if m in r["metrics"]}}
                      for n, r in results.items()]}
 
 
-def _write_table(out: Path, results: dict, base: str, budget: float, dataset, data_root: Path) -> None:
-    """``table.json``, ``table.md``, ``bars.png`` and ``samples.png`` for the rows done so far."""
+def _write_table(out: Path, results: dict, base: str, budget: float, dataset, data_root: Path) -> dict:
+    """``table.json``, ``table.md``, ``bars.png`` and ``samples.png`` for the rows done so far;
+    returns the table."""
     table = _table(results, base, budget, dataset)
+    table["claims"] = paired_differences(out, results)
     write_json(out / "table.json", table)
     write_bytes(out / "table.md", markdown_table(table).encode())
     bar_chart(table, out / "bars.png")
@@ -205,6 +247,7 @@ def _write_table(out: Path, results: dict, base: str, budget: float, dataset, da
     models = [(n, TerrainPipeline.classical(r["config"]["kind"], size) if r["config"]["kind"] in CLASSICAL
                else TerrainPipeline.from_pretrained(out / "runs" / n / "model")) for n, r in results.items()]
     sample_grid(models, data_root, out / "samples.png")
+    return table
 
 
 #: The Markdown tables' columns: (metric, heading, decimals); a row without a metric (a
@@ -230,16 +273,24 @@ def markdown_table(table: dict) -> str:
 
     out = []
     for i, cols in enumerate(MD_TABLES):
-        extra = ("epochs (stage 1 / 2)", "train time") if i == 0 else ()
+        extra = ("epochs", "train time") if i == 0 else ()
         heads = ["row"] + [h for _, h, _ in cols] + list(extra)
         lines = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
         for r in table["rows"]:
             cells = [r["label"]] + [cell(r, m, d) for m, _, d in cols]
             if i == 0:
                 ep = r.get("epochs", {})
-                cells += [" / ".join(str(ep[s]) for s in ("vae", "gan") if s in ep) or "none",
+                cells += [", ".join(f"{st} {n}" for st, n in ep.items()) or "none",
                           f"{r['train_seconds'] / 60:.1f} min"]
             lines.append("| " + " | ".join(cells) + " |")
+        out.append("\n".join(lines))
+    if table.get("claims"):
+        heads = ["claim (A beats B)", "A", "B"] + [f"{m} A - B" for m, _ in CLAIM_METRICS]
+        lines = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
+        for c in table["claims"]:
+            lines.append("| " + " | ".join([c["claim"], c["a"], c["b"]] + [
+                f"{cell(c, m, 3 if m in ('sketch_f1', 'band_agreement') else 2)} {c[m]['verdict']}"
+                for m, _ in CLAIM_METRICS]) + " |")
         out.append("\n".join(lines))
     return "\n\n".join(out) + "\n"
 

@@ -141,6 +141,17 @@ def write_rows(path: Path, rows: list[dict]) -> None:
     write_bytes(path, buf.getvalue().encode())
 
 
+def read_rows(path: Path) -> list[dict]:
+    """The rows of a CSV written by :func:`write_rows`, numbers as floats (empty cells: NaN)."""
+    def value(v: str):
+        try:
+            return float(v) if v != "" else float("nan")
+        except ValueError:
+            return v
+    with open(path, newline="") as f:
+        return [{k: value(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
 def stage1_summary(rows: list[dict], bands: int) -> dict | None:
     """Stage-1 reconstruction pooled over patches: pixel accuracy overall and per band."""
     if not rows or "s1_band_0_pixels" not in rows[0]:
