@@ -102,8 +102,9 @@ class Runtime:
 
     def __init__(self, parts: dict[str, nn.Module], info: dict):
         self.parts = {k: m.eval() for k, m in parts.items()}
-        for m in self.parts.values():   # inference only: BatchNorm folded into its conv
-            fold_batchnorm(m)
+        for m in self.parts.values():   # inference only: BatchNorm folded into its conv,
+            fold_batchnorm(m)           # and NHWC weights (oneDNN's fast path on CPUs)
+            m.to(memory_format=torch.channels_last)
         self.info = info
         self.size = int(info["sketch"]["image_size"])
         self.bands = int(info["sketch"]["bands"])
