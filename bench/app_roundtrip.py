@@ -9,7 +9,8 @@ Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then m
 * browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws strokes
   with the mouse; the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
-  takes to paint and redraw the canvas (the pen's lag).
+  takes to paint and redraw the canvas (the pen's lag); the round trip split into the map's
+  encoding, the wait for the server, decoding the heights and drawing them (2D and 3D).
 
 Prints medians and 90th percentiles. Targets (issue 11): pointerup -> terrain <= 60 ms at
 128 px, <= 400 ms at 1024 px, <= 1.5 s at 2048 px; a pointer move <= 4 ms at 2048 px.
@@ -70,8 +71,8 @@ def main() -> None:
                     page.wait_for_function(f"window.terrasketch.terrain && window.terrasketch.terrain.w === {size}",
                                            timeout=120000)
                 page.wait_for_timeout(500)
-                page.evaluate("window.terrasketch.timings.length = 0; window.terrasketch.editToTerrain.length = 0;"
-                              "window.terrasketch.moveMs.length = 0")
+                page.evaluate("const s = window.terrasketch; s.timings.length = 0; s.editToTerrain.length = 0;"
+                              "s.moveMs.length = 0; for (const k in s.steps) s.steps[k].length = 0")
                 box = page.locator("#map").bounding_box()
                 rng = np.random.default_rng(0)
                 strokes = a.strokes if size <= 256 else max(5, a.strokes // 4)
@@ -91,7 +92,10 @@ def main() -> None:
                 moves = page.evaluate("window.terrasketch.moveMs")
                 print(f"browser {size:4d} px: pointerup -> terrain drawn:   {stats(e2t)}")
                 print(f"               request round trip:         {stats(rt)}")
+                steps = page.evaluate("window.terrasketch.steps")
                 print(f"               pointer move (paint+redraw): {stats(moves)}")
+                print("               round trip, medians: " + ", ".join(
+                    f"{k} {np.median(v):.1f} ms" for k, v in steps.items()))
             b.close()
 
 if __name__ == "__main__":

@@ -87,12 +87,15 @@ async function fetchTerrain() {
   // large canvases take a while: say so while waiting
   const slow = setTimeout(() => status(`generating ${canvas.size} px terrain…`), 250);
   try {
-    const t0 = performance.now();
-    const r = await call("/api/generate", spec(), { signal: ctl.signal });
+    const t0 = performance.now(), body = spec(), t1 = performance.now();
+    const r = await call("/api/generate", body, { signal: ctl.signal });
     if (ctl.signal.aborted) return;
-    show(decodeHeights(r.data), r.width, r.height);
-    const ms = performance.now() - t0;
+    const t2 = performance.now(), heights = decodeHeights(r.data), t3 = performance.now();
+    show(heights, r.width, r.height);
+    const t4 = performance.now(), ms = t4 - t0;
     state.timings.push(ms);
+    const steps = state.steps;   // map encoding, server + transfer, heights decoding, drawing
+    steps.encode.push(t1 - t0); steps.wait.push(t2 - t1); steps.decode.push(t3 - t2); steps.paint.push(t4 - t3);
     state.msPerPixel = r.ms / (r.width * r.height);
     const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
     status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);

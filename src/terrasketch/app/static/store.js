@@ -9,6 +9,7 @@ export const state = {
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
   editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
   editAt: null,
+  steps: { encode: [], wait: [], decode: [], paint: [] },  // where each round trip's ms went
   superseded: 0,          // requests aborted because a newer edit replaced them
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
