@@ -14,6 +14,18 @@ export function colour(t, out = [0, 0, 0]) {
   return out;
 }
 
+// The palette sampled at LUT_STEPS + 1 heights, as bytes (a 2048 px hillshade is 4M pixels:
+// a table look-up each instead of a palette search).
+const LUT_STEPS = 1023;
+const LUT = (() => {
+  const t = new Uint8ClampedArray(3 * (LUT_STEPS + 1)), rgb = [0, 0, 0];
+  for (let i = 0; i <= LUT_STEPS; i++) {
+    colour(i / LUT_STEPS, rgb);
+    for (let c = 0; c < 3; c++) t[3 * i + c] = Math.round(rgb[c] * 255);
+  }
+  return t;
+})();
+
 // heights: Float32Array (w*h, 0..1); relief and pixel in metres; sun azimuth in degrees
 // (clockwise from north), 45 degrees up.  Draws into the canvas at the terrain's size.
 export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30, exaggeration = 2, sun = 315 } = {}) {
@@ -22,19 +34,18 @@ export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30
   const az = (sun * Math.PI) / 180, alt = Math.PI / 4;
   const lx = Math.sin(az) * Math.cos(alt), ly = -Math.cos(az) * Math.cos(alt), lz = Math.sin(alt);
   const z = (relief * exaggeration) / pixel;  // height units per pixel step
-  const rgb = [0, 0, 0];
   for (let j = 0; j < h; j++) {
+    const row = j * w, up = Math.max(0, j - 1) * w, down = Math.min(h - 1, j + 1) * w;
     for (let i = 0; i < w; i++) {
-      const p = j * w + i;
-      const xl = heights[j * w + Math.max(0, i - 1)], xr = heights[j * w + Math.min(w - 1, i + 1)];
-      const yu = heights[Math.max(0, j - 1) * w + i], yd = heights[Math.min(h - 1, j + 1) * w + i];
-      const gx = ((xr - xl) / 2) * z, gy = ((yd - yu) / 2) * z;   // y grows southwards
-      const shade = Math.max(0, (-gx * lx - gy * ly + lz) / Math.hypot(gx, gy, 1));
-      colour(heights[p], rgb);
-      const s = 0.35 + 0.75 * shade;
-      d[4 * p] = Math.min(255, rgb[0] * s * 255);
-      d[4 * p + 1] = Math.min(255, rgb[1] * s * 255);
-      d[4 * p + 2] = Math.min(255, rgb[2] * s * 255);
+      const p = row + i;
+      const xl = heights[row + Math.max(0, i - 1)], xr = heights[row + Math.min(w - 1, i + 1)];
+      const gx = ((xr - xl) / 2) * z, gy = ((heights[down + i] - heights[up + i]) / 2) * z;   // y grows southwards
+      const shade = Math.max(0, (-gx * lx - gy * ly + lz) / Math.sqrt(gx * gx + gy * gy + 1));
+      const k = 3 * Math.round(Math.min(1, Math.max(0, heights[p])) * LUT_STEPS);
+      const s = 0.35 + 0.75 * shade;   // d is clamped: bright slopes saturate at 255
+      d[4 * p] = LUT[k] * s;
+      d[4 * p + 1] = LUT[k + 1] * s;
+      d[4 * p + 2] = LUT[k + 2] * s;
       d[4 * p + 3] = 255;
     }
   }
