@@ -22,7 +22,8 @@
 Unset pixels (band -1) take the nearest set pixel's band first.
 
 Distances are exact Euclidean distance transforms from the ``edt`` package (float32, several
-times faster than scipy's on large maps; the interactive path computes eight of them).
+times faster than scipy's on large maps): one multi-label transform per band boundary, and
+one per stroke kind for the carving.
 """
 
 from __future__ import annotations
@@ -62,26 +63,34 @@ def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
     return np.maximum(top - d, 0.0)
 
 
+def _across(above: np.ndarray) -> np.ndarray:
+    """For every pixel, the Euclidean distance to the nearest pixel on the other side of the
+    boundary between ``above`` and the rest: one multi-label transform for both sides."""
+    return edt.edt(np.ascontiguousarray(above, np.uint8) + np.uint8(1), black_border=False, parallel=1)
+
+
 def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
-    """Each pixel's position 0..1 inside its band (see the module docstring), float32."""
+    """Each pixel's position 0..1 inside its band (see the module docstring), float32.
+
+    One distance transform per boundary between present bands gives both sides' distances:
+    band ``c``'s distance to the bands below it, and the band below's distance up to it."""
     b = fill_unset(np.asarray(bands))
     present = np.unique(b)
     out = np.full(b.shape, 0.5, np.float32)
     if present.size < 2:
         return out
-    for band in present:
-        region = b == band
-        lower, higher = b < band, b > band
-        d_lo = distance_to(lower) if lower.any() else None
-        d_hi = distance_to(higher) if higher.any() else None
-        if d_lo is None:
-            d_lo = _to_far_end(d_hi, region)
-        if d_hi is None:
-            d_hi = _to_far_end(d_lo, region)
-        lo, hi = d_lo[region], d_hi[region]
-        tot = lo + hi
-        out[region] = np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5)
-    return out
+    lo = np.zeros(b.shape, np.float64)
+    hi = np.zeros(b.shape, np.float64)
+    for below, c in zip(present[:-1], present[1:]):
+        d = _across(b >= c)
+        mine, under = b == c, b == below
+        lo[mine] = d[mine]
+        hi[under] = d[under]
+    bottom, top = b == present[0], b == present[-1]
+    lo[bottom] = _to_far_end(hi, bottom)[bottom]   # no lower band: down to the far end
+    hi[top] = _to_far_end(lo, top)[top]            # no higher band: up to the far end
+    tot = lo + hi
+    return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
 
 #: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke.

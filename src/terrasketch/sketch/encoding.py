@@ -11,6 +11,8 @@ Invalid (nodata) pixels are black in all three channels.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from terrasketch.arrays import minmax01
@@ -54,8 +56,18 @@ def encode_map(bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
 def decode_bands(green: np.ndarray, k: int = DEFAULT_BANDS) -> np.ndarray:
     """Band index of each pixel from a (possibly hand-drawn, antialiased) G channel:
     the nearest painted level; pixels darker than half the first level are -1 (unset)."""
+    green = np.asarray(green)
+    if green.dtype != np.uint8:   # out-of-range values belong to the nearest end, as before
+        green = np.clip(green, 0, 255).astype(np.uint8)
+    return _band_lookup(k)[green]
+
+
+@functools.lru_cache(maxsize=None)
+def _band_lookup(k: int) -> np.ndarray:
+    """``decode_bands`` of every green value 0..255, as a table (one look-up per pixel)."""
     levels = band_levels(k).astype(np.int16)
-    g = green.astype(np.int16)
-    idx = np.abs(g[..., None] - levels).argmin(axis=-1).astype(np.int8)
+    g = np.arange(256, dtype=np.int16)
+    idx = np.abs(g[:, None] - levels).argmin(axis=-1).astype(np.int8)
     idx[g < levels[0] // 2] = -1
+    idx.flags.writeable = False
     return idx
