@@ -10,7 +10,8 @@ Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then m
   with the mouse; the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
   takes to paint and redraw the canvas (the pen's lag); the round trip split into the map's
-  encoding, the wait for the server, decoding the heights and drawing them (2D and 3D).
+  encoding, the wait for the server (and of it, the server's model call), decoding the
+  heights and drawing them (2D and 3D).
 
 Prints medians and 90th percentiles. Targets (issue 11): pointerup -> terrain <= 60 ms at
 128 px, <= 400 ms at 1024 px, <= 1.5 s at 2048 px; a pointer move <= 4 ms at 2048 px.

@@ -46,7 +46,7 @@ from terrasketch.models.band_generator import (
 )
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
-from terrasketch.sketch.contour import carve_strokes, contour_fraction
+from terrasketch.sketch.contour import band_boundaries, carve_strokes, contour_fraction, stroke_distances
 from terrasketch.sketch.drawing import canonical_map, stroke_width
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_levels, decode_bands
 
@@ -621,10 +621,15 @@ class _Made:
     h: torch.Tensor
     idx: np.ndarray                 # the decoded bands
     base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
+    bounds: dict | None = None      # its distance transforms (contour.band_boundaries)
+    dist: dict | None = None        # the decoded strokes' (contour.stroke_distances)
 
     @property
     def nbytes(self) -> int:
-        arrays = sum(a.nbytes for a in (self.idx, self.base) if a is not None)
+        arrays = [self.idx, self.base, *(self.bounds or {}).values()]
+        for mask, d in (self.dist or {}).values():
+            arrays += [mask, d]
+        arrays = sum(a.nbytes for a in arrays if a is not None)
         return arrays + sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
                             if t is not None)
 
@@ -699,19 +704,23 @@ class EditCache:
 
     # -- making
     def _guide(self, soft: torch.Tensor, idx: torch.Tensor, prev: _Made | None):
-        """The generator's guide (as :func:`fractions`) and its uncarved contour part. The
-        contour part is global, but it depends on the decoded bands only: when they are those
-        of ``prev``, it is reused and only the strokes' carving, which fades within a few
-        sigma, is redone around the strokes that changed."""
+        """The generator's guide (as :func:`fractions`), its uncarved contour part and the
+        distance transforms both are made of. The contour part is global, but it depends on
+        the decoded bands only: when they are those of ``prev``, it is reused and only the
+        strokes' carving, which fades within a few sigma, is redone around the strokes that
+        changed. When they are not, each distance transform whose mask (a band boundary, a
+        stroke kind) is unchanged is still reused."""
         rt = self.rt
         if not rt.generator.config.use_contour:
-            return None, None
+            return None, None, None, None
         bands = idx[0].cpu().numpy()
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
         if prev is None or prev.base is None or not np.array_equal(bands, prev.idx):
-            base = contour_fraction(bands, rt.bands)
-            guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True))
-            return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base
+            bounds = band_boundaries(bands, *((prev.bounds, prev.idx) if prev is not None else ()))
+            dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None)
+            base = contour_fraction(bands, rt.bands, bounds)
+            guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
+            return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base, bounds, dist
         before = (prev.soft[0, rt.bands:] > 0.5).cpu().numpy()
         box = self._box(torch.from_numpy((strokes != before).any(0)))
         guide = prev.guide.clone()
@@ -722,17 +731,17 @@ class EditCache:
                                           with_weight=True))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
             guide[0, :, kr, kc] = torch.from_numpy(keep).to(guide.device, guide.dtype)
-        return guide, prev.base
+        return guide, prev.base, prev.bounds, prev.dist   # (dist keeps its own, older masks)
 
     def _whole(self, x: torch.Tensor) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = rt.vae.decode_map(mu)
         idx = band_argmax(soft, rt.bands)
-        guide, base = self._guide(soft, idx, None)
+        guide, base, bounds, dist = self._guide(soft, idx, None)
         h = rt.generator(soft, guide, self._zero_v(soft), idx[:, None].to(soft.dtype))
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist)
 
     def _edit(self, prev: _Made, x: torch.Tensor, box) -> _Made:
         rt = self.rt
@@ -750,7 +759,7 @@ class EditCache:
         mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
                                lc.start - cc.start // f:lc.stop - cc.start // f]
         idx = band_argmax(soft, rt.bands)
-        guide, base = self._guide(soft, idx, prev)
+        guide, base, bounds, dist = self._guide(soft, idx, prev)
         changed = (soft != prev.soft).any(1)[0]
         if guide is not None:
             changed |= (guide != prev.guide).any(1)[0]
@@ -767,7 +776,7 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:

@@ -69,20 +69,39 @@ def _across(above: np.ndarray) -> np.ndarray:
     return edt.edt(np.ascontiguousarray(above, np.uint8) + np.uint8(1), black_border=False, parallel=1)
 
 
-def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
+def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
+                    reuse_bands: np.ndarray | None = None) -> dict[int, np.ndarray]:
+    """``{c: distances across the boundary between bands >= c and the rest}`` for each present
+    band ``c`` above the lowest: what :func:`contour_fraction` is made of. A boundary that is
+    the same in ``reuse_bands`` (the bands ``reuse`` was made from) is taken from ``reuse``:
+    an edit that repaints one band redoes one transform."""
+    b = fill_unset(np.asarray(bands))
+    old = None if reuse_bands is None else fill_unset(np.asarray(reuse_bands))
+    out = {}
+    for c in np.unique(b)[1:].tolist():
+        above = b >= c
+        same = reuse is not None and c in reuse and old.shape == b.shape and np.array_equal(above, old >= c)
+        out[c] = reuse[c] if same else _across(above)
+    return out
+
+
+def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None) -> np.ndarray:
     """Each pixel's position 0..1 inside its band (see the module docstring), float32.
 
     One distance transform per boundary between present bands gives both sides' distances:
-    band ``c``'s distance to the bands below it, and the band below's distance up to it."""
+    band ``c``'s distance to the bands below it, and the band below's distance up to it.
+    ``boundaries``: :func:`band_boundaries` of these bands, when already made."""
     b = fill_unset(np.asarray(bands))
     present = np.unique(b)
     out = np.full(b.shape, 0.5, np.float32)
     if present.size < 2:
         return out
+    if boundaries is None:
+        boundaries = band_boundaries(b)
     lo = np.zeros(b.shape, np.float64)
     hi = np.zeros(b.shape, np.float64)
     for below, c in zip(present[:-1], present[1:]):
-        d = _across(b >= c)
+        d = boundaries[int(c)]
         mine, under = b == c, b == below
         lo[mine] = d[mine]
         hi[under] = d[under]
@@ -97,18 +116,35 @@ def contour_fraction(bands: np.ndarray, k: int) -> np.ndarray:
 CARVE_DEPTH = 0.3
 
 
+def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None) -> dict:
+    """``{"ridges": (mask, distance to it or None), "valleys": ...}``: what
+    :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` keeps its distances."""
+    out = {}
+    for name, mask in (("ridges", ridges), ("valleys", valleys)):
+        mask = np.asarray(mask, bool)
+        if reuse is not None and reuse[name][0].shape == mask.shape and np.array_equal(reuse[name][0], mask):
+            out[name] = reuse[name]
+        else:
+            out[name] = (mask, distance_to(mask) if mask.any() else None)
+    return out
+
+
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
-                  depth: float = CARVE_DEPTH, with_weight: bool = False):
+                  depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
-    With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance)."""
+    With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance).
+    ``distances``: :func:`stroke_distances` of these strokes, when already made."""
     t = np.asarray(fraction, np.float64)
     weight = np.zeros(t.shape)
-    if valleys.any():
-        w = np.exp(-distance_to(valleys).astype(np.float64) ** 2 / (2.0 * width ** 2))
+    if distances is None:
+        distances = stroke_distances(ridges, valleys)
+    d_valleys, d_ridges = distances["valleys"][1], distances["ridges"][1]
+    if d_valleys is not None:
+        w = np.exp(-d_valleys.astype(np.float64) ** 2 / (2.0 * width ** 2))
         t = t * (1.0 - (1.0 - depth) * w)
         weight = np.maximum(weight, w)
-    if ridges.any():
-        w = np.exp(-distance_to(ridges).astype(np.float64) ** 2 / (2.0 * width ** 2))
+    if d_ridges is not None:
+        w = np.exp(-d_ridges.astype(np.float64) ** 2 / (2.0 * width ** 2))
         t = 1.0 - (1.0 - t) * (1.0 - (1.0 - depth) * w)
         weight = np.maximum(weight, w)
     return (t.astype(np.float32), weight.astype(np.float32)) if with_weight else t.astype(np.float32)

@@ -94,8 +94,9 @@ async function fetchTerrain() {
     show(heights, r.width, r.height);
     const t4 = performance.now(), ms = t4 - t0;
     state.timings.push(ms);
-    const steps = state.steps;   // map encoding, server + transfer, heights decoding, drawing
-    steps.encode.push(t1 - t0); steps.wait.push(t2 - t1); steps.decode.push(t3 - t2); steps.paint.push(t4 - t3);
+    const steps = state.steps;
+    steps.encode.push(t1 - t0); steps.wait.push(t2 - t1); steps.model.push(r.ms);
+    steps.decode.push(t3 - t2); steps.paint.push(t4 - t3);
     state.msPerPixel = r.ms / (r.width * r.height);
     const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
     status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);

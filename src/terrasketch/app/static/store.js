@@ -9,7 +9,9 @@ export const state = {
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
   editToTerrain: [],      // ms from the end of an edit (stroke, undo...) to its terrain drawn
   editAt: null,
-  steps: { encode: [], wait: [], decode: [], paint: [] },  // where each round trip's ms went
+  // where each round trip's ms went: map encoding, waiting (of which the server's model
+  // call), heights decoding, drawing
+  steps: { encode: [], wait: [], model: [], decode: [], paint: [] },
   superseded: 0,          // requests aborted because a newer edit replaced them
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
