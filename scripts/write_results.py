@@ -4,8 +4,8 @@
 
 Reads ``results/rows/<row>/summary.json`` (each written by ``terrasketch evaluate`` on the
 default dataset's test split; the commands are in ``docs/results.md``), the hand-drawn
-protocol's ``handdrawn.json`` where a row has one, and the budget-0.1 comparison of
-``results/compare/``.
+protocol's ``handdrawn.json`` where a row has one, and the comparisons of
+``results/compare*/`` (budget 0.1 in ``compare/``, 0.5 in ``compare-0.5/``).
 """
 
 import json
@@ -35,21 +35,30 @@ def fmt(s, digits=2):
     return f"{s['mean']:.{digits}f} [{s['ci_low']:.{digits}f}, {s['ci_high']:.{digits}f}]"
 
 
+def comparisons():
+    """The comparison folders (``results/compare*/``), largest budget first."""
+    found = [(json.loads((d / "table.json").read_text()), d) for d in ROOT.glob("compare*")
+             if (d / "table.json").exists()]
+    return [d for _, d in sorted(found, key=lambda td: -td[0]["budget"])]
+
+
 def load(name):
     p = ROOT / "rows" / name / "summary.json"
     if p.exists():
         return json.loads(p.read_text())
-    old = ROOT / "compare" / name / "patches.csv"
-    if name == "tsynthnet" and old.exists():
-        # no same-budget TSynthNet run yet: the comparison's 0.1-budget row, RMSE from its MSE
-        import csv
+    for d in comparisons():   # TSynthNet: the comparison's row at the largest budget run
+        f = d / name / "summary.json"
+        if name == "tsynthnet" and f.exists():
+            s = json.loads(f.read_text())
+            if "rmse_255" not in s["metrics"]:   # rows from before RMSE was scored: from MSE
+                import csv
 
-        from terrasketch.evaluate.metrics import summarise
-        rows = list(csv.DictReader(old.open()))
-        s = json.loads((ROOT / "compare" / name / "summary.json").read_text())
-        s["metrics"]["rmse_255"] = summarise(float(r["mse_255"]) ** 0.5 for r in rows)
-        s["budget_note"] = f"{s['train_seconds'] / 60:.0f} min of training (budget 0.1 of cpu-128)"
-        return s
+                from terrasketch.evaluate.metrics import summarise
+                rows = list(csv.DictReader((d / name / "patches.csv").open()))
+                s["metrics"]["rmse_255"] = summarise(float(r["mse_255"]) ** 0.5 for r in rows)
+            budget = json.loads((d / "table.json").read_text())["budget"]
+            s["budget_note"] = f"{s['train_seconds'] / 60:.0f} min of training (budget {budget:g} of cpu-128)"
+            return s
     return None
 
 
@@ -123,11 +132,21 @@ def main():
 
     targets(rows, hd)
 
-    cmp_ = ROOT / "compare" / "table.md"
-    if cmp_.exists():
-        t = json.loads((ROOT / "compare" / "table.json").read_text())
-        print(f"\n### The paper's comparison (budget {t['budget']} of `{t['base_config']}`, {t['test_patches']} test patches)\n")
-        print(cmp_.read_text())
+    for d in comparisons():
+        t = json.loads((d / "table.json").read_text())
+        print(f"\n### The paper's comparison (budget {t['budget']:g} of `{t['base_config']}`, "
+              f"{len(t['rows'])} rows, {t['test_patches']} test patches; `{d.relative_to(ROOT.parent)}`)\n")
+        print((d / "table.md").read_text())
+
+
+def same_budget_claim():
+    """The paired difference default model - TSynthNet of the largest comparison holding both."""
+    for d in comparisons():
+        t = json.loads((d / "table.json").read_text())
+        for c in t.get("claims", []):
+            if (c["a"], c["b"]) == ("spatial", "tsynthnet"):
+                return dict(c, folder=d)
+    return None
 
 
 def targets(rows, hd) -> None:
@@ -164,6 +183,8 @@ def targets(rows, hd) -> None:
     for other, metrics in (("band_blur", ("rmse_255",)), ("contour", ("rmse_255", "sketch_f1", "ridge_share_one_band",
                                                                         "valley_share_one_band")),
                            ("tsynthnet", ("rmse_255", "sketch_f1", "band_agreement"))):
+        if other == "tsynthnet" and same_budget_claim():
+            continue
         if not by.get(other):
             check(f"ahead of {other}", "not measured", False, "a row of this table")
             continue
@@ -172,6 +193,14 @@ def targets(rows, hd) -> None:
             note = f" ({by[other]['budget_note']}, not the same budget)" if "budget_note" in by[other] else ""
             check(f"{k} ahead of {other}{note}", f"{a:.3f} vs {b:.3f}", a < b if k.startswith("rmse") else a > b,
                   "lower" if k.startswith("rmse") else "higher")
+    claim = same_budget_claim()
+    if claim:   # the default model's config against TSynthNet, both at the comparison's budget
+        budget = json.loads((claim["folder"] / "table.json").read_text())["budget"]
+        for k in ("rmse_255", "sketch_f1", "band_agreement"):
+            c = claim[k]
+            check(f"{k} ahead of TSynthNet, both at budget {budget:g} (paired difference)",
+                  f"{c['mean']:+.3f} [{c['ci_low']:+.3f}, {c['ci_high']:+.3f}]", c["verdict"] == "holds",
+                  "below 0" if k.startswith("rmse") else "above 0")
     real = m["real_roughness"]["mean"]
     check("roughness", f"{m['roughness']['mean']:.4f}", abs(m["roughness"]["mean"] / real - 1) <= 0.25,
           f"{0.75 * real:.4f} .. {1.25 * real:.4f} (real +- 25 %)")
