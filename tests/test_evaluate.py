@@ -34,6 +34,7 @@ def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
     by = {r["row"]: r for r in table["rows"]}
     assert by["contour"]["train_seconds"] == 0 and "s1_band_accuracy" not in by["contour"]
     assert by["spatial"]["epochs"] == {"vae": 2, "gan": 2} and by["spatial"]["train_seconds"] > 0
+    assert 0 < by["spatial"]["train_seconds_undisturbed"] <= by["spatial"]["train_seconds"]
     for name in ("vae_cgan", "spatial"):
         assert 0 <= by[name]["s1_band_accuracy"]["mean"] <= 1
     for name in ("contour", "tsynthnet", "spatial"):

@@ -176,6 +176,9 @@ def _train_row(out: Path, name: str, label: str, cfg: TrainConfig, stage1_done: 
     if (s := _done(out, name, cfg.to_dict(), limit)) is not None:
         if key is not None and key not in stage1_done and (out / "runs" / s.get("stage1", "")).is_dir():
             stage1_done[key] = out / "runs" / s["stage1"]
+        if "train_seconds_undisturbed" not in s and (run_dir / "checkpoint.pt").exists():
+            s["train_seconds_undisturbed"] = _undisturbed(load_state(run_dir)["history"])
+            write_json(out / name / "summary.json", s)
         return s
     resume = (run_dir / "checkpoint.pt").exists()
     if not resume and key in stage1_done:
@@ -198,9 +201,10 @@ def _train_row(out: Path, name: str, label: str, cfg: TrainConfig, stage1_done: 
     train_s = sum(r["seconds"] for h in history.values() for r in h)
     s = _score_row(out, name, label, cfg.to_dict(), train_s, data_root, limit, progress,
                    lambda: TerrainPipeline.from_pretrained(run_dir / "model"))
+    s["train_seconds_undisturbed"] = _undisturbed(history)
     if key is not None:
         s["stage1"] = stage1_done[key].name
-        write_json(out / name / "summary.json", s)
+    write_json(out / name / "summary.json", s)
     return s
 
 
@@ -226,10 +230,18 @@ def paired_differences(out: Path, names) -> list[dict]:
     return found
 
 
+def _undisturbed(history: dict) -> float:
+    """What training cost undisturbed: every epoch of a stage does the same work, so its
+    fastest epoch times its epochs (on a shared machine the sum of epoch times also counts
+    whatever else ran beside it)."""
+    return round(sum(min(r["seconds"] for r in h) * len(h) for h in history.values() if h), 1)
+
+
 def _table(results: dict, base: str, budget: float, dataset) -> dict:
     return {"base_config": base, "budget": budget, "dataset": str(dataset),
             "test_patches": next(iter(results.values()))["patches"] if results else 0,
             "rows": [{"row": n, "label": r["label"], "train_seconds": r["train_seconds"],
+                      "train_seconds_undisturbed": r.get("train_seconds_undisturbed", r["train_seconds"]),
                       "epochs": {st: r["config"][st]["epochs"] for st in get_kind(r["config"]["kind"]).stages},
                       **{m: r["metrics"][m] for m in TABLE_METRICS if m in r["metrics"]}}
                      for n, r in results.items()]}
@@ -273,7 +285,7 @@ def markdown_table(table: dict) -> str:
 
     out = []
     for i, cols in enumerate(MD_TABLES):
-        extra = ("epochs", "train time") if i == 0 else ()
+        extra = ("epochs", "train time (fastest epoch x epochs)") if i == 0 else ()
         heads = ["row"] + [h for _, h, _ in cols] + list(extra)
         lines = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
         for r in table["rows"]:
@@ -281,7 +293,7 @@ def markdown_table(table: dict) -> str:
             if i == 0:
                 ep = r.get("epochs", {})
                 cells += [", ".join(f"{st} {n}" for st, n in ep.items()) or "none",
-                          f"{r['train_seconds'] / 60:.1f} min"]
+                          f"{r['train_seconds'] / 60:.1f} min ({r['train_seconds_undisturbed'] / 60:.1f} min)"]
             lines.append("| " + " | ".join(cells) + " |")
         out.append("\n".join(lines))
     if table.get("claims"):
