@@ -12,10 +12,13 @@ from terrasketch.evaluate.metrics import minmax01
 from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.contour import (
     band_blur_surface,
+    band_boundaries,
     carve_strokes,
     carved_surface,
     contour_fraction,
     contour_surface,
+    distance_to,
+    stroke_distances,
 )
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_index, decode_bands
 
@@ -37,6 +40,44 @@ def test_contour_surface_keeps_every_pixel_in_its_band(real):
     f = contour_fraction(b, 4)
     assert f.min() >= 0 and f.max() <= 1 and f.std() > 0.1
     assert (contour_fraction(np.full((16, 16), 2, np.int8), 4) == 0.5).all()   # one band: mid-band
+
+
+def test_contour_fraction_matches_its_definition(real):
+    # d_lo / (d_lo + d_hi), each pixel's distances to the nearest lower / higher band, for the
+    # middle bands (the transforms are shared across each boundary)
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    f = contour_fraction(b, 4)
+    for band in (1, 2):
+        region = b == band
+        lo, hi = distance_to(b < band)[region], distance_to(b > band)[region]
+        np.testing.assert_allclose(f[region], lo / np.maximum(lo + hi, 1e-9), atol=1e-6)
+
+
+def test_distance_transforms_are_reused_only_where_their_masks_are_unchanged(real):
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    ridges, valleys = topo[..., RIDGE] > 0, topo[..., VALLEY] > 0
+    before, strokes = band_boundaries(b), stroke_distances(ridges, valleys)
+    edited = b.copy()
+    edited[5:12, 5:20] = 3                      # paint the top band: the boundaries below it move too
+    edited2 = b.copy()
+    edited2[b == 3] = 2                         # one boundary gone, the others as they were
+    for new in (edited, edited2):
+        reused = band_boundaries(new, before, b)
+        fresh = band_boundaries(new)
+        assert reused.keys() == fresh.keys()
+        for c in fresh:
+            np.testing.assert_array_equal(reused[c], fresh[c])
+        np.testing.assert_array_equal(contour_fraction(new, 4, reused), contour_fraction(new, 4))
+    kept = band_boundaries(edited2, before, b)
+    assert all(kept[c] is before[c] for c in kept)   # only boundary 3 changed, and it is gone
+    more = ridges.copy()
+    more[30, 10:30] = True
+    d = stroke_distances(more, valleys, strokes)
+    assert d["valleys"] is strokes["valleys"] and d["ridges"] is not strokes["ridges"]
+    np.testing.assert_array_equal(carve_strokes(contour_fraction(b, 4), more, valleys, 2.0, distances=d),
+                                  carve_strokes(contour_fraction(b, 4), more, valleys, 2.0))
 
 
 def test_contour_fraction_of_a_ramp_is_linear():
