@@ -57,7 +57,8 @@ def load(name):
                 rows = list(csv.DictReader((d / name / "patches.csv").open()))
                 s["metrics"]["rmse_255"] = summarise(float(r["mse_255"]) ** 0.5 for r in rows)
             budget = json.loads((d / "table.json").read_text())["budget"]
-            s["budget_note"] = f"{s['train_seconds'] / 60:.0f} min of training (budget {budget:g} of cpu-128)"
+            minutes = s.get("train_seconds_undisturbed", s["train_seconds"]) / 60
+            s["budget_note"] = f"{minutes:.0f} min of training (budget {budget:g} of cpu-128)"
             return s
     return None
 
