@@ -76,11 +76,11 @@ def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
     the same in ``reuse_bands`` (the bands ``reuse`` was made from) is taken from ``reuse``:
     an edit that repaints one band redoes one transform."""
     b = fill_unset(np.asarray(bands))
-    old = None if reuse_bands is None else fill_unset(np.asarray(reuse_bands))
+    old = None if reuse is None or reuse_bands is None else fill_unset(np.asarray(reuse_bands))
     out = {}
     for c in np.unique(b)[1:].tolist():
         above = b >= c
-        same = reuse is not None and c in reuse and old.shape == b.shape and np.array_equal(above, old >= c)
+        same = old is not None and c in reuse and old.shape == b.shape and np.array_equal(above, old >= c)
         out[c] = reuse[c] if same else _across(above)
     return out
 
