@@ -105,9 +105,11 @@ def main():
         it = s["interpolation"]
         mid = f"; decoded strokes half-way over the endpoints' mean: {fmt(it['midway_stroke_ratio'], 3)}" \
             if "midway_stroke_ratio" in it else ""
+        even = (f"; at the weights the app and the CLI use (spaced for even change): "
+                f"{fmt(it['max_over_mean_step_even'], 3)}" if "max_over_mean_step_even" in it else "")
         print(f"\nInterpolation ({it['pairs']} pairs, {it['steps']} steps): largest step over mean step "
-              f"{fmt(it['max_over_mean_step'], 3)} (1 = perfectly even); largest endpoint difference from "
-              f"`generate`: {it['endpoint_max_abs_error']:.2e}{mid}.")
+              f"at uniform g {fmt(it['max_over_mean_step'], 3)} (1 = perfectly even){even}; largest endpoint "
+              f"difference from `generate`: {it['endpoint_max_abs_error']:.2e}{mid}.")
 
     hd = [(n, label, json.loads((ROOT / "rows" / n / "handdrawn.json").read_text()))
           for n, label, _ in rows if (ROOT / "rows" / n / "handdrawn.json").exists()]
@@ -227,8 +229,12 @@ def targets(rows, hd) -> None:
                   v["band_agreement"]["mean"] >= 0.9, ">= 0.9")
     it = s.get("interpolation")
     if it:
-        check("interpolation: largest step / mean step", f"{it['max_over_mean_step']['mean']:.3f}",
+        check("interpolation: largest step / mean step, uniform g", f"{it['max_over_mean_step']['mean']:.3f}",
               it["max_over_mean_step"]["mean"] <= 1.5, "<= 1.5")
+        if "max_over_mean_step_even" in it:
+            check("interpolation: largest step / mean step, g spaced for even change (the app's and CLI's)",
+                  f"{it['max_over_mean_step_even']['mean']:.3f}", it["max_over_mean_step_even"]["mean"] <= 1.5,
+                  "<= 1.5")
         check("interpolation: endpoints exact", f"{it['endpoint_max_abs_error']:.1e}",
               it["endpoint_max_abs_error"] < 1e-4, "< 1e-4")
         if "midway_stroke_ratio" in it:

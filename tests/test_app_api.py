@@ -96,6 +96,12 @@ def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
     z = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 4, "format": "zip"})
     names = zipfile.ZipFile(io.BytesIO(z.content)).namelist()
     assert len(names) == 4 and names[0].startswith("frame-000-g1.000") and names[-1].endswith("g0.000.png")
+    # by default the weights are spaced for even change, the pipeline's even_gammas; or evenly
+    g_even = [float(n.split("-g")[1][:-4]) for n in names]
+    np.testing.assert_allclose(g_even, shipped_pipeline.even_gammas(real_maps[2], real_maps[3], 4), atol=5e-4)
+    z = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 4, "format": "zip", "spacing": "uniform"})
+    assert [n.split("-g")[1][:-4] for n in zipfile.ZipFile(io.BytesIO(z.content)).namelist()] == \
+        ["1.000", "0.667", "0.333", "0.000"]
 
 
 def test_export_geotiff_in_metres(client, shipped_pipeline, real_maps, tmp_path):

@@ -90,3 +90,4 @@ def test_variant_and_interpolation_studies(dataset_128, shipped_pipeline):
     interp = interpolation_study(shipped_pipeline, dataset_128, "train", pairs=2, steps=5)
     assert interp["endpoint_max_abs_error"] < 1e-4
     assert interp["max_over_mean_step"]["mean"] >= 1.0
+    assert interp["max_over_mean_step_even"]["mean"] >= 1.0

@@ -152,6 +152,28 @@ def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
         ([evenness(f) for f in now], [evenness(f) for f in band_rule])
 
 
+def test_even_gammas_even_out_the_frames(shipped_pipeline):
+    """Weights spaced for even change: 1 down to 0 exactly, decreasing, and frames that
+    change more evenly than at uniform g; a large map is probed on its small copy."""
+    from terrasketch.app.server import Samples
+    from terrasketch.evaluate.run import _evenness
+    from terrasketch.sketch.drawing import resize_map
+    maps, p = Samples().maps, shipped_pipeline
+    uniform, even = [], []
+    for i, j in ((0, 5), (3, 9), (12, 20), (7, 30)):
+        g = p.even_gammas(maps[i], maps[j], 9)
+        assert g.shape == (9,) and g[0] == 1.0 and g[-1] == 0.0 and (np.diff(g) < 0).all()
+        even.append(_evenness([f.height for f in p.interpolate(maps[i], maps[j], g)]))
+        uniform.append(_evenness([f.height for f in p.interpolate(maps[i], maps[j], np.linspace(1, 0, 9))]))
+    assert np.mean(even) < np.mean(uniform) and max(even) < 1.5, (even, uniform)
+    big_a, big_b = resize_map(maps[0], 384, p.bands), resize_map(maps[5], 384, p.bands)
+    g = p.even_gammas(big_a, big_b, 5)
+    assert g[0] == 1.0 and g[-1] == 0.0 and (np.diff(g) < 0).all()
+    assert np.array_equal(p.even_gammas(maps[0], maps[0], 4), np.linspace(1, 0, 4))   # no change: uniform
+    with pytest.raises(TerrasketchError, match="at least 2"):
+        p.even_gammas(maps[0], maps[5], 1)
+
+
 def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_pipeline):
     """The live editor's path (an edit cache): stroke, erase, band and edge edits of real
     maps give what a full regeneration gives, to float rounding, made from regions."""

@@ -206,6 +206,8 @@ def _parser() -> argparse.ArgumentParser:
     it.add_argument("map_a", metavar="A", help="topographic map PNG of the first terrain")
     it.add_argument("map_b", metavar="B", help="topographic map PNG of the last terrain (same size as A)")
     it.add_argument("--steps", type=int, default=6, help="frames from A to B inclusive (default 6)")
+    it.add_argument("--uniform", action="store_true",
+                    help="space the weights g evenly (default: at equal amounts of terrain change per step)")
     it.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write the frames into")
     model_options(it)
     se = sub.add_parser("serve", help="the authoring app in the browser (draw, live terrain, 3D, export)",
@@ -417,7 +419,7 @@ def cmd_interpolate(a) -> None:
 
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
-    gammas = np.linspace(1.0, 0.0, a.steps)
+    gammas = np.linspace(1.0, 0.0, a.steps) if a.uniform else pipe.even_gammas(a.map_a, a.map_b, a.steps)
     results = pipe.interpolate(a.map_a, a.map_b, gammas)
     out = Path(a.output)
     for i, r in enumerate(results):

@@ -31,7 +31,7 @@ import numpy as np
 import torch
 from affine import Affine
 
-from terrasketch.arrays import resize_cells
+from terrasketch.arrays import minmax01, resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem, Georef
 from terrasketch.kinds import BUILTIN, get_kind
@@ -42,6 +42,8 @@ from terrasketch.mosaic import TileParams, band_anchor, blend_anchor, generate_t
 from terrasketch.sketch.drawing import load_map, resize_map
 
 SHIPPED = "spatial-128"
+#: the side (px) at most that ``even_gammas`` probes an interpolation at, and the least
+PROBE_SIZE, PROBE_MIN = 128, 16
 
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:
@@ -150,8 +152,9 @@ class TerrainPipeline:
             raise TerrasketchError(f"this model ({self.kind}) has no latent space: no variants, "
                                    "interpolation or encoding")
 
-    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None, blended: bool = False) -> TerrainResult:
-        """A result at the map's shape: cropped (one-pass models pad) or resized (patch models)."""
+    def _at_shape(self, h: torch.Tensor | np.ndarray, shape, recon=None):
+        """A raw height (and map) at the map's shape: cropped (one-pass models pad) or resized
+        (patch models)."""
         h = np.asarray(h.cpu() if torch.is_tensor(h) else h, np.float32)
         m = self.runtime.margin
         if recon is not None:
@@ -160,6 +163,11 @@ class TerrainPipeline:
             h = h[m:m + shape[0], m:m + shape[1]]
         elif h.shape != tuple(shape):
             h = resize_cells(h, *shape)
+        return h, recon
+
+    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None, blended: bool = False) -> TerrainResult:
+        """A result at the map's shape, normalised by the kind's ``finish``."""
+        h, recon = self._at_shape(h, shape, recon)
         zz = None if z is None else np.asarray(z.cpu()).copy()
         return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
                              self.default_pixel_size)
@@ -342,16 +350,63 @@ class TerrainPipeline:
         with torch.inference_mode():
             mu_a, _ = self.runtime.encode([self.runtime.prepare(a)])
             mu_b, _ = self.runtime.encode([self.runtime.prepare(b)])
-        out = []
+        out, shape = [], a.shape[:2]
         gs = [float(g) for g in gammas]   # one frame at a time, so the endpoints equal generate() exactly
+        ends: dict[float, np.ndarray] = {}   # g = 1 / 0: finished minus min-max normalised height
+
+        def offset(g: float, h=None, recon=None) -> np.ndarray:
+            if g not in ends:
+                if h is None:
+                    h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b)
+                h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
+                ends[g] = self.runtime.finish(h, recon) - minmax01(h, np.float32)
+            return ends[g]
         with torch.inference_mode():
             for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
-                out.append(self._result(h[0], a.shape[:2], None if recon is None else recon[0], z[0],
-                                        blended=g not in (0.0, 1.0)))
+                recon0 = None if recon is None else recon[0]
+                if g in (0.0, 1.0):
+                    r = self._result(h[0], shape, recon0, z[0])
+                    offset(g, h, recon)
+                else:
+                    # the kind's blended-frame normalisation, plus the endpoints' own departures
+                    # from min-max, mixed along g: continuous at both ends (A to A stays A)
+                    r = self._result(h[0], shape, recon0, z[0], blended=True)
+                    r.height = minmax01(r.height + g * offset(1.0) + (1 - g) * offset(0.0), np.float32)
+                out.append(r)
                 if progress is not None:
                     progress(len(out), len(gs))
         return out
+
+    def even_gammas(self, topo_a, topo_b, steps: int, oversample: int = 4,
+                    probe_size: int = PROBE_SIZE) -> np.ndarray:
+        """``steps`` weights from g = 1 (A) to g = 0 (B) at which the terrain changes by the
+        same amount from frame to frame (constant speed along the latent line; uniform g
+        speeds up and slows down where the decoded map changes more or less).
+
+        The path is probed on a grid of ``oversample * (steps - 1) + 1`` uniform weights, on
+        the maps shrunk to at most ``probe_size`` px (the change profile of a large map is its
+        small copy's, at a fraction of the cost); the RMS change between neighbouring probe
+        frames is summed along the way, and the weights are read off at equal shares of that
+        length, linearly between probes. The endpoints stay exactly 1 and 0. A jump inside
+        one probe interval stays a jump: this evens the speed, it does not hide a cut."""
+        if steps < 2:
+            raise TerrasketchError("an interpolation needs at least 2 frames")
+        self._need_latent()
+        a, b = load_map(topo_a), load_map(topo_b)
+        shape = a.shape[:2]
+        scale = min(1.0, probe_size / max(shape))
+        small = (max(PROBE_MIN, round(shape[0] * scale)), max(PROBE_MIN, round(shape[1] * scale)))
+        a_s, b_s = resize_map(a, small, self.bands), resize_map(b, small, self.bands)
+        grid = np.linspace(1.0, 0.0, oversample * (steps - 1) + 1)
+        frames = [r.height for r in self.interpolate(a_s, b_s, grid)]
+        change = np.array([np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])])
+        length = np.concatenate([[0.0], np.cumsum(change)])
+        if length[-1] <= 1e-5:   # nothing changes (float rounding aside)
+            return np.linspace(1.0, 0.0, steps)
+        g = np.interp(np.linspace(0.0, length[-1], steps), length, grid)
+        g[0], g[-1] = 1.0, 0.0
+        return g
 
     def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray,
                            progress=None) -> list[TerrainResult]:

@@ -106,7 +106,8 @@ def animation_file(ctx: AppContext, x: AnimationRequest, stop: threading.Event) 
     ``stop`` is set (the client left)."""
     from terrasketch.render import animation_bytes, animation_frames
     a, b = ctx.the_map(x.map), ctx.the_map(x.map_b, "map_b")
-    gammas = np.linspace(1.0, 0.0, x.frames)
+    gammas = (ctx.pipe.even_gammas(a, b, x.frames) if x.spacing == "even"
+              else np.linspace(1.0, 0.0, x.frames))
 
     def check(done, total):   # the client cancelled: stop between frames
         if stop.is_set():

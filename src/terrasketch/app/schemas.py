@@ -56,6 +56,9 @@ class AnimationRequest(Units):
     frames: int = Field(24, ge=2, le=MAX_FRAMES)
     format: Literal["gif", "zip"] = "gif"
     duration_ms: int = Field(80, ge=10, le=2000, description="per frame (GIF)")
+    spacing: Literal["even", "uniform"] = Field(
+        "even", description="even: weights g at which the terrain changes by the same amount per frame; "
+                            "uniform: g evenly spaced from 1 to 0")
 
 
 # ---------------------------------------------------------------------------- answers

@@ -102,23 +102,25 @@ def _strokes(result) -> int:
 def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, steps: int = 11,
                         seed: int = 0) -> dict:
     """Per pair: the RMSE (0..1 heights) between consecutive frames along g; evenness is the
-    largest step over the mean step (1 = perfectly even); the endpoint error is the largest
-    difference between the g=1 / g=0 frames and ``generate`` of A / B; the stroke ratio is
-    the decoded stroke pixels (> 0.5) half-way over the endpoints' mean (models that decode
-    a map only)."""
+    largest step over the mean step (1 = perfectly even), at uniform g
+    (``max_over_mean_step``) and at the weights the app and the CLI use, spaced for even
+    change (``max_over_mean_step_even``, :meth:`~terrasketch.TerrainPipeline.even_gammas`);
+    the endpoint error is the largest difference between the g=1 / g=0 frames and
+    ``generate`` of A / B; the stroke ratio is the decoded stroke pixels (> 0.5) half-way over
+    the endpoints' mean (models that decode a map only)."""
     store = DatasetStore(dataset)
     recs = store.records(split)
     rng = np.random.default_rng(seed)
     gammas = np.linspace(1.0, 0.0, steps)
-    ratios, endpoint, strokes = [], [], []
+    ratios, even, endpoint, strokes = [], [], [], []
     for _ in range(pairs):
         i, j = rng.choice(len(recs), size=2, replace=False)
         a, _ = store.pair(recs[i])
         b, _ = store.pair(recs[j])
         res = pipe.interpolate(a, b, list(gammas) + [0.5])
         frames = [f.height for f in res[:-1]]
-        stepsz = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
-        ratios.append(max(stepsz) / max(np.mean(stepsz), 1e-12))
+        ratios.append(_evenness(frames))
+        even.append(_evenness([f.height for f in pipe.interpolate(a, b, pipe.even_gammas(a, b, steps))]))
         ea = np.abs(frames[0] - pipe.generate(a).height).max()
         eb = np.abs(frames[-1] - pipe.generate(b).height).max()
         endpoint.append(max(ea, eb))
@@ -126,10 +128,16 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
         if ends > 0:
             strokes.append(_strokes(res[-1]) / ends)
     out = dict(steps=steps, pairs=pairs, max_over_mean_step=summarise(ratios),
-               endpoint_max_abs_error=float(max(endpoint)))
+               max_over_mean_step_even=summarise(even), endpoint_max_abs_error=float(max(endpoint)))
     if strokes:
         out["midway_stroke_ratio"] = summarise(strokes)
     return out
+
+
+def _evenness(frames: list[np.ndarray]) -> float:
+    """The largest RMS change between consecutive frames over the mean one."""
+    steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
+    return float(max(steps) / max(np.mean(steps), 1e-12))
 
 
 def write_rows(path: Path, rows: list[dict]) -> None:
