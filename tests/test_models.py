@@ -467,3 +467,34 @@ def test_folding_batchnorm_keeps_the_shipped_networks_outputs(model):
             for x, y in zip(a if isinstance(a, tuple) else (a,), b if isinstance(b, tuple) else (b,)):
                 # the paper's 8-level U-Net on noise: float rounding grows to ~1e-5 by its tanh
                 assert torch.allclose(x, y, atol=1e-5 if model == "spatial-128" else 1e-4)
+
+
+def test_subpixel_upsampling_keeps_outputs():
+    """Nearest x2 upsampling + a 3x3 conv, rewritten as one sub-pixel conv at the input's
+    resolution: the same outputs, on random layers and on the shipped model's decoders."""
+    from terrasketch.models import load_model
+    from terrasketch.models.fuse import SubpixelConv2d, subpixel_upsampling
+    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
+    torch.manual_seed(0)
+    block = nn.Sequential(nn.Upsample(scale_factor=2, mode="nearest"),
+                          nn.Sequential(nn.Conv2d(6, 5, 3, padding=1), nn.LeakyReLU(0.2)),
+                          nn.Upsample(scale_factor=2, mode="nearest"), nn.Conv2d(5, 3, 3, padding=1, bias=False),
+                          nn.Upsample(scale_factor=2, mode="bilinear"), nn.Conv2d(3, 3, 3, padding=1))
+    fast = copy.deepcopy(block)
+    assert subpixel_upsampling(fast) == 2          # the bilinear one is left alone
+    assert isinstance(fast[1][0], SubpixelConv2d) and isinstance(fast[3], SubpixelConv2d)
+    x = torch.randn(2, 6, 9, 7)
+    with torch.no_grad():
+        assert torch.allclose(block(x), fast(x), atol=1e-5)
+    folder = shipped_model_dir("spatial-128")
+    pipe = TerrainPipeline.from_pretrained(folder)
+    plain_g, plain_v = load_model(folder / "generator").eval(), load_model(folder / "vae").eval()
+    assert subpixel_upsampling(copy.deepcopy(plain_g)) == plain_g.config.levels
+    assert not any(isinstance(m, nn.Upsample) for p in pipe.runtime.parts.values() for m in p.modules())
+    c = plain_g.config
+    soft = torch.softmax(torch.randn(2, c.map_channels, 64, 64), 1)
+    args = (soft, torch.rand(2, 2, 64, 64), torch.randn(2, c.z_channels, 8, 8))
+    mu = torch.randn(2, plain_v.config.latent_channels, 16, 16)
+    with torch.no_grad():
+        assert torch.allclose(plain_g(*args), pipe.runtime.generator(*args), atol=1e-5)
+        assert torch.allclose(plain_v.decode_logits(mu), pipe.runtime.vae.decode_logits(mu), atol=1e-4)

@@ -25,7 +25,7 @@ from torch import nn
 
 from terrasketch.arrays import minmax01
 from terrasketch.errors import TerrasketchError
-from terrasketch.models.fuse import fold_batchnorm
+from terrasketch.models.fuse import fold_batchnorm, subpixel_upsampling
 
 
 @dataclass
@@ -103,7 +103,8 @@ class Runtime:
     def __init__(self, parts: dict[str, nn.Module], info: dict):
         self.parts = {k: m.eval() for k, m in parts.items()}
         for m in self.parts.values():   # inference only: BatchNorm folded into its conv,
-            fold_batchnorm(m)           # and NHWC weights (oneDNN's fast path on CPUs)
+            fold_batchnorm(m)           # upsampling + conv as one sub-pixel conv,
+            subpixel_upsampling(m)      # and NHWC weights (oneDNN's fast path on CPUs)
             m.to(memory_format=torch.channels_last)
         self.info = info
         self.size = int(info["sketch"]["image_size"])
