@@ -11,6 +11,7 @@ from terrasketch.data.store import DatasetStore
 from terrasketch.evaluate.metrics import minmax01
 from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.contour import (
+    CARVE_REACH,
     band_blur_surface,
     band_boundaries,
     carve_strokes,
@@ -96,6 +97,12 @@ def test_carving_lowers_valleys_and_raises_ridges():
     c = carve_strokes(t, r, v, 2.0)
     assert c[:, 10].max() < 0.2 and c[:, 22].min() > 0.8 and abs(c[0, 16] - 0.5) < 0.05
     assert c.min() >= 0 and c.max() <= 1
+    # the carving stops at CARVE_REACH sigma: nothing changes from there on
+    wide = np.zeros((32, 64), bool)
+    wide[:, 5] = True
+    c, w = carve_strokes(np.full((32, 64), 0.5, np.float32), np.zeros_like(wide), wide, 2.0, with_weight=True)
+    far = np.arange(64) - 5 >= CARVE_REACH * 2.0
+    assert (w[:, far] == 0).all() and (c[:, far] == 0.5).all() and (w[:, ~far] > 0).all()
 
 
 def test_band_blur_is_stroke_blind_and_smooth(real):

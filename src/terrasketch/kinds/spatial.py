@@ -46,7 +46,13 @@ from terrasketch.models.band_generator import (
 )
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
-from terrasketch.sketch.contour import band_boundaries, carve_strokes, contour_fraction, stroke_distances
+from terrasketch.sketch.contour import (
+    CARVE_REACH,
+    band_boundaries,
+    carve_strokes,
+    contour_fraction,
+    stroke_distances,
+)
 from terrasketch.sketch.drawing import canonical_map, stroke_width
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_levels, decode_bands
 
@@ -590,9 +596,6 @@ def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> 
 
 # ---------------------------------------------------------------------- editing
 
-#: the carving of a stroke, exp(-d^2 / 2 sigma^2), is under 1e-9 past this many sigma:
-#: below float32 rounding of the guide
-CARVE_REACH = 6.5
 
 def _reach(fn, inputs: list[torch.Tensor], size: int) -> int:
     """How far (pixels, Chebyshev) the output of ``fn`` at the centre of a ``size`` px input

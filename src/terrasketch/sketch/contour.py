@@ -29,6 +29,7 @@ one per stroke kind for the carving.
 from __future__ import annotations
 
 import math
+import os
 
 import edt
 import numpy as np
@@ -36,6 +37,15 @@ from scipy import ndimage
 
 #: Sigma of the band-midpoint blur as a fraction of sqrt(H*W) (4 px at 128 px).
 BLUR_FRACTION = 1 / 32
+
+#: Maps of at least this many pixels get their distance transforms on every core (the same
+#: result: 26 against 34 ms at 1024 px on 2 cores); smaller ones on one, where threads cost more
+#: than they save.
+PARALLEL_PIXELS = 512 * 512
+
+
+def _threads(size: int) -> int:
+    return (os.cpu_count() or 1) if size >= PARALLEL_PIXELS else 1
 
 
 def fill_unset(bands: np.ndarray) -> np.ndarray:
@@ -49,7 +59,7 @@ def fill_unset(bands: np.ndarray) -> np.ndarray:
 
 def distance_to(mask: np.ndarray) -> np.ndarray:
     """Euclidean distance of every pixel to the nearest pixel of ``mask`` (float32; 0 on it)."""
-    return edt.edt(np.ascontiguousarray(~mask), black_border=False, parallel=1)
+    return edt.edt(np.ascontiguousarray(~mask), black_border=False, parallel=_threads(mask.size))
 
 
 def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
@@ -66,7 +76,8 @@ def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
 def _across(above: np.ndarray) -> np.ndarray:
     """For every pixel, the Euclidean distance to the nearest pixel on the other side of the
     boundary between ``above`` and the rest: one multi-label transform for both sides."""
-    return edt.edt(np.ascontiguousarray(above, np.uint8) + np.uint8(1), black_border=False, parallel=1)
+    return edt.edt(np.ascontiguousarray(above, np.uint8) + np.uint8(1), black_border=False,
+                   parallel=_threads(above.size))
 
 
 def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
@@ -114,6 +125,9 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None) 
 
 #: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke.
 CARVE_DEPTH = 0.3
+#: The carving, exp(-d^2 / 2 sigma^2), is under 1e-9 past this many sigma (below float32
+#: rounding of the guide): it stops there
+CARVE_REACH = 6.5
 
 
 def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None) -> dict:
@@ -132,22 +146,23 @@ def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
                   depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
-    With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance).
-    ``distances``: :func:`stroke_distances` of these strokes, when already made."""
-    t = np.asarray(fraction, np.float64)
-    weight = np.zeros(t.shape)
+    With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
+    0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
+    when already made."""
+    t = np.array(fraction, np.float64)
+    weight = np.zeros(t.shape, np.float32)
     if distances is None:
         distances = stroke_distances(ridges, valleys)
-    d_valleys, d_ridges = distances["valleys"][1], distances["ridges"][1]
-    if d_valleys is not None:
-        w = np.exp(-d_valleys.astype(np.float64) ** 2 / (2.0 * width ** 2))
-        t = t * (1.0 - (1.0 - depth) * w)
-        weight = np.maximum(weight, w)
-    if d_ridges is not None:
-        w = np.exp(-d_ridges.astype(np.float64) ** 2 / (2.0 * width ** 2))
-        t = 1.0 - (1.0 - t) * (1.0 - (1.0 - depth) * w)
-        weight = np.maximum(weight, w)
-    return (t.astype(np.float32), weight.astype(np.float32)) if with_weight else t.astype(np.float32)
+    for name in ("valleys", "ridges"):
+        d = distances[name][1]
+        if d is None:
+            continue
+        near = d < CARVE_REACH * width          # only there is the weight above float rounding
+        w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
+        keep = 1.0 - (1.0 - depth) * w
+        t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
+        weight[near] = np.maximum(weight[near], w.astype(np.float32))
+    return (t.astype(np.float32), weight) if with_weight else t.astype(np.float32)
 
 
 def contour_surface(bands: np.ndarray, k: int) -> np.ndarray:
