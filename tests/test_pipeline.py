@@ -174,6 +174,25 @@ def test_even_gammas_even_out_the_frames(shipped_pipeline):
         p.even_gammas(maps[0], maps[5], 1)
 
 
+def test_thinned_strokes_are_remembered_only_for_the_same_mask():
+    """Large maps remember their thinned strokes: the same mask gives the same (read-only)
+    array, a changed mask its own thinning, and the result equals thinning afresh."""
+    from skimage.morphology import skeletonize
+
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch import drawing
+    m = resize_map(Samples().maps[3], 512, 4)
+    stroke = m[..., RIDGE] >= 128
+    first = drawing._thin(stroke, 3)
+    assert drawing._thin(stroke.copy(), 3) is first and not first.flags.writeable
+    assert np.array_equal(first, drawing.ndimage.binary_dilation(skeletonize(stroke), drawing._disc(3)))
+    moved = np.roll(stroke, 5, axis=1)
+    assert not np.array_equal(drawing._thin(moved, 3), first)
+    assert drawing._thin(stroke, 2) is not first                       # the width is part of the key
+    small = stroke[:128, :128]
+    assert drawing._thin(small, 3) is not drawing._thin(small, 3)     # small maps are not kept
+
+
 def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_pipeline):
     """The live editor's path (an edit cache): stroke, erase, band and edge edits of real
     maps give what a full regeneration gives, to float rounding, made from regions."""

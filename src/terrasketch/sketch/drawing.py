@@ -12,9 +12,12 @@ Resizing keeps the map's meaning rather than its pixels:
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
+import threading
+from collections import OrderedDict
 from pathlib import Path
 
 import numpy as np
@@ -145,11 +148,38 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
             continue
         if (h, w) != (oh, ow):
             stroke = resize_cells(stroke, oh, ow) > 0.0
-        centre = skeletonize(stroke)
-        if width > 1:
-            centre = ndimage.binary_dilation(centre, _disc(width))
-        out[..., ch] = np.where(centre, 255, 0)
+        out[..., ch] = np.where(_thin(stroke, width), 255, 0)
     return out
+
+
+#: Stroke masks of at least this many pixels have their thinned form remembered (the last
+#: THIN_KEEP of them): a live edit redraws one stroke kind, and thinning the other one again
+#: is a quarter of a second at 2048 px.
+THIN_REMEMBER_PIXELS = 512 * 512
+THIN_KEEP = 4
+_thinned: OrderedDict = OrderedDict()
+_thinned_lock = threading.Lock()
+
+
+def _thin(stroke: np.ndarray, width: int) -> np.ndarray:
+    """The stroke mask skeletonised, then ``width`` px wide (read-only)."""
+    key = None
+    if stroke.size >= THIN_REMEMBER_PIXELS:
+        key = (stroke.shape, width, hashlib.blake2b(np.packbits(stroke).tobytes(), digest_size=16).digest())
+        with _thinned_lock:
+            if key in _thinned:
+                _thinned.move_to_end(key)
+                return _thinned[key]
+    centre = skeletonize(stroke)
+    if width > 1:
+        centre = ndimage.binary_dilation(centre, _disc(width))
+    centre.flags.writeable = False
+    if key is not None:
+        with _thinned_lock:
+            _thinned[key] = centre
+            while len(_thinned) > THIN_KEEP:
+                _thinned.popitem(last=False)
+    return centre
 
 
 def stroke_width(patch: int, params: LineParams = LineParams()) -> int:
