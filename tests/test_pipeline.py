@@ -135,11 +135,8 @@ def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
     band stretch switches on and off along the way: the frames change more evenly, and the
     endpoints are the same."""
     from terrasketch.app.server import Samples
+    from terrasketch.evaluate.run import evenness
     maps, g, p = Samples().maps, np.linspace(1, 0, 11), shipped_pipeline
-
-    def evenness(frames):
-        steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
-        return max(steps) / np.mean(steps)
     pairs = ((0, 5), (3, 9), (12, 20), (7, 30))
     now = [[f.height for f in p.interpolate(maps[i], maps[j], g)] for i, j in pairs]
     assert all(f.min() == 0 and f.max() == 1 for fr in now for f in fr)
@@ -156,15 +153,15 @@ def test_even_gammas_even_out_the_frames(shipped_pipeline):
     """Weights spaced for even change: 1 down to 0 exactly, decreasing, and frames that
     change more evenly than at uniform g; a large map is probed on its small copy."""
     from terrasketch.app.server import Samples
-    from terrasketch.evaluate.run import _evenness
+    from terrasketch.evaluate.run import evenness
     from terrasketch.sketch.drawing import resize_map
     maps, p = Samples().maps, shipped_pipeline
     uniform, even = [], []
     for i, j in ((0, 5), (3, 9), (12, 20), (7, 30)):
         g = p.even_gammas(maps[i], maps[j], 9)
         assert g.shape == (9,) and g[0] == 1.0 and g[-1] == 0.0 and (np.diff(g) < 0).all()
-        even.append(_evenness([f.height for f in p.interpolate(maps[i], maps[j], g)]))
-        uniform.append(_evenness([f.height for f in p.interpolate(maps[i], maps[j], np.linspace(1, 0, 9))]))
+        even.append(evenness([f.height for f in p.interpolate(maps[i], maps[j], g)]))
+        uniform.append(evenness([f.height for f in p.interpolate(maps[i], maps[j], np.linspace(1, 0, 9))]))
     assert np.mean(even) < np.mean(uniform) and max(even) < 1.5, (even, uniform)
     big_a, big_b = resize_map(maps[0], 384, p.bands), resize_map(maps[5], 384, p.bands)
     g = p.even_gammas(big_a, big_b, 5)

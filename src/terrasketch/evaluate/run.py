@@ -119,8 +119,8 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
         b, _ = store.pair(recs[j])
         res = pipe.interpolate(a, b, list(gammas) + [0.5])
         frames = [f.height for f in res[:-1]]
-        ratios.append(_evenness(frames))
-        even.append(_evenness([f.height for f in pipe.interpolate(a, b, pipe.even_gammas(a, b, steps))]))
+        ratios.append(evenness(frames))
+        even.append(evenness([f.height for f in pipe.interpolate(a, b, pipe.even_gammas(a, b, steps))]))
         ea = np.abs(frames[0] - pipe.generate(a).height).max()
         eb = np.abs(frames[-1] - pipe.generate(b).height).max()
         endpoint.append(max(ea, eb))
@@ -134,7 +134,7 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
     return out
 
 
-def _evenness(frames: list[np.ndarray]) -> float:
+def evenness(frames: list[np.ndarray]) -> float:
     """The largest RMS change between consecutive frames over the mean one."""
     steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
     return float(max(steps) / max(np.mean(steps), 1e-12))
