@@ -3,6 +3,7 @@ and leaves no output file (nor a temporary one); an interrupted command leaves t
 output intact."""
 
 import json
+import queue
 import re
 import shutil
 import signal
@@ -10,6 +11,7 @@ import socket
 import struct
 import subprocess
 import sys
+import threading
 import time
 import zlib
 from pathlib import Path
@@ -182,23 +184,33 @@ def test_a_bad_map_leaves_the_old_output_untouched(bad, tmp_path, capsys):
     assert out.read_bytes() == old
 
 
-def _interrupt(cmd, out: Path, after: float) -> int:
+def _interrupt(cmd, started: str, after: float = 1.0) -> tuple[int, str]:
+    """Run the CLI, and send it Ctrl-C ``after`` seconds after it prints ``started`` on
+    stderr (so the interrupt lands in the work, not in start-up, however slow the machine)."""
     proc = subprocess.Popen([sys.executable, "-m", "terrasketch", *cmd], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE)
+                            stderr=subprocess.PIPE, text=True)
+    lines: queue.Queue = queue.Queue()
+    threading.Thread(target=lambda: [lines.put(x) for x in proc.stderr], daemon=True).start()
+    seen = []
+    while not any(started in x for x in seen):
+        seen.append(lines.get(timeout=120))
     time.sleep(after)
     proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=60)
-    return proc.returncode, err.decode()
+    proc.wait(timeout=60)
+    time.sleep(0.2)   # the reader thread drains what is left
+    while not lines.empty():
+        seen.append(lines.get())
+    return proc.returncode, "".join(seen)
 
 
 @pytest.mark.slow
 def test_ctrl_c_leaves_the_old_file_intact(bad, tmp_path, srtm_path_module):
     big = tmp_path / "big.png"
-    Image.fromarray(np.tile(Samples().maps[0], (32, 32, 1))).save(big)   # 4096 px: ~4000 tiles, far over 6 s
+    Image.fromarray(np.tile(Samples().maps[0], (32, 32, 1))).save(big)   # 4096 px: ~40 s in one pass
     out = tmp_path / "terrain.tif"
     assert main(["generate", str(bad / "good.png"), "-o", str(out)]) == 0
     old = out.read_bytes()
-    rc, err = _interrupt(["generate", str(big), "-o", str(out)], out, 6.0)
+    rc, err = _interrupt(["generate", str(big), "-o", str(out)], "4096 x 4096 px in one pass")
     assert rc == 130 and "interrupted" in err and "Traceback" not in err, err
     assert out.read_bytes() == old
     assert sorted(p.name for p in tmp_path.iterdir()) == ["big.png", "terrain.png", "terrain.tif"]

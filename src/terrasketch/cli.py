@@ -366,14 +366,29 @@ def cmd_generate(a) -> None:
         from terrasketch.data.catalog import resolve_dem
         like = resolve_dem(a.like, key=a.key, height_scale=a.height_scale)
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
+    from terrasketch.sketch.drawing import load_map
     for m in a.maps:
-        result = pipe.generate(m, seed=a.seed, temperature=a.temperature,
+        topo = load_map(m)   # checked before anything is said about it
+        _say_if_long(pipe, Path(m).name, topo.shape[:2], a.whole)
+        result = pipe.generate(topo, seed=a.seed, temperature=a.temperature,
                                tiled=False if a.whole else None, progress=_tile_bar(Path(m).name))
         base = out if len(a.maps) == 1 else out / Path(m).stem
         georef = _placement(m, result.height.shape, like, a)
         where = f" ({georef.crs.to_string()})" if georef else ""
         tif, preview = _write_terrain(result, base, a, Path(m).stem, georef, inputs=a.maps)
         print(f"wrote {tif}{where} and {preview}")
+
+
+#: maps of at least this many pixels made in one pass say so first (seconds of silence
+#: otherwise: a 4096 px map takes ~40 s on 2 cores); tiled maps show a bar of their tiles
+LONG_PIXELS = 1024 * 1024
+
+
+def _say_if_long(pipe, name: str, shape: tuple[int, int], whole: bool) -> None:
+    h, w = shape
+    if w * h >= LONG_PIXELS and (whole or not pipe.tiles((h, w))):
+        print(f"terrasketch: {name}: {w} x {h} px in one pass (Ctrl-C stops it)...",
+              file=sys.stderr, flush=True)
 
 
 def _placement(map_path, shape, like, a):
