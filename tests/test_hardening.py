@@ -187,8 +187,11 @@ def test_a_bad_map_leaves_the_old_output_untouched(bad, tmp_path, capsys):
 def _interrupt(cmd, started: str, after: float = 1.0) -> tuple[int, str]:
     """Run the CLI, and send it Ctrl-C ``after`` seconds after it prints ``started`` on
     stderr (so the interrupt lands in the work, not in start-up, however slow the machine)."""
+    # Ctrl-C reaches the command as it does from a terminal, even where this test runs as a
+    # background job (whose children start with SIGINT ignored, which Python then keeps)
     proc = subprocess.Popen([sys.executable, "-m", "terrasketch", *cmd], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     lines: queue.Queue = queue.Queue()
     threading.Thread(target=lambda: [lines.put(x) for x in proc.stderr], daemon=True).start()
     seen = []
