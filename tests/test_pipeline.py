@@ -171,6 +171,25 @@ def test_even_gammas_even_out_the_frames(shipped_pipeline):
         p.even_gammas(maps[0], maps[5], 1)
 
 
+def test_a_live_interpolation_decodes_its_endpoints_once(shipped_pipeline, monkeypatch):
+    """The frames between two endpoints need the endpoints' own normalisation: it is kept per
+    map, so moving g again decodes only the new frame, and gives what a fresh pipeline gives."""
+    from terrasketch.app.server import Samples
+    maps, p = Samples().maps, shipped_pipeline
+    p._offsets.clear()
+    calls = []
+    decode = p.runtime.decode
+    monkeypatch.setattr(p.runtime, "decode", lambda *a, **k: calls.append(1) or decode(*a, **k))
+    first = p.interpolate(maps[2], maps[8], [0.5])[0].height
+    n = len(calls)
+    again = p.interpolate(maps[2], maps[8], [0.3])[0].height
+    assert n == 3 and len(calls) == n + 1
+    monkeypatch.setattr(p.runtime, "decode", decode)
+    p._offsets.clear()
+    np.testing.assert_array_equal(first, p.interpolate(maps[2], maps[8], [0.5])[0].height)
+    np.testing.assert_array_equal(again, p.interpolate(maps[2], maps[8], [0.3])[0].height)
+
+
 def test_thinned_strokes_are_remembered_only_for_the_same_mask():
     """Large maps remember their thinned strokes: the same mask gives the same (read-only)
     array, a changed mask its own thinning, and the result equals thinning afresh."""

@@ -22,6 +22,9 @@ larger ones (:mod:`terrasketch.mosaic`). Every terrain comes back spanning exact
 
 from __future__ import annotations
 
+import hashlib
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -35,6 +38,7 @@ from terrasketch.arrays import minmax01, resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.geo import Dem, Georef
 from terrasketch.kinds import BUILTIN, get_kind
+from terrasketch.kinds.base import Runtime
 from terrasketch.kinds.classical import builtin_info
 from terrasketch.models import load_model
 from terrasketch.models.io import read_pipeline_info
@@ -44,6 +48,8 @@ from terrasketch.sketch.drawing import load_map, resize_map
 SHIPPED = "spatial-128"
 #: the side (px) at most that ``even_gammas`` probes an interpolation at, and the least
 PROBE_SIZE, PROBE_MIN = 128, 16
+#: interpolation endpoints whose normalisation is kept (a few maps' worth)
+OFFSETS_KEPT = 8
 
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:
@@ -111,6 +117,8 @@ class TerrainPipeline:
         dem = info.get("dem", {})
         self.default_relief = float(dem.get("typical_relief_m") or 1000.0)
         self.default_pixel_size = float(dem.get("typical_pixel_size_m") or 30.0)
+        self._offsets: OrderedDict = OrderedDict()   # interpolation endpoints (interpolate)
+        self._offsets_lock = threading.Lock()
 
     @property
     def latent(self) -> bool:
@@ -352,27 +360,42 @@ class TerrainPipeline:
             mu_b, _ = self.runtime.encode([self.runtime.prepare(b)])
         out, shape = [], a.shape[:2]
         gs = [float(g) for g in gammas]   # one frame at a time, so the endpoints equal generate() exactly
-        ends: dict[float, np.ndarray] = {}   # g = 1 / 0: finished minus min-max normalised height
+        # a kind that normalises its terrains otherwise than min-max (the default's band rule)
+        # departs from min-max at the endpoints: the frames between carry those departures
+        own_rule = type(self.runtime).finish is not Runtime.finish
 
         def offset(g: float, h=None, recon=None) -> np.ndarray:
-            if g not in ends:
-                if h is None:
-                    h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b)
-                h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
-                ends[g] = self.runtime.finish(h, recon) - minmax01(h, np.float32)
-            return ends[g]
+            """An endpoint's finished terrain minus its min-max normalised one (kept per map,
+            so a live g slider decodes the endpoints once, not on every move)."""
+            m = a if g == 1.0 else b
+            key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest())
+            with self._offsets_lock:
+                if key in self._offsets:
+                    self._offsets.move_to_end(key)
+                    return self._offsets[key]
+            if h is None:
+                h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b)
+            h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
+            d = self.runtime.finish(h, recon) - minmax01(h, np.float32)
+            with self._offsets_lock:
+                self._offsets[key] = d
+                while len(self._offsets) > OFFSETS_KEPT:
+                    self._offsets.popitem(last=False)
+            return d
         with torch.inference_mode():
             for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
                 recon0 = None if recon is None else recon[0]
                 if g in (0.0, 1.0):
                     r = self._result(h[0], shape, recon0, z[0])
-                    offset(g, h, recon)
+                    if own_rule:
+                        offset(g, h, recon)
                 else:
                     # the kind's blended-frame normalisation, plus the endpoints' own departures
                     # from min-max, mixed along g: continuous at both ends (A to A stays A)
                     r = self._result(h[0], shape, recon0, z[0], blended=True)
-                    r.height = minmax01(r.height + g * offset(1.0) + (1 - g) * offset(0.0), np.float32)
+                    if own_rule:
+                        r.height = minmax01(r.height + g * offset(1.0) + (1 - g) * offset(0.0), np.float32)
                 out.append(r)
                 if progress is not None:
                     progress(len(out), len(gs))
