@@ -188,6 +188,11 @@ def test_a_live_interpolation_decodes_its_endpoints_once(shipped_pipeline, monke
     p._offsets.clear()
     np.testing.assert_array_equal(first, p.interpolate(maps[2], maps[8], [0.5])[0].height)
     np.testing.assert_array_equal(again, p.interpolate(maps[2], maps[8], [0.3])[0].height)
+    assert len(p._offsets) == 2
+    import terrasketch.pipeline as pipeline_module
+    monkeypatch.setattr(pipeline_module, "OFFSETS_MAX_BYTES", 1)   # over the memory bound: the newest stays
+    p.interpolate(maps[4], maps[9], [0.5])
+    assert len(p._offsets) == 1
 
 
 def test_thinned_strokes_are_remembered_only_for_the_same_mask():

@@ -48,8 +48,9 @@ from terrasketch.sketch.drawing import load_map, resize_map
 SHIPPED = "spatial-128"
 #: the side (px) at most that ``even_gammas`` probes an interpolation at, and the least
 PROBE_SIZE, PROBE_MIN = 128, 16
-#: interpolation endpoints whose normalisation is kept (a few maps' worth)
-OFFSETS_KEPT = 8
+#: interpolation endpoints whose normalisation is kept: at most this many maps, and fewer
+#: when they would take more memory (two 4096 px maps fill it)
+OFFSETS_KEPT, OFFSETS_MAX_BYTES = 8, 128 * 2 ** 20
 
 
 def shipped_model_dir(name: str = SHIPPED) -> Path:
@@ -379,7 +380,8 @@ class TerrainPipeline:
             d = self.runtime.finish(h, recon) - minmax01(h, np.float32)
             with self._offsets_lock:
                 self._offsets[key] = d
-                while len(self._offsets) > OFFSETS_KEPT:
+                while len(self._offsets) > 1 and (len(self._offsets) > OFFSETS_KEPT or sum(
+                        x.nbytes for x in self._offsets.values()) > OFFSETS_MAX_BYTES):
                     self._offsets.popitem(last=False)
             return d
         with torch.inference_mode():
