@@ -364,8 +364,14 @@ class TerrainPipeline:
         # a kind that normalises its terrains otherwise than min-max (the default's band rule)
         # departs from min-max at the endpoints: the frames between carry those departures
         own_rule = type(self.runtime).finish is not Runtime.finish
+        got: dict[float, np.ndarray] = {}   # this call's endpoints: each map hashed once
 
         def offset(g: float, h=None, recon=None) -> np.ndarray:
+            if g not in got:
+                got[g] = _offset(g, h, recon)
+            return got[g]
+
+        def _offset(g: float, h=None, recon=None) -> np.ndarray:
             """An endpoint's finished terrain minus its min-max normalised one (kept per map,
             so a live g slider decodes the endpoints once, not on every move)."""
             m = a if g == 1.0 else b
