@@ -478,14 +478,30 @@ def test_subpixel_upsampling_keeps_outputs():
     torch.manual_seed(0)
     block = nn.Sequential(nn.Upsample(scale_factor=2, mode="nearest"),
                           nn.Sequential(nn.Conv2d(6, 5, 3, padding=1), nn.LeakyReLU(0.2)),
-                          nn.Upsample(scale_factor=2, mode="nearest"), nn.Conv2d(5, 3, 3, padding=1, bias=False),
-                          nn.Upsample(scale_factor=2, mode="bilinear"), nn.Conv2d(3, 3, 3, padding=1))
+                          nn.Upsample(scale_factor=2, mode="bilinear"), nn.Conv2d(5, 3, 3, padding=1, bias=False),
+                          nn.Upsample(scale_factor=2, mode="bilinear", align_corners=True),
+                          nn.Conv2d(3, 3, 3, padding=1))
     fast = copy.deepcopy(block)
-    assert subpixel_upsampling(fast) == 2          # the bilinear one is left alone
+    assert subpixel_upsampling(fast) == 2          # the corner-aligned bilinear one is left alone
     assert isinstance(fast[1][0], SubpixelConv2d) and isinstance(fast[3], SubpixelConv2d)
-    x = torch.randn(2, 6, 9, 7)
+    assert isinstance(fast[4], nn.Upsample)
     with torch.no_grad():
-        assert torch.allclose(block(x), fast(x), atol=1e-5)
+        for shape in [(2, 6, 9, 7), (1, 6, 1, 5), (1, 6, 2, 2), (1, 6, 3, 16)]:   # edges, odd, 1 px
+            x = torch.randn(*shape)
+            assert torch.allclose(block(x), fast(x), atol=1e-5), shape
+    from terrasketch.models.band_generator import BandGenerator, BandGeneratorConfig
+    for mode in ("nearest", "bilinear"):           # a whole generator of each kind, trained a little
+        g = BandGenerator(BandGeneratorConfig(width=4, levels=3, z_channels=2, noise_channels=1, upsample=mode))
+        torch.nn.init.normal_(g.out.weight, std=0.1)
+        g.eval()
+        fast_g = copy.deepcopy(g)
+        assert subpixel_upsampling(fast_g) == 3
+        soft = torch.softmax(torch.randn(1, 6, 40, 24), 1)
+        args = (soft, torch.rand(1, 2, 40, 24), torch.randn(1, 2, 5, 3))
+        with torch.no_grad():
+            assert torch.allclose(g(*args), fast_g(*args), atol=1e-5), mode
+    with pytest.raises(ConfigError, match="upsample must be one of nearest, bilinear"):
+        BandGeneratorConfig(upsample="cubic")
     folder = shipped_model_dir("spatial-128")
     pipe = TerrainPipeline.from_pretrained(folder)
     plain_g, plain_v = load_model(folder / "generator").eval(), load_model(folder / "vae").eval()

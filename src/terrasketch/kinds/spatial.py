@@ -108,6 +108,8 @@ class SpatialGANStage(StageConfig):
     grad_scale: int = 1
     #: per-pixel noise inputs of the generator, the grain of its texture (0: none)
     noise_channels: int = 0
+    #: the generator decoder's x2 upsampling: "nearest" or "bilinear" (BandGeneratorConfig)
+    upsample: str = "nearest"
     #: L1 of the local roughness (mean |Laplacian| per 8 px cell) against the truth's:
     #: texture of the real strength, wherever its bumps fall (``roughness_l1``)
     rough_weight: float = 0.0
@@ -193,7 +195,8 @@ class SpatialKind(Kind):
                                               width=c.gan.width, levels=c.gan.levels,
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                               carve_width=c.gan.carve_width,
-                                              noise_channels=c.gan.noise_channels))
+                                              noise_channels=c.gan.noise_channels,
+                                              upsample=c.gan.upsample))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.gan.z_factor)),

@@ -22,8 +22,9 @@ following the drawing; locked, every drawn valley stays a channel and every ridg
 
 **Inputs**: the soft map (band probabilities, ridge and valley probabilities), ``t``, and
 the variation latent ``v`` (``z_channels`` per latent cell), upsampled bilinearly. Encoder
-levels use stride-2 convs, decoder levels nearest-neighbour upsampling followed by a 3x3
-conv (transposed convs leave the checkerboard "hatching" of the old model). Fully
+levels use stride-2 convs, decoder levels an x2 upsampling (nearest or bilinear,
+``upsample``) followed by a 3x3 conv (transposed convs leave the checkerboard "hatching" of
+the old model; nearest leaves the residual's texture on a 4 px grid). Fully
 convolutional: any size that is a multiple of ``2 ** levels`` runs in one pass.
 
 **Texture.** Real terrain is rough at the scale of a pixel or two, and nothing in a map says
@@ -56,6 +57,8 @@ from terrasketch.models._config import require
 FRACTION_MARGIN = 0.02
 #: the seed of the fixed texture noise at inference
 TEXTURE_SEED = 0
+#: the decoder's upsampling modes
+UPSAMPLING = ("nearest", "bilinear")
 
 
 @dataclass
@@ -73,12 +76,17 @@ class BandGeneratorConfig:
     carve_width: float = 0.0
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
+    #: how decoder levels upsample before their 3x3 conv: "nearest" (older folders) or
+    #: "bilinear" (no 2x2 blocks for the residual to carry into the texture as a grid)
+    upsample: str = "nearest"
     leaky_slope: float = 0.2
 
     def __post_init__(self) -> None:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
+        require(self.upsample in UPSAMPLING,
+                f"upsample must be one of {', '.join(UPSAMPLING)}, not {self.upsample!r}")
         require(self.levels >= 1, f"levels must be at least 1, not {self.levels}")
         require(self.image_size % 2 ** self.levels == 0,
                 f"image_size {self.image_size} must be a multiple of 2**levels = {2 ** self.levels}")
@@ -104,6 +112,12 @@ class BandGeneratorConfig:
 def _cbl(cin: int, cout: int, slope: float) -> nn.Sequential:
     return nn.Sequential(nn.Conv2d(cin, cout, 3, 1, 1, bias=False), nn.BatchNorm2d(cout),
                          nn.LeakyReLU(slope))
+
+
+def _upsample(mode: str) -> nn.Upsample:
+    if mode == "bilinear":
+        return nn.Upsample(scale_factor=2, mode="bilinear", align_corners=False)
+    return nn.Upsample(scale_factor=2, mode="nearest")
 
 
 def texture_noise(n: int, channels: int, height: int, width: int, *, device=None,
@@ -164,7 +178,7 @@ class BandGenerator(nn.Module):
                           nn.LeakyReLU(s), _cbl(w[i + 1], w[i + 1], s))
             for i in range(c.levels))
         self.ups = nn.ModuleList(
-            nn.Sequential(nn.Upsample(scale_factor=2, mode="nearest"),
+            nn.Sequential(_upsample(c.upsample),
                           _cbl(w[i + 1] * (1 if i == c.levels - 1 else 2), w[i], s), _cbl(w[i], w[i], s))
             for i in range(c.levels))
         self.out = nn.Conv2d(2 * w[0], 1, 3, 1, 1)
