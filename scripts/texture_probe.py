@@ -1,12 +1,14 @@
 """Where the default model's texture goes: EMA blends and the texture noise (docs/results.md).
 
-    python scripts/texture_probe.py RUN -o out/texture [--shares 0.5 0.8]
+    python scripts/texture_probe.py RUN -o out/texture [--shares 0.5 0.8] [--plains shipped "blend 0"]
 
 From a finished run of the default kind (its last checkpoint), writes one model folder per
 share ``a`` whose generator is ``(1 - a) * EMA + a * last step`` (BatchNorm statistics: the
 last step's, which the EMA copies anyway), and ``texture.png``: zoomed hillshades of two
 held-out test maps (the truth, the shipped model, each blend) and of single valleys on plain
-fields with the texture noise as trained and switched off. Score a folder with
+fields with the texture noise as trained and switched off (for the shipped model, or for each
+model named by ``--plains``), with the mean |second difference| of each plain field printed.
+Score a folder with
 ``terrasketch evaluate --model out/texture/blend-0.5 --split val``.
 """
 
@@ -54,6 +56,8 @@ def main() -> None:
     ap.add_argument("run", type=Path)
     ap.add_argument("-o", "--out", type=Path, required=True)
     ap.add_argument("--shares", type=float, nargs="+", default=[0.5, 0.8])
+    ap.add_argument("--plains", nargs="+", default=["shipped"],
+                    help='the models whose single valleys are shown: "shipped" or "blend A"')
     a = ap.parse_args()
     state = load_state(a.run)
     cfg = config_from_dict(state["config"], str(a.run))
@@ -86,12 +90,19 @@ def main() -> None:
     rng = np.random.default_rng(3)
     plains = [single_stroke_map(128, "valley", rng, band=b) for b in (0, 1)]
     fixed = band_generator._fixed_field
-    for scale, label in ((1.0, "noise as trained"), (0.0, "noise off")):
-        band_generator._fixed_field = lambda c, h, w, seed, s=scale: fixed(c, h, w, seed) * s
-        for k, m in enumerate(plains):
-            cells.append(zoom(pipes["shipped"].generate(m).height, 300))
-            labels.append(f"valley, band {k + 1}, {label}")
-    band_generator._fixed_field = fixed
+    unknown = [n for n in a.plains if n not in pipes]
+    if unknown:
+        raise SystemExit(f"--plains: no model {unknown[0]!r}; choose from {', '.join(pipes)}")
+    for name in a.plains:
+        for scale, label in ((1.0, "noise as trained"), (0.0, "noise off")):
+            band_generator._fixed_field = lambda c, h, w, seed, s=scale: fixed(c, h, w, seed) * s
+            for k, m in enumerate(plains):
+                h = pipes[name].generate(m).height
+                d2 = float(np.abs(np.diff(h, 2, axis=0)).mean())
+                print(f"{name}, valley, band {k + 1}, {label}: mean |second difference| down the rows {d2:.3f}")
+                cells.append(zoom(h, 300))
+                labels.append(f"{'' if name == 'shipped' else name + ', '}valley, band {k + 1}, {label}")
+        band_generator._fixed_field = fixed
     path = save_png(a.out / "texture.png", grid(cells, len(pipes) + 1, labels))
     print(f"wrote {path}")
 

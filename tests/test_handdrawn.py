@@ -105,6 +105,38 @@ def test_carving_lowers_valleys_and_raises_ridges():
     assert (w[:, far] == 0).all() and (c[:, far] == 0.5).all() and (w[:, ~far] > 0).all()
 
 
+def test_smoothed_stroke_distances_take_the_staircase_out_of_a_slanted_stroke():
+    """A stroke at 10 degrees is a staircase of pixels; 4 px to its side its exact distance
+    ripples with the steps, the smoothed one much less, and a straight stroke stays as it was."""
+    n = 96
+    t = np.arange(-40, 41)
+    slanted = np.zeros((n, n), bool)
+    slanted[np.round(48 + t * np.tan(np.deg2rad(10))).astype(int), 48 + t] = True
+    straight = np.zeros((n, n), bool)
+    straight[48, 8:88] = True
+    none = np.zeros((n, n), bool)
+
+    def ripple(mask, smooth):
+        """The distance's wiggle along a line parallel to the stroke, 4 px to its side."""
+        from scipy.ndimage import map_coordinates
+        d = stroke_distances(mask, none, smooth=smooth)["ridges"][1]
+        a = np.deg2rad(10 if mask is slanted else 0)
+        u = np.arange(-25.0, 25.5, 0.5)
+        side = map_coordinates(d, [48 + u * np.sin(a) + 4 * np.cos(a), 48 + u * np.cos(a) - 4 * np.sin(a)], order=1)
+        return float(np.std((side - np.convolve(side, np.ones(25) / 25, mode="same"))[12:-12])), d
+    raw, d0 = ripple(slanted, 0.0)
+    smooth, d1 = ripple(slanted, 1.0)
+    assert smooth < 0.7 * raw and d1.dtype == np.float32   # ~0.58: a 5.7 px ripple under sigma 1
+    np.testing.assert_array_equal(d0, stroke_distances(slanted, none)["ridges"][1])   # 0: the exact transform
+    s0, _ = ripple(straight, 1.0)
+    assert s0 < 1e-3                                       # nothing to smooth along a straight stroke
+    assert stroke_distances(slanted, none, smooth=1.0)["valleys"][1] is None
+    # made with the distances or without, the carving is the same
+    f = np.full((n, n), 0.5, np.float32)
+    np.testing.assert_array_equal(carve_strokes(f, slanted, none, 3.0, smooth=1.0),
+                                  carve_strokes(f, slanted, none, 3.0, distances=stroke_distances(slanted, none, smooth=1.0)))
+
+
 def test_band_blur_is_stroke_blind_and_smooth(real):
     topo, _ = real
     b = decode_bands(topo[..., BAND])

@@ -214,6 +214,39 @@ def test_thinned_strokes_are_remembered_only_for_the_same_mask():
     assert drawing._thin(small, 3) is not drawing._thin(small, 3)     # small maps are not kept
 
 
+@pytest.mark.parametrize("smooth", [0.0, 1.0])
+def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_path):
+    """A stroke added to a plain field leaves the decoded bands as they were: the edit cache
+    then reuses the contour part of the guide and burns the strokes in again only around the
+    new one. Exact, with the strokes' distances exact (as shipped) or smoothed (carve_smooth)."""
+    import json
+    import shutil
+
+    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
+    from terrasketch.sketch.encoding import encode_map
+    folder = tmp_path / "model"
+    shutil.copytree(shipped_model_dir(), folder)
+    meta = json.loads((folder / "generator" / "config.json").read_text())
+    meta["config"]["carve_smooth"] = smooth
+    (folder / "generator" / "config.json").write_text(json.dumps(meta))
+    pipe = TerrainPipeline.from_pretrained(folder)
+    assert pipe.runtime.carve_smooth == smooth
+    cache = pipe.edit_cache()
+    n = 256
+    band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)
+    k = np.arange(30, 200)
+    ridge[k // 2 + 40, k] = ridge[k // 2 + 41, k] = True
+    pipe.generate(encode_map(band, ridge, none, 4), edits=cache)
+    base = cache.made[0].base
+    valley = none.copy()
+    k = np.arange(60, 180)
+    valley[k, k // 3 + 120] = valley[k, k // 3 + 121] = True
+    e = encode_map(band, ridge, valley, 4)
+    got = pipe.generate(e, edits=cache)
+    assert cache.made[0].base is base                 # the contour part was reused
+    assert np.abs(got.height - pipe.generate(e).height).max() < 1e-5
+
+
 def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_pipeline):
     """The live editor's path (an edit cache): stroke, erase, band and edge edits of real
     maps give what a full regeneration gives, to float rounding, made from regions."""

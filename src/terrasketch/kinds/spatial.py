@@ -51,6 +51,7 @@ from terrasketch.sketch.contour import (
     band_boundaries,
     carve_strokes,
     contour_fraction,
+    smooth_reach,
     stroke_distances,
 )
 from terrasketch.sketch.drawing import canonical_map, stroke_width
@@ -90,6 +91,8 @@ class SpatialGANStage(StageConfig):
     #: width (2 px at 128). Wider than the stroke, so a whole drawn stroke stands out, not
     #: only the decoded line's pixels (chosen on the validation split: docs/results.md)
     carve_width: float = 0.0
+    #: sigma (px) of the smoothing of the strokes' distances in that surface (0: none)
+    carve_smooth: float = 0.0
     d_width: float = 0.25
     lr: float = 2e-4
     beta1: float = 0.5
@@ -130,13 +133,16 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
     return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
 
 
-def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | None = None) -> torch.Tensor:
+def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | None = None,
+              smooth: float = 0.0) -> torch.Tensor:
     """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
     decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
-    px wide) and the carving's weight. ``idx``: the decoded bands, when already known."""
+    px wide, their distances smoothed by ``smooth``) and the carving's weight. ``idx``: the
+    decoded bands, when already known."""
     idx = (band_argmax(soft, bands) if idx is None else idx).cpu().numpy()
     strokes = (soft[:, bands:] > 0.5).cpu().numpy()
-    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True))
+    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True,
+                                           smooth=smooth))
                     for b, s in zip(idx, strokes)])
     return torch.from_numpy(out).to(soft.device, soft.dtype)
 
@@ -194,7 +200,7 @@ class SpatialKind(Kind):
         g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
                                               width=c.gan.width, levels=c.gan.levels,
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
-                                              carve_width=c.gan.carve_width,
+                                              carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
                                               noise_channels=c.gan.noise_channels,
                                               upsample=c.gan.upsample))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
@@ -294,7 +300,7 @@ class SpatialKind(Kind):
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
-        return soft, fractions(soft, 4, self.carve)
+        return soft, fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth)
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
         """One epoch of stage 2 on the frozen VAE's decoded maps (cvae_gan_step), the EMA generator
@@ -344,7 +350,7 @@ class SpatialKind(Kind):
             gen = None
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
-                frac = fractions(soft, 4, self.carve)
+                frac = fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth)
                 z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels),
                                 *latent_shape(soft.shape[-2:], self.cfg.gan.z_factor), device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
@@ -475,6 +481,7 @@ class SpatialRuntime(Runtime):
         self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
         self.v_packed = self.v_channels // (self.pack * self.pack)
         self.carve = carve_sigma(self.generator.config.carve_width, self.size)
+        self.carve_smooth = self.generator.config.carve_smooth
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -509,7 +516,7 @@ class SpatialRuntime(Runtime):
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
-            fraction = fractions(soft, self.bands, self.carve, idx)
+            fraction = fractions(soft, self.bands, self.carve, idx, self.carve_smooth)
         band = idx[:, None].to(soft.dtype) if band is None else band
         h = self.generator(soft, fraction, v, band)[:, 0]
         recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
@@ -542,7 +549,7 @@ class SpatialRuntime(Runtime):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         idx = band_argmax(soft, self.bands)
-        frac = (fractions(soft, self.bands, self.carve, idx)
+        frac = (fractions(soft, self.bands, self.carve, idx, self.carve_smooth)
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
@@ -723,7 +730,8 @@ class EditCache:
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
         if prev is None or prev.base is None or not np.array_equal(bands, prev.idx):
             bounds = band_boundaries(bands, *((prev.bounds, prev.idx) if prev is not None else ()))
-            dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None)
+            dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
+                                    smooth=rt.carve_smooth)
             base = contour_fraction(bands, rt.bands, bounds)
             guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
             return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base, bounds, dist
@@ -731,10 +739,14 @@ class EditCache:
         box = self._box(torch.from_numpy((strokes != before).any(0)))
         guide = prev.guide.clone()
         if box is not None:
-            reach = math.ceil(CARVE_REACH * rt.carve)
+            # the carving fades out CARVE_REACH sigma from a stroke; a smoothed distance looks
+            # a further smooth_reach around, and three of those keep the crop exact (a pixel
+            # that far from every change sees only distances >= the carving's reach, before
+            # and after, so its weight stays 0)
+            reach = math.ceil(CARVE_REACH * rt.carve) + 3 * smooth_reach(rt.carve_smooth)
             cr, cc, kr, kc = self._crop(box, reach, bands.shape)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rt.carve,
-                                          with_weight=True))
+                                          with_weight=True, smooth=rt.carve_smooth))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
             guide[0, :, kr, kc] = torch.from_numpy(keep).to(guide.device, guide.dtype)
         return guide, prev.base, prev.bounds, prev.dist   # (dist keeps its own, older masks)

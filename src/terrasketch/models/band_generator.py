@@ -74,6 +74,9 @@ class BandGeneratorConfig:
     #: sigma (px) of the strokes burnt into the starting surface it was trained on
     #: (0: the training stroke width); the caller builds the guide with it
     carve_width: float = 0.0
+    #: sigma (px) of the Gaussian smoothing of the strokes' distance fields in that surface
+    #: (0: none, as every folder before it; ``contour.stroke_distances``)
+    carve_smooth: float = 0.0
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
     #: how decoder levels upsample before their 3x3 conv: "nearest" (older folders) or
@@ -84,6 +87,7 @@ class BandGeneratorConfig:
     def __post_init__(self) -> None:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
+        require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,
                 f"upsample must be one of {', '.join(UPSAMPLING)}, not {self.upsample!r}")

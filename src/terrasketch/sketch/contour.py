@@ -130,29 +130,47 @@ CARVE_DEPTH = 0.3
 CARVE_REACH = 6.5
 
 
-def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None) -> dict:
+def smooth_reach(smooth: float) -> int:
+    """How far (px) the smoothing of a distance field with sigma ``smooth`` looks (the
+    Gaussian's truncation, 4 sigma, as ``scipy.ndimage.gaussian_filter`` cuts it)."""
+    return int(4.0 * smooth + 0.5) if smooth > 0 else 0
+
+
+def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
+                     smooth: float = 0.0) -> dict:
     """``{"ridges": (mask, distance to it or None), "valleys": ...}``: what
-    :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` keeps its distances."""
+    :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` (made with the
+    same ``smooth``) keeps its distances.
+
+    ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px). A stroke
+    drawn at a slant is a staircase of pixels, and its exact distance ripples with the steps;
+    carved as it is, the ripple comes out as teeth along the stroke's flanks."""
     out = {}
     for name, mask in (("ridges", ridges), ("valleys", valleys)):
         mask = np.asarray(mask, bool)
         if reuse is not None and reuse[name][0].shape == mask.shape and np.array_equal(reuse[name][0], mask):
             out[name] = reuse[name]
+        elif not mask.any():
+            out[name] = (mask, None)
         else:
-            out[name] = (mask, distance_to(mask) if mask.any() else None)
+            d = distance_to(mask)
+            if smooth > 0:
+                d = ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
+            out[name] = (mask, d)
     return out
 
 
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
-                  depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None):
+                  depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None,
+                  smooth: float = 0.0):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
     With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
     0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
-    when already made."""
+    when already made; otherwise they are made, smoothed by ``smooth`` (see there)."""
     t = np.array(fraction, np.float64)
     weight = np.zeros(t.shape, np.float32)
     if distances is None:
-        distances = stroke_distances(ridges, valleys)
+        distances = stroke_distances(ridges, valleys, smooth=smooth)
     for name in ("valleys", "ridges"):
         d = distances[name][1]
         if d is None:
