@@ -1,4 +1,6 @@
-"""The command line as a user runs it: a real subprocess, real files."""
+"""The command line as a user runs it: its own ``main`` with real arguments and real files,
+in this process (a new interpreter costs ~3 s of imports per call); ``data`` commands, which
+start worker processes, and one test of the installed entry point run as real subprocesses."""
 
 import argparse
 import subprocess
@@ -11,10 +13,13 @@ from PIL import Image
 
 from terrasketch.cli import _parser
 
+from ._cli import run
 
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "terrasketch", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+
+def test_the_installed_command_runs_as_a_program(tmp_path):
+    r = subprocess.run([sys.executable, "-m", "terrasketch", "extract", tmp_path / "missing.tif", "-o",
+                        tmp_path / "m.png"], capture_output=True, text=True)
+    _assert_clean_failure(r, tmp_path, "missing.tif")
 
 
 def test_extract_writes_map_and_preview(srtm_path, tmp_path):

@@ -1,7 +1,5 @@
 """The inference API and commands on the shipped, trained model."""
 
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -12,6 +10,8 @@ from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
 from terrasketch.sketch import RIDGE, VALLEY
 from terrasketch.sketch.drawing import load_map, resize_map
+
+from ._cli import run
 
 
 @pytest.fixture(scope="module")
@@ -94,15 +94,10 @@ def test_bad_maps_are_refused(shipped_pipeline, tmp_path):
         load_map(tmp_path / "x.png")
 
 
-def _run(*args):
-    return subprocess.run([sys.executable, "-m", "terrasketch", *map(str, args)],
-                          capture_output=True, text=True)
-
-
 def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_path):
     Image.fromarray(val_maps[0]).save(tmp_path / "a.png")
     Image.fromarray(val_maps[1]).save(tmp_path / "b.png")
-    r = _run("generate", tmp_path / "a.png", "-o", tmp_path / "a.tif", "--min-elevation", 100,
+    r = run("generate", tmp_path / "a.png", "-o", tmp_path / "a.tif", "--min-elevation", 100,
              "--max-elevation", 1900, "--pixel-size", 30)
     assert r.returncode == 0, r.stderr
     with rasterio.open(tmp_path / "a.tif") as src:
@@ -113,18 +108,18 @@ def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_p
     # a.tif's hillshade would be a.png, the map itself: it goes beside it, the map is kept
     assert (tmp_path / "a.hillshade.png").exists()
     assert np.array_equal(np.asarray(Image.open(tmp_path / "a.png")), val_maps[0])
-    r = _run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
+    r = run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in (tmp_path / "many").glob("*.tif")) == ["a.tif", "b.tif"]
-    r = _run("variants", tmp_path / "a.png", "-n", 3, "-o", tmp_path / "var", "--seed", 2)
+    r = run("variants", tmp_path / "a.png", "-n", 3, "-o", tmp_path / "var", "--seed", 2)
     assert r.returncode == 0 and len(list((tmp_path / "var").glob("*.tif"))) == 3
     assert (tmp_path / "var" / "variants.png").exists()
-    r = _run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "--steps", 4, "-o", tmp_path / "int")
+    r = run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "--steps", 4, "-o", tmp_path / "int")
     assert r.returncode == 0 and len(list((tmp_path / "int").glob("step-*.tif"))) == 4
 
 
 def test_generate_cli_errors(tmp_path):
-    r = _run("generate", tmp_path / "missing.png", "-o", tmp_path / "x.tif", "--max-elevation", -5)
+    r = run("generate", tmp_path / "missing.png", "-o", tmp_path / "x.tif", "--max-elevation", -5)
     assert r.returncode == 2 and "no such map file" in r.stderr and "--max-elevation" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "x.tif").exists()
