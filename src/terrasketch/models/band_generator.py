@@ -24,7 +24,7 @@ following the drawing; locked, every drawn valley stays a channel and every ridg
 the variation latent ``v`` (``z_channels`` per latent cell), upsampled bilinearly. Encoder
 levels use stride-2 convs, decoder levels an x2 upsampling (nearest or bilinear,
 ``upsample``) followed by a 3x3 conv (transposed convs leave the checkerboard "hatching" of
-the old model; nearest leaves the residual's texture on a 4 px grid). Fully
+the old model). Fully
 convolutional: any size that is a multiple of ``2 ** levels`` runs in one pass.
 
 **Texture.** Real terrain is rough at the scale of a pixel or two, and nothing in a map says
@@ -79,8 +79,8 @@ class BandGeneratorConfig:
     carve_smooth: float = 0.0
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
-    #: how decoder levels upsample before their 3x3 conv: "nearest" (older folders) or
-    #: "bilinear" (no 2x2 blocks for the residual to carry into the texture as a grid)
+    #: how decoder levels upsample before their 3x3 conv: "nearest" (every folder so far) or
+    #: "bilinear" (tried in docs/results.md: it did not take the teeth off single strokes)
     upsample: str = "nearest"
     leaky_slope: float = 0.2
 

@@ -74,7 +74,7 @@ class SubpixelConv2d(nn.Module):
         if mode not in ("nearest", "bilinear"):
             raise ValueError(f"mode must be nearest or bilinear, not {mode!r}")
         self.mode = mode
-        self.conv = conv                                   # the plain path, for the edges
+        self.conv = conv if mode == "bilinear" else None   # the plain path, for the edges
         w = conv.weight.detach()
         co, ci = w.shape[:2]
         k = torch.zeros(co, 2, 2, ci, 3, 3, dtype=torch.float64, device=w.device)
