@@ -10,10 +10,11 @@ import sys
 from terrasketch.cli import main
 
 
-def run(*args) -> subprocess.CompletedProcess:
-    """Exit code, stdout and stderr of ``terrasketch ARGS``, as the command gives them."""
+def run(*args, program: bool = False) -> subprocess.CompletedProcess:
+    """Exit code, stdout and stderr of ``terrasketch ARGS``, as the command gives them;
+    ``program``: run as the installed program (``python -m terrasketch``) in a subprocess."""
     argv = [str(a) for a in args]
-    if argv[0] == "data":       # worker processes: not forked from a test process holding torch
+    if program or argv[0] == "data":   # data: worker processes, not forked from a process holding torch
         return subprocess.run([sys.executable, "-m", "terrasketch", *argv], capture_output=True, text=True)
     out, err = io.StringIO(), io.StringIO()
     with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):

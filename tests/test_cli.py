@@ -17,8 +17,7 @@ from ._cli import run
 
 
 def test_the_installed_command_runs_as_a_program(tmp_path):
-    r = subprocess.run([sys.executable, "-m", "terrasketch", "extract", tmp_path / "missing.tif", "-o",
-                        tmp_path / "m.png"], capture_output=True, text=True)
+    r = run("extract", tmp_path / "missing.tif", "-o", tmp_path / "m.png", program=True)
     _assert_clean_failure(r, tmp_path, "missing.tif")
 
 

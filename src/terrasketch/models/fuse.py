@@ -88,9 +88,8 @@ class SubpixelConv2d(nn.Module):
         self.bias = nn.Parameter(bias.repeat_interleave(4), requires_grad=False)
 
     def _plain(self, x: torch.Tensor) -> torch.Tensor:
-        up = F.interpolate(x, scale_factor=2, mode=self.mode,
-                           **({} if self.mode == "nearest" else {"align_corners": False}))
-        return self.conv(up)
+        """The bilinear path as written: upsample, then the conv (for the edge lines)."""
+        return self.conv(F.interpolate(x, scale_factor=2, mode="bilinear", align_corners=False))
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if self.mode == "nearest":
