@@ -1,6 +1,11 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
+                                 [--generator-from FOLDER]
+
+``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
+``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
+that was kept; the card says where each part came from.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -13,6 +18,7 @@ import argparse
 import csv
 import json
 import shutil
+import tempfile
 from pathlib import Path
 
 from terrasketch.data.store import DatasetStore
@@ -49,11 +55,24 @@ def main() -> None:
     ap.add_argument("run", type=Path)
     ap.add_argument("--name", default="spatial-128")
     ap.add_argument("--results", type=Path, help="an evaluation folder of the shipped model")
+    ap.add_argument("--generator-from", type=Path,
+                    help="a model folder whose stage 2 (generator/, gan_log.csv) is shipped with this run's stage 1")
     a = ap.parse_args()
+    other = a.generator_from
+    if other is not None:   # copied out first: it may be the folder about to be replaced
+        keep = Path(tempfile.mkdtemp())
+        shutil.copytree(other, keep / "model")
+        other = keep / "model"
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
     info = json.loads((a.run / "model" / "pipeline.json").read_text())
-    logs = {s: list(csv.DictReader(open(a.run / f"{s}_log.csv"))) for s in kind.stages}
+    log_dir = {s: a.run for s in kind.stages}
+    if other is not None:
+        log_dir["gan"] = other
+        gen_info = json.loads((other / "pipeline.json").read_text())
+        info["epochs"]["gan"] = gen_info["epochs"]["gan"]
+        info["selected"] = gen_info.get("selected", {})
+    logs = {s: list(csv.DictReader(open(log_dir[s] / f"{s}_log.csv"))) for s in kind.stages}
     from terrasketch.train.loop import resolve_dataset
     store = DatasetStore(resolve_dataset(cfg["dataset"], cfg["image_size"]))
     m = store.manifest
@@ -61,6 +80,10 @@ def main() -> None:
     if dest.exists():
         shutil.rmtree(dest)
     shutil.copytree(a.run / "model", dest)
+    if other is not None:
+        shutil.rmtree(dest / "generator")
+        shutil.copytree(other / "generator", dest / "generator")
+        (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # record the dataset by its name, never by this machine's path to it
     for meta in dest.rglob("*.json"):
         text = meta.read_text().replace(json.dumps(str(store.root))[1:-1], cfg["dataset"])
@@ -82,12 +105,19 @@ def main() -> None:
                 if s in selected else "")
         seeded = logs[s][0].get("seeded_from")
         from_ = f"; taken from `{seeded}` (`terrasketch train --stage1-from`)" if seeded else ""
+        if s == "gan" and other is not None:
+            where = ("the model shipped here before" if a.generator_from.resolve() == dest.resolve()
+                     else f"`{a.generator_from}`")
+            from_ += (f"; kept from {where} (`--generator-from`): trained on the decodes of that "
+                      "model's stage 1, not of this one; its log rows are that run's")
         return f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h{pick}{from_} ({_section(cfg, s)})"
     stages = "\n".join(stage_line(s) for s in kind.stages)
     val_note = (f"the first {cfg['val_batches']} batches of 16 val patches" if cfg["val_batches"] * 16 < m["counts"]["val"]
                 else f"all {m['counts']['val']} val patches")
-    if any(rows and rows[0].get("seeded_from") for rows in logs.values()):
+    if other is not None or any(rows and rows[0].get("seeded_from") for rows in logs.values()):
         val_note += "; a stage taken from another run: as that run logged it"
+    keep = ("  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the gan line above"
+            if other is not None else "")
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
@@ -131,7 +161,7 @@ Every epoch's losses are in `{'`, `'.join(f'{s}_log.csv' for s in kind.stages)}`
 ```bash
 terrasketch data build
 terrasketch train {cfg['name']} -o runs/{cfg['name']}          # --resume after an interruption
-python scripts/ship_model.py runs/{cfg['name']} --name {a.name}
+python scripts/ship_model.py runs/{cfg['name']} --name {a.name}{keep}
 terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or 'results/rows/' + a.name} --handdrawn
 ```
 
@@ -146,7 +176,7 @@ terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or '
 """
     (dest / "MODEL_CARD.md").write_text(card)
     for s in kind.stages:
-        shutil.copy(a.run / f"{s}_log.csv", dest / f"{s}_log.csv")
+        shutil.copy(log_dir[s] / f"{s}_log.csv", dest / f"{s}_log.csv")
     print(f"shipped {a.run / 'model'} -> {dest} ({size_mb:.1f} MB)")
 
 

@@ -241,7 +241,10 @@ def test_a_jpeg_of_a_map_still_makes_its_terrain(bad, tmp_path):
     pipe = TerrainPipeline.from_pretrained()
     png = pipe.generate(bad / "good.png").height
     jpg = pipe.generate(tmp_path / "map.jpg").height
-    assert np.corrcoef(png.ravel(), jpg.ravel())[0, 1] > 0.99
+    # the same terrain: over the app's first 12 real maps, JPEG (quality 85) against PNG
+    # correlates 0.966-0.995 (mean 0.985) with the shipped model, 0.961-0.998 (mean 0.991)
+    # with the previous one, whose stage 1 let less of the input through; this map: 0.990
+    assert np.corrcoef(png.ravel(), jpg.ravel())[0, 1] > 0.98
 
 
 def test_maps_of_any_band_count_are_maps(srtm_path_module, tmp_path):

@@ -211,14 +211,16 @@ def test_thinned_strokes_are_remembered_only_for_the_same_mask():
 
 @pytest.mark.parametrize("smooth", [0.0, 1.0])
 def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_path):
-    """A stroke added to a plain field leaves the decoded bands as they were: the edit cache
+    """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
     then reuses the contour part of the guide and burns the strokes in again only around the
-    new one. Exact, with the strokes' distances exact (as shipped) or smoothed (carve_smooth)."""
+    new one. Exact, with the strokes' distances exact (as shipped) or smoothed (carve_smooth).
+    (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
+    shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     import json
     import shutil
 
     from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
-    from terrasketch.sketch.encoding import encode_map
+    from terrasketch.sketch.encoding import BAND, encode_map
     folder = tmp_path / "model"
     shutil.copytree(shipped_model_dir(), folder)
     meta = json.loads((folder / "generator" / "config.json").read_text())
@@ -231,13 +233,14 @@ def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_p
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)
     k = np.arange(30, 200)
     ridge[k // 2 + 40, k] = ridge[k // 2 + 41, k] = True
-    pipe.generate(encode_map(band, ridge, none, 4), edits=cache)
+    first = pipe.generate(encode_map(band, ridge, none, 4), edits=cache)
     base = cache.made[0].base
-    valley = none.copy()
+    more = ridge.copy()
     k = np.arange(60, 180)
-    valley[k, k // 3 + 120] = valley[k, k // 3 + 121] = True
-    e = encode_map(band, ridge, valley, 4)
+    more[k, k // 3 + 120] = more[k, k // 3 + 121] = True
+    e = encode_map(band, more, none, 4)
     got = pipe.generate(e, edits=cache)
+    assert (got.reconstruction[..., BAND] == first.reconstruction[..., BAND]).all()   # the premise
     assert cache.made[0].base is base                 # the contour part was reused
     assert np.abs(got.height - pipe.generate(e).height).max() < 1e-5
 
