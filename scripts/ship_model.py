@@ -58,19 +58,20 @@ def main() -> None:
     ap.add_argument("--generator-from", type=Path,
                     help="a model folder whose stage 2 (generator/, gan_log.csv) is shipped with this run's stage 1")
     a = ap.parse_args()
-    other = a.generator_from
-    if other is not None:   # copied out first: it may be the folder about to be replaced
-        keep = Path(tempfile.mkdtemp())
-        shutil.copytree(other, keep / "model")
-        other = keep / "model"
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
+    last, last_part = kind.stages[-1], kind.parts[-1]   # the stage --generator-from replaces
+    other = a.generator_from
+    if other is not None:   # copied out first: it may be the folder about to be replaced
+        scratch = Path(tempfile.mkdtemp())
+        shutil.copytree(other, scratch / "model")
+        other = scratch / "model"
     info = json.loads((a.run / "model" / "pipeline.json").read_text())
     log_dir = {s: a.run for s in kind.stages}
     if other is not None:
-        log_dir["gan"] = other
+        log_dir[last] = other
         gen_info = json.loads((other / "pipeline.json").read_text())
-        info["epochs"]["gan"] = gen_info["epochs"]["gan"]
+        info["epochs"][last] = gen_info["epochs"][last]
         info["selected"] = gen_info.get("selected", {})
     logs = {s: list(csv.DictReader(open(log_dir[s] / f"{s}_log.csv"))) for s in kind.stages}
     from terrasketch.train.loop import resolve_dataset
@@ -81,8 +82,8 @@ def main() -> None:
         shutil.rmtree(dest)
     shutil.copytree(a.run / "model", dest)
     if other is not None:
-        shutil.rmtree(dest / "generator")
-        shutil.copytree(other / "generator", dest / "generator")
+        shutil.rmtree(dest / last_part)
+        shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # record the dataset by its name, never by this machine's path to it
     for meta in dest.rglob("*.json"):
@@ -105,7 +106,7 @@ def main() -> None:
                 if s in selected else "")
         seeded = logs[s][0].get("seeded_from")
         from_ = f"; taken from `{seeded}` (`terrasketch train --stage1-from`)" if seeded else ""
-        if s == "gan" and other is not None:
+        if s == last and other is not None:
             where = ("the model shipped here before" if a.generator_from.resolve() == dest.resolve()
                      else f"`{a.generator_from}`")
             from_ += (f"; kept from {where} (`--generator-from`): trained on the decodes of that "
@@ -116,8 +117,8 @@ def main() -> None:
                 else f"all {m['counts']['val']} val patches")
     if other is not None or any(rows and rows[0].get("seeded_from") for rows in logs.values()):
         val_note += "; a stage taken from another run: as that run logged it"
-    keep = ("  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the gan line above"
-            if other is not None else "")
+    keep_step = (f"  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the {last} line above"
+                 if other is not None else "")
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
@@ -161,7 +162,7 @@ Every epoch's losses are in `{'`, `'.join(f'{s}_log.csv' for s in kind.stages)}`
 ```bash
 terrasketch data build
 terrasketch train {cfg['name']} -o runs/{cfg['name']}          # --resume after an interruption
-python scripts/ship_model.py runs/{cfg['name']} --name {a.name}{keep}
+python scripts/ship_model.py runs/{cfg['name']} --name {a.name}{keep_step}
 terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or 'results/rows/' + a.name} --handdrawn
 ```
 
@@ -177,6 +178,8 @@ terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or '
     (dest / "MODEL_CARD.md").write_text(card)
     for s in kind.stages:
         shutil.copy(log_dir[s] / f"{s}_log.csv", dest / f"{s}_log.csv")
+    if other is not None:
+        shutil.rmtree(scratch)
     print(f"shipped {a.run / 'model'} -> {dest} ({size_mb:.1f} MB)")
 
 
