@@ -14,6 +14,7 @@ from terrasketch.sketch.contour import (
     CARVE_REACH,
     band_blur_surface,
     band_boundaries,
+    carve_reach,
     carve_strokes,
     carved_surface,
     contour_fraction,
@@ -79,6 +80,40 @@ def test_distance_transforms_are_reused_only_where_their_masks_are_unchanged(rea
     assert d["valleys"] is strokes["valleys"] and d["ridges"] is not strokes["ridges"]
     np.testing.assert_array_equal(carve_strokes(contour_fraction(b, 4), more, valleys, 2.0, distances=d),
                                   carve_strokes(contour_fraction(b, 4), more, valleys, 2.0))
+
+
+def test_capped_stroke_distances_are_redone_only_around_an_edit_and_carve_the_same(real):
+    """With a cap past the carving's reach, a stroke edit (added, erased, at the edge, all
+    gone) redoes its distances around the edit only, to exactly the capped whole transform,
+    and the carving is the uncapped one, bit for bit."""
+    from terrasketch.sketch.contour import _capped_update
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    ridges, valleys = topo[..., RIDGE] > 0, topo[..., VALLEY] > 0
+    width = 1.0                                  # the 64 px fixture: a crop is a small part of it
+    cap = carve_reach(width) + 1.0
+    before = stroke_distances(ridges, valleys, cap=cap)
+    assert before["ridges"][1].max() == np.float32(cap)
+    added, erased, edge = ridges.copy(), ridges.copy(), ridges.copy()
+    added[30, 10:24] = True
+    ys, xs = np.nonzero(ridges)
+    erased[max(0, ys[0] - 3):ys[0] + 4, max(0, xs[0] - 3):xs[0] + 4] = False
+    edge[-2:, :12] = True
+    f = contour_fraction(b, 4)
+    for new in (added, erased, edge):
+        assert not np.array_equal(new, ridges)
+        assert _capped_update(ridges, before["ridges"][1], new, cap) is not None   # the region path
+        got = stroke_distances(new, valleys, before, cap=cap)
+        assert got["valleys"] is before["valleys"]
+        np.testing.assert_array_equal(got["ridges"][1], np.minimum(distance_to(new), np.float32(cap)))
+        np.testing.assert_array_equal(np.stack(carve_strokes(f, new, valleys, width, with_weight=True, distances=got)),
+                                      np.stack(carve_strokes(f, new, valleys, width, with_weight=True)))
+    assert stroke_distances(np.zeros_like(ridges), valleys, before, cap=cap)["ridges"][1] is None
+    wide = ridges.copy()
+    wide[4:60, 4:60] = ~wide[4:60, 4:60]      # most of the map: one whole transform
+    assert _capped_update(ridges, before["ridges"][1], wide, cap) is None
+    np.testing.assert_array_equal(stroke_distances(wide, valleys, before, cap=cap)["ridges"][1],
+                                  np.minimum(distance_to(wide), np.float32(cap)))
 
 
 def test_contour_fraction_of_a_ramp_is_linear():

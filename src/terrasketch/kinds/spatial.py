@@ -49,6 +49,7 @@ from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
     CARVE_REACH,
     band_boundaries,
+    carve_reach,
     carve_strokes,
     contour_fraction,
     smooth_reach,
@@ -730,8 +731,10 @@ class EditCache:
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
         if prev is None or prev.base is None or not np.array_equal(bands, prev.idx):
             bounds = band_boundaries(bands, *((prev.bounds, prev.idx) if prev is not None else ()))
+            # distances past the carving's reach (+1 px, clear of float rounding) are not needed:
+            # capped there, a stroke's edit redoes them around the stroke only
             dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
-                                    smooth=rt.carve_smooth)
+                                    smooth=rt.carve_smooth, cap=carve_reach(rt.carve) + 1.0)
             base = contour_fraction(bands, rt.bands, bounds)
             guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
             return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base, bounds, dist

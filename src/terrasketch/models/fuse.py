@@ -9,9 +9,11 @@ loaded copies only.
   or bilinear) sees, at each of the four output phases, fixed combinations of a 3x3
   neighbourhood of the *input*. Composing them gives one 3x3 kernel per phase, so
   ``conv(up(x)) = pixel_shuffle(conv'(x))`` with four times the output channels: the
-  upsampled map is never made (half the time at 1024 px on this CPU). For nearest, 2x2 of
-  each kernel is non-zero; for bilinear the whole 3x3, and the output's edge lines are
-  recomputed the plain way (the conv's zero padding of the upsampled map differs there).
+  upsampled map is never made (half the time at 1024 px on this CPU). For nearest, each
+  phase reads only 2x2 of the input, so the conv is 2x2 (zero-padded by one pixel, each
+  phase a shifted window of its output); for bilinear the whole 3x3, and the output's edge
+  lines are recomputed the plain way (the conv's zero padding of the upsampled map differs
+  there).
 * **LeakyReLU fused into the convolution before it**, as a oneDNN post-op
   (``torch.ops.mkldnn._convolution_pointwise``, the op PyTorch's own CPU compiler emits for
   this pattern): the activation is applied while the output is still in cache, instead of
@@ -72,10 +74,16 @@ def _phase_weights(mode: str, a: int) -> torch.Tensor:
 
 class SubpixelConv2d(nn.Module):
     """``conv(upsample_x2(x))`` of a 3x3, stride-1, zero-padded convolution, computed at
-    ``x``'s resolution: one 3x3 convolution to the four output phases, then a pixel shuffle.
+    ``x``'s resolution: one convolution to the four output phases, then the phases
+    interleaved.
 
     ``mode="nearest"``: exact everywhere (zero padding of the upsampled map is zero padding
-    of ``x``). ``mode="bilinear"`` (half-pixel centres, edges clamped): ``x`` is padded by
+    of ``x``). Each phase reads a 2x2 neighbourhood of ``x``: rows (columns) -1, 0 for an
+    even output row (column), 0, +1 for an odd one. So the conv is 2x2, zero-padded by one
+    pixel, which gives every phase at a one-pixel larger grid; phase (a, b) is its window
+    shifted by (a, b). That is 16 multiply-adds per input and output channel and pixel instead
+    of a 3x3 kernel's 36 (at 1024 px the generator's four upsamplings: ~30 % faster).
+    ``mode="bilinear"`` (half-pixel centres, edges clamped): ``x`` is padded by
     replicating its edges, which is the upsampling's own rule, except that the conv's zero
     padding of the *upsampled* map cannot be written that way; the four edge lines of the
     output are therefore recomputed the plain way from two-pixel slabs of ``x``."""
@@ -94,9 +102,16 @@ class SubpixelConv2d(nn.Module):
                 # k[o, a, b, i, :, :] = P_a^T w[o, i] P_b (P: kernel row -> input offset weights)
                 k[:, a, b] = torch.einsum("yp,oiyx,xq->oipq", _phase_weights(mode, a).to(w.device),
                                           w.double(), _phase_weights(mode, b).to(w.device))
-        self.weight = nn.Parameter(k.reshape(co * 4, ci, 3, 3).to(w.dtype), requires_grad=False)
         bias = conv.bias.detach() if conv.bias is not None else torch.zeros(co, dtype=w.dtype, device=w.device)
-        self.bias = nn.Parameter(bias.repeat_interleave(4), requires_grad=False)
+        if mode == "nearest":
+            # phase-major (channel (2a + b) * co + o), phase (a, b) keeps kernel rows a..a+1
+            # and columns b..b+1: the others read nothing (their taps are all zero)
+            k2 = torch.stack([k[:, a, b, :, a:a + 2, b:b + 2] for a in (0, 1) for b in (0, 1)])
+            self.weight = nn.Parameter(k2.reshape(4 * co, ci, 2, 2).to(w.dtype), requires_grad=False)
+            self.bias = nn.Parameter(bias.repeat(4), requires_grad=False)
+        else:
+            self.weight = nn.Parameter(k.reshape(co * 4, ci, 3, 3).to(w.dtype), requires_grad=False)
+            self.bias = nn.Parameter(bias.repeat_interleave(4), requires_grad=False)
         #: nearest only: a LeakyReLU after the conv, fused into it (:func:`fuse_activations`);
         #: applied before the pixel shuffle, which only moves values
         self.slope: float | None = None
@@ -107,7 +122,18 @@ class SubpixelConv2d(nn.Module):
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if self.mode == "nearest":
-            return F.pixel_shuffle(conv_act(x, self.weight, self.bias, (1, 1), (1, 1), (1, 1), 1, self.slope), 2)
+            n, _, h, w = x.shape
+            phases = conv_act(x, self.weight, self.bias, (1, 1), (1, 1), (1, 1), 1, self.slope)
+            co = phases.shape[1] // 4
+            out = torch.empty(n, co, 2 * h, 2 * w, dtype=phases.dtype, device=phases.device,
+                              memory_format=torch.channels_last)
+            into = out.permute(0, 2, 3, 1).view(n, h, 2, w, 2, co)    # (row, a, col, b, channel)
+            src = phases.permute(0, 2, 3, 1)
+            for a in (0, 1):
+                for b in (0, 1):
+                    ph = 2 * a + b
+                    into[:, :, a, :, b] = src[:, a:a + h, b:b + w, ph * co:(ph + 1) * co]
+            return out
         h, w = x.shape[-2:]
         if h < 2 or w < 2:
             return self._plain(x)
@@ -260,6 +286,16 @@ def conv_of_concat(module: nn.Module, parts: list) -> torch.Tensor:
     return module(torch.cat(_zeros_like_parts(parts), 1))
 
 
+def _cat_nhwc(tensors: list[torch.Tensor]) -> torch.Tensor:
+    """``torch.cat(tensors, 1)`` made in NHWC memory. Parts of mixed layouts (a one-channel
+    slice of a guide, say) would give an NCHW result, which oneDNN's conv then converts
+    itself: a second pass (at 1024 px, the generator's first conv 66 -> 44 ms)."""
+    ref = tensors[0]
+    out = torch.empty(ref.shape[0], sum(t.shape[1] for t in tensors), *ref.shape[2:], dtype=ref.dtype,
+                      device=ref.device, memory_format=torch.channels_last)
+    return torch.cat(tensors, 1, out=out)
+
+
 class ConcatConv(nn.Module):
     """A module that starts with a convolution (a ``Conv2d`` or :class:`ConvLeakyReLU`,
     possibly first in an ``nn.Sequential``), called on a list of parts: the concatenation is
@@ -317,7 +353,7 @@ class ConcatConv(nn.Module):
             for x, w in zip(tensors[1:], weights[1:]):
                 y = y + self._conv(x, w, None)
         else:
-            y = self._conv(tensors[0] if len(tensors) == 1 else torch.cat(tensors, 1), weights[0], bias)
+            y = self._conv(tensors[0] if len(tensors) == 1 else _cat_nhwc(tensors), weights[0], bias)
         return self.rest(y)
 
 

@@ -146,27 +146,81 @@ def smooth_reach(smooth: float) -> int:
     return int(4.0 * smooth + 0.5) if smooth > 0 else 0
 
 
+def carve_reach(width: float) -> float:
+    """The distance (px) from a stroke at which its carving, of sigma ``width``, stops."""
+    return CARVE_REACH * width
+
+
+def _box_of(changed: np.ndarray) -> tuple[int, int, int, int] | None:
+    rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
+    if not rows.size:
+        return None
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+
+
+def _capped_update(old_mask: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap: float,
+                   max_share: float = 0.5) -> np.ndarray | None:
+    """The distance to ``mask`` clipped to ``cap``, from ``old_d`` (the same of ``old_mask``)
+    redone around the pixels that changed; None when they spread over more than ``max_share``
+    of the map (a whole transform is then as quick).
+
+    Exact: a pixel more than ``cap`` from every change keeps its value (a stroke pixel
+    nearer than ``cap`` to it is unchanged, and every changed one is farther), and a pixel
+    within ``cap`` of a change has every stroke pixel nearer than ``cap`` inside the crop,
+    which reaches ``cap`` further."""
+    box = _box_of(old_mask != mask)
+    if box is None:
+        return old_d
+    r = int(math.ceil(cap))
+    h, w = mask.shape
+    r0, r1, c0, c1 = box
+    cr, cc = slice(max(0, r0 - 2 * r), min(h, r1 + 2 * r)), slice(max(0, c0 - 2 * r), min(w, c1 + 2 * r))
+    if (cr.stop - cr.start) * (cc.stop - cc.start) > max_share * h * w:
+        return None
+    kr, kc = slice(max(0, r0 - r), min(h, r1 + r)), slice(max(0, c0 - r), min(w, c1 + r))
+    part = mask[cr, cc]
+    d = old_d.copy()
+    if part.any():
+        near = distance_to(part)[kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+        d[kr, kc] = np.minimum(near, np.float32(cap))
+    else:
+        d[kr, kc] = np.float32(cap)
+    return d
+
+
 def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
-                     smooth: float = 0.0) -> dict:
+                     smooth: float = 0.0, cap: float | None = None) -> dict:
     """``{"ridges": (mask, distance to it or None), "valleys": ...}``: what
     :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` (made with the
-    same ``smooth``) keeps its distances.
+    same ``smooth`` and ``cap``) keeps its distances.
 
     ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px). A stroke
     drawn at a slant is a staircase of pixels, and its exact distance ripples with the steps;
-    carved as it is, the ripple comes out as teeth along the stroke's flanks."""
+    carved as it is, the ripple comes out as teeth along the stroke's flanks.
+
+    ``cap`` (with ``smooth`` 0): the distances are clipped to it, which the carving cannot
+    tell apart when ``cap`` is at least :func:`carve_reach` of its width. A kind whose mask
+    differs from the one in ``reuse`` only in a region is then redone around that region
+    only (exactly: :func:`_capped_update`), as a stroke drawn on a large map is."""
     out = {}
+    capped = cap is not None and smooth == 0
     for name, mask in (("ridges", ridges), ("valleys", valleys)):
         mask = np.asarray(mask, bool)
-        if reuse is not None and reuse[name][0].shape == mask.shape and np.array_equal(reuse[name][0], mask):
-            out[name] = reuse[name]
-        elif not mask.any():
+        old = reuse[name] if reuse is not None and reuse[name][0].shape == mask.shape else None
+        if old is not None and np.array_equal(old[0], mask):
+            out[name] = old
+            continue
+        if not mask.any():
             out[name] = (mask, None)
-        else:
+            continue
+        d = _capped_update(old[0], old[1], mask, cap) if capped and old is not None and old[1] is not None else None
+        if d is None:
             d = distance_to(mask)
             if smooth > 0:
                 d = ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
-            out[name] = (mask, d)
+            elif capped:
+                np.minimum(d, np.float32(cap), out=d)
+        out[name] = (mask, d)
     return out
 
 
@@ -185,7 +239,7 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
         d = distances[name][1]
         if d is None:
             continue
-        near = d < CARVE_REACH * width          # only there is the weight above float rounding
+        near = d < carve_reach(width)           # only there is the weight above float rounding
         w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
         keep = 1.0 - (1.0 - depth) * w
         t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
