@@ -76,7 +76,7 @@ def main() -> None:
         own = pipe.runtime.carve_smooth
         for smooth in [own, *[s for s in a.smooth if s != own]]:
             pipe.runtime.carve_smooth = smooth
-            row = [f"{name}, carve_smooth {smooth:g}" + (" (as trained)" if smooth == own else "")]
+            row = [f"{name}, carve_smooth {smooth:g}" + (" (its folder's)" if smooth == own else "")]
             for kind in "rv":
                 for angle in ANGLES:
                     h = pipe.generate(straight_stroke(angle, kind)).height
