@@ -47,7 +47,6 @@ from terrasketch.models.band_generator import (
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
-    CARVE_REACH,
     band_boundaries,
     carve_reach,
     carve_strokes,
@@ -742,11 +741,11 @@ class EditCache:
         box = self._box(torch.from_numpy((strokes != before).any(0)))
         guide = prev.guide.clone()
         if box is not None:
-            # the carving fades out CARVE_REACH sigma from a stroke; a smoothed distance looks
+            # the carving fades out at carve_reach from a stroke; a smoothed distance looks
             # a further smooth_reach around, and three of those keep the crop exact (a pixel
             # that far from every change sees only distances >= the carving's reach, before
             # and after, so its weight stays 0)
-            reach = math.ceil(CARVE_REACH * rt.carve) + 3 * smooth_reach(rt.carve_smooth)
+            reach = math.ceil(carve_reach(rt.carve)) + 3 * smooth_reach(rt.carve_smooth)
             cr, cc, kr, kc = self._crop(box, reach, bands.shape)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rt.carve,
                                           with_weight=True, smooth=rt.carve_smooth))

@@ -82,7 +82,7 @@ class SubpixelConv2d(nn.Module):
     even output row (column), 0, +1 for an odd one. So the conv is 2x2, zero-padded by one
     pixel, which gives every phase at a one-pixel larger grid; phase (a, b) is its window
     shifted by (a, b). That is 16 multiply-adds per input and output channel and pixel instead
-    of a 3x3 kernel's 36 (at 1024 px the generator's four upsamplings: ~30 % faster).
+    of a 3x3 kernel's 36 (a 64 -> 16 channel layer at 256 px: 30 -> 13 ms on this CPU).
     ``mode="bilinear"`` (half-pixel centres, edges clamped): ``x`` is padded by
     replicating its edges, which is the upsampling's own rule, except that the conv's zero
     padding of the *upsampled* map cannot be written that way; the four edge lines of the

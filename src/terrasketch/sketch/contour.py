@@ -161,8 +161,8 @@ def _box_of(changed: np.ndarray) -> tuple[int, int, int, int] | None:
 def _capped_update(old_mask: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap: float,
                    max_share: float = 0.5) -> np.ndarray | None:
     """The distance to ``mask`` clipped to ``cap``, from ``old_d`` (the same of ``old_mask``)
-    redone around the pixels that changed; None when they spread over more than ``max_share``
-    of the map (a whole transform is then as quick).
+    redone around the pixels that changed; None when the crop around them would cover more
+    than ``max_share`` of the map (one whole transform is then made instead).
 
     Exact: a pixel more than ``cap`` from every change keeps its value (a stroke pixel
     nearer than ``cap`` to it is unchanged, and every changed one is farther), and a pixel
