@@ -9,9 +9,10 @@ field (128 px) at 10, 20, 30 and 45 degrees, and each model makes its terrain
 height along lines 3, 4 and 5 px to either side of the stroke (sampled every 0.25 px,
 bilinear), after taking out its running mean over 9 px, averaged over the six lines: a
 stroke drawn at a slant is a pixel staircase, and teeth along its flanks show up here at the
-staircase's period (1 / tan(angle) px). The texture noise adds a floor (about 0.013 at 45
-degrees, where the staircase is finest). ``--smooth``: also each model with its guide's stroke
-distances smoothed by that sigma (the generator's ``carve_smooth``) at inference only.
+staircase's period (1 / tan(angle) px). At 45 degrees, where the staircase is finest, the
+shipped model reads 0.013-0.018: the texture noise's grain is in every figure. ``--smooth``:
+also each model with its guide's stroke distances smoothed by that sigma (the generator's
+``carve_smooth``) at inference only.
 ``--picture``: zoomed hillshades of the 10 and 30 degree valleys of each row.
 """
 

@@ -102,7 +102,7 @@ def test_capped_stroke_distances_are_redone_only_around_an_edit_and_carve_the_sa
     f = contour_fraction(b, 4)
     for new in (added, erased, edge):
         assert not np.array_equal(new, ridges)
-        assert _capped_update(ridges, before["ridges"][1], new, cap) is not None   # the region path
+        assert _capped_update(ridges != new, before["ridges"][1], new, cap) is not None   # the region path
         got = stroke_distances(new, valleys, before, cap=cap)
         assert got["valleys"] is before["valleys"]
         np.testing.assert_array_equal(got["ridges"][1], np.minimum(distance_to(new), np.float32(cap)))
@@ -111,7 +111,7 @@ def test_capped_stroke_distances_are_redone_only_around_an_edit_and_carve_the_sa
     assert stroke_distances(np.zeros_like(ridges), valleys, before, cap=cap)["ridges"][1] is None
     wide = ridges.copy()
     wide[4:60, 4:60] = ~wide[4:60, 4:60]      # most of the map: one whole transform
-    assert _capped_update(ridges, before["ridges"][1], wide, cap) is None
+    assert _capped_update(ridges != wide, before["ridges"][1], wide, cap) is None
     np.testing.assert_array_equal(stroke_distances(wide, valleys, before, cap=cap)["ridges"][1],
                                   np.minimum(distance_to(wide), np.float32(cap)))
 

@@ -113,7 +113,7 @@ class SubpixelConv2d(nn.Module):
             self.weight = nn.Parameter(k.reshape(co * 4, ci, 3, 3).to(w.dtype), requires_grad=False)
             self.bias = nn.Parameter(bias.repeat_interleave(4), requires_grad=False)
         #: nearest only: a LeakyReLU after the conv, fused into it (:func:`fuse_activations`);
-        #: applied before the pixel shuffle, which only moves values
+        #: applied before the phases are interleaved, which only moves values
         self.slope: float | None = None
 
     def _plain(self, x: torch.Tensor) -> torch.Tensor:

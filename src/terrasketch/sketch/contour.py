@@ -151,29 +151,26 @@ def carve_reach(width: float) -> float:
     return CARVE_REACH * width
 
 
-def _box_of(changed: np.ndarray) -> tuple[int, int, int, int] | None:
+def _box_of(changed: np.ndarray) -> tuple[int, int, int, int]:
+    """Rows and columns (start, stop) spanned by the set pixels of ``changed`` (at least one)."""
     rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
-    if not rows.size:
-        return None
     return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
-def _capped_update(old_mask: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap: float,
+def _capped_update(changed: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap: float,
                    max_share: float = 0.5) -> np.ndarray | None:
-    """The distance to ``mask`` clipped to ``cap``, from ``old_d`` (the same of ``old_mask``)
-    redone around the pixels that changed; None when the crop around them would cover more
-    than ``max_share`` of the map (one whole transform is then made instead).
+    """The distance to ``mask`` clipped to ``cap``, from ``old_d`` (the same of the mask
+    before the pixels ``changed``, at least one) redone around those pixels; None when the
+    crop around them would cover more than ``max_share`` of the map (one whole transform is
+    then made instead).
 
     Exact: a pixel more than ``cap`` from every change keeps its value (a stroke pixel
     nearer than ``cap`` to it is unchanged, and every changed one is farther), and a pixel
     within ``cap`` of a change has every stroke pixel nearer than ``cap`` inside the crop,
     which reaches ``cap`` further."""
-    box = _box_of(old_mask != mask)
-    if box is None:
-        return old_d
+    r0, r1, c0, c1 = _box_of(changed)
     r = int(math.ceil(cap))
     h, w = mask.shape
-    r0, r1, c0, c1 = box
     cr, cc = slice(max(0, r0 - 2 * r), min(h, r1 + 2 * r)), slice(max(0, c0 - 2 * r), min(w, c1 + 2 * r))
     if (cr.stop - cr.start) * (cc.stop - cc.start) > max_share * h * w:
         return None
@@ -207,13 +204,14 @@ def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None
     for name, mask in (("ridges", ridges), ("valleys", valleys)):
         mask = np.asarray(mask, bool)
         old = reuse[name] if reuse is not None and reuse[name][0].shape == mask.shape else None
-        if old is not None and np.array_equal(old[0], mask):
+        changed = None if old is None else old[0] != mask
+        if changed is not None and not changed.any():
             out[name] = old
             continue
         if not mask.any():
             out[name] = (mask, None)
             continue
-        d = _capped_update(old[0], old[1], mask, cap) if capped and old is not None and old[1] is not None else None
+        d = _capped_update(changed, old[1], mask, cap) if capped and old is not None and old[1] is not None else None
         if d is None:
             d = distance_to(mask)
             if smooth > 0:
