@@ -209,6 +209,52 @@ def test_thinned_strokes_are_remembered_only_for_the_same_mask():
     assert drawing._thin(small, 3) is not drawing._thin(small, 3)     # small maps are not kept
 
 
+def test_rethinning_around_an_edit_equals_thinning_afresh():
+    """A stroke mask that differs from a remembered one in a region is thinned again there
+    only, and the result is the whole map's thinning, pixel for pixel: strokes added and
+    erased, thin and thick (2-40 px: the depth sets the margin), at the map's edges, and
+    over a real map's ridges; an edit too large for a crop takes the whole-map path."""
+    from PIL import Image, ImageDraw
+    from skimage.morphology import skeletonize
+
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch import drawing
+    rng = np.random.default_rng(3)
+
+    def lines(n, k, w, span):
+        im = Image.fromarray(np.zeros((n, n), np.uint8))
+        d = ImageDraw.Draw(im)
+        for _ in range(k):
+            p0 = rng.integers(-span // 2, n + span // 2, 2)
+            d.line([tuple((p0 + rng.integers(-span, span, 2)).tolist()) for _ in range(3)], fill=255,
+                   width=int(w), joint="curve")
+        return np.asarray(im) > 0
+
+    def afresh(mask, width):
+        c = skeletonize(mask)
+        return drawing.ndimage.binary_dilation(c, drawing._disc(width)) if width > 1 else c
+
+    real = drawing.resize_map(Samples().maps[3], 512, 4, stroke_width=9)[..., RIDGE] >= 128
+    starts = [real] + [lines(512, 8, w, 300) for w in (2, 4, 16, 40)]
+    local = 0
+    for start in starts:
+        drawing._thinned.clear()
+        mask, width = start, int(rng.choice([1, 2, 3]))
+        drawing._thin(mask, width)
+        for _ in range(4):
+            extra = lines(512, 1, int(rng.choice([2, 8, 24, 40])), int(rng.choice([20, 60])))
+            mask = mask & ~extra if rng.random() < 0.3 else mask | extra
+            remembered = [v for k, v in drawing._thinned.items() if k[1] == width]
+            local += drawing._rethin(mask, width, remembered) is not None
+            np.testing.assert_array_equal(drawing._thin(mask, width), afresh(mask, width))
+    assert local >= 12                                   # most of them were re-thinned locally
+    drawing._thinned.clear()
+    drawing._thin(real, 2)
+    everywhere = real | lines(512, 6, 8, 400)
+    assert drawing._rethin(everywhere, 2, list(drawing._thinned.values())) is None
+    np.testing.assert_array_equal(drawing._thin(everywhere, 2), afresh(everywhere, 2))
+
+
 @pytest.mark.parametrize("smooth", [0.0, 1.0])
 def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache

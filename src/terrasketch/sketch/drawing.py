@@ -154,10 +154,13 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
 
 #: Stroke masks of at least this many pixels have their thinned form remembered (the last
 #: THIN_KEEP of them): a live edit redraws one stroke kind, and thinning the other one again
-#: is a quarter of a second at 2048 px.
+#: is a quarter of a second at 2048 px. A mask that differs from a remembered one in a region
+#: is thinned again around that region only (:func:`_rethin`).
 THIN_REMEMBER_PIXELS = 512 * 512
 THIN_KEEP = 4
-_thinned: OrderedDict = OrderedDict()
+#: Re-thin around a change only while the crop stays under this share of the map.
+RETHIN_MAX_SHARE = 0.5
+_thinned: OrderedDict = OrderedDict()   # key -> (mask, skeleton, thinned at width)
 _thinned_lock = threading.Lock()
 
 
@@ -169,17 +172,82 @@ def _thin(stroke: np.ndarray, width: int) -> np.ndarray:
         with _thinned_lock:
             if key in _thinned:
                 _thinned.move_to_end(key)
-                return _thinned[key]
-    centre = skeletonize(stroke)
-    if width > 1:
-        centre = ndimage.binary_dilation(centre, _disc(width))
-    centre.flags.writeable = False
+                return _thinned[key][2]
+            recent = [v for k, v in _thinned.items() if k[0] == stroke.shape and k[1] == width]
+    made = None
+    if key is not None and recent:
+        made = _rethin(stroke, width, recent)
+    if made is None:
+        centre = skeletonize(stroke)
+        made = centre, ndimage.binary_dilation(centre, _disc(width)) if width > 1 else centre.copy()
+    centre, out = made
+    out.flags.writeable = False
     if key is not None:
+        mask = stroke.copy()
+        mask.flags.writeable = centre.flags.writeable = False
         with _thinned_lock:
-            _thinned[key] = centre
+            _thinned[key] = (mask, centre, out)
             while len(_thinned) > THIN_KEEP:
                 _thinned.popitem(last=False)
-    return centre
+    return out
+
+
+def _grown(box, m: int, shape) -> tuple[slice, slice]:
+    r0, r1, c0, c1 = box
+    return slice(max(0, r0 - m), min(shape[0], r1 + m)), slice(max(0, c0 - m), min(shape[1], c1 + m))
+
+
+def _rethin(stroke: np.ndarray, width: int, recent: list) -> tuple[np.ndarray, np.ndarray] | None:
+    """The skeleton of ``stroke`` and its ``width`` px form, from the remembered mask nearest
+    to it (the smallest box of changed pixels), thinned again around the change only; None
+    when the crop would cover more than RETHIN_MAX_SHARE of the map.
+
+    Zhang-Suen thinning decides each pixel from its 3x3 neighbourhood, so a change reaches
+    only as far as the thinning goes on, which is about a stroke's half-width: on random
+    edits of strokes 2-32 px wide, at most 1.5x the largest depth (distance to the
+    background) of the old or new mask around it. The crop reaches ``m`` = 2 x that depth + 4 px
+    past the kept part, and the kept part ``m`` past the change: the kept pixels see neither
+    the crop's cut edges nor the change's reach beyond them, and every pixel outside keeps
+    its remembered value. The depth is taken over the whole crop, grown until it holds.
+    Equal to thinning afresh on the tests' random edits (``test_rethinning_...``)."""
+    import edt
+    best = None
+    for mask, centre, out in recent:
+        changed = mask != stroke
+        rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
+        if not rows.size:
+            return centre, out
+        box = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
+        area = (box[1] - box[0]) * (box[3] - box[2])
+        if best is None or area < best[0]:
+            best = area, box, mask, centre, out
+    _, box, mask, centre, out = best
+    shape, m = stroke.shape, 4
+    for _ in range(6):
+        cr, cc = _grown(box, 2 * m, shape)
+        if (cr.stop - cr.start) * (cc.stop - cc.start) > RETHIN_MAX_SHARE * stroke.size:
+            return None
+        both = np.ascontiguousarray(mask[cr, cc] | stroke[cr, cc])
+        depth = float(edt.edt(both, black_border=False).max()) if both.any() else 0.0
+        need = 2 * math.ceil(depth) + 4
+        if need <= m:
+            break
+        m = need
+    else:
+        return None
+    kr, kc = _grown(box, m, shape)
+    inner = (slice(kr.start - cr.start, kr.stop - cr.start), slice(kc.start - cc.start, kc.stop - cc.start))
+    new_centre = centre.copy()
+    new_centre[kr, kc] = skeletonize(stroke[cr, cc])[inner]
+    if width <= 1:
+        return new_centre, new_centre.copy()
+    r = width   # the disc's reach, generously: the dilation is redone a disc around the kept part
+    dr, dc = _grown((kr.start, kr.stop, kc.start, kc.stop), r, shape)
+    sr, sc = _grown((dr.start, dr.stop, dc.start, dc.stop), r, shape)
+    new_out = out.copy()
+    part = ndimage.binary_dilation(new_centre[sr, sc], _disc(width))
+    new_out[dr, dc] = part[dr.start - sr.start:dr.stop - sr.start, dc.start - sc.start:dc.stop - sc.start]
+    return new_centre, new_out
 
 
 def stroke_width(patch: int, params: LineParams = LineParams()) -> int:
