@@ -76,7 +76,8 @@ def main() -> None:
                               "s.moveMs.length = 0; for (const k in s.steps) s.steps[k].length = 0")
                 box = page.locator("#map").bounding_box()
                 rng = np.random.default_rng(0)
-                strokes = a.strokes if size <= 256 else max(5, a.strokes // 4)
+                strokes = a.strokes if size <= 256 else max(6, a.strokes // 4)
+                boxes = page.evaluate("window.terrasketch.boxAnswers || 0")
                 for k in range(strokes):
                     page.keyboard.press(["1", "2", "3", "4", "r", "v"][k % 6])
                     n = page.evaluate("window.terrasketch.generation")
@@ -92,6 +93,13 @@ def main() -> None:
                 e2t = page.evaluate("window.terrasketch.editToTerrain")
                 moves = page.evaluate("window.terrasketch.moveMs")
                 print(f"browser {size:4d} px: pointerup -> terrain drawn:   {stats(e2t)}")
+                if len(e2t) == strokes:   # one terrain per stroke: split by tool
+                    tools = [["1", "2", "3", "4", "r", "v"][k % 6] for k in range(strokes)]
+                    band = [t for t, tool in zip(e2t, tools) if tool in "1234"]
+                    lines = [t for t, tool in zip(e2t, tools) if tool in "rv"]
+                    boxed = page.evaluate("window.terrasketch.boxAnswers || 0") - boxes
+                    print(f"               band strokes {np.median(band):.1f} ms, ridges and valleys "
+                          f"{np.median(lines):.1f} ms (medians); {boxed} of {strokes} answers a box")
                 print(f"               request round trip:         {stats(rt)}")
                 steps = page.evaluate("window.terrasketch.steps")
                 print(f"               pointer move (paint+redraw): {stats(moves)}")

@@ -80,6 +80,55 @@ def test_generate_is_the_pipeline(client, shipped_pipeline, real_maps):
     assert not np.array_equal(s, h)
 
 
+def test_an_answer_against_a_base_carries_only_what_changed(client, shipped_pipeline, real_maps):
+    """With the token of the terrain a client holds as ``base``, a stroke's answer is the box
+    that differs, and pasted into the base it is the whole terrain to 1e-6, after one edit
+    and after several; the same map again is an empty box; an unknown base, another size or
+    no base gets a whole answer."""
+    m = np.asarray(Image.fromarray(real_maps[4]).resize((512, 512), Image.NEAREST))
+    first = client.post("/api/generate", json={"map": data_url(m)}).json()
+    assert first["box"] is None and len(first["token"]) == 16
+    edited = m.copy()
+    edited[300:306, 200:330, 0] = 255                      # a ridge ...
+    edited[300:306, 200:330, 2] = 0
+    r = client.post("/api/generate", json={"map": data_url(edited), "base": first["token"]})
+    assert GenerateAnswer.model_validate(r.json()).box is not None
+    a = r.json()
+    t, b, left, right = a["box"]
+    assert 0 < (b - t) * (right - left) < 0.6 * 512 * 512 and t <= 300 and b >= 306   # ... changes around it only
+    part = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(b - t, right - left)
+    pasted = heights(first).copy()
+    pasted[t:b, left:right] = part
+    # the same terrain as a whole answer (the server's edit cache holds it) to 1e-6, in the box
+    # bit for bit; and the edit cache's terrain is a full regeneration's to float rounding
+    whole = heights(client.post("/api/generate", json={"map": data_url(edited)}).json())
+    np.testing.assert_allclose(pasted, whole, atol=1e-6, rtol=0)
+    np.testing.assert_array_equal(pasted[t:b, left:right], whole[t:b, left:right])
+    np.testing.assert_allclose(pasted, shipped_pipeline.generate(edited).height, atol=1e-5)
+    token, held, boxes = a["token"], pasted, 0
+    for k in range(4):                                     # edits in a row: the page never drifts
+        edited[100 + 40 * k:104 + 40 * k, 60:200, 2] = 255
+        a = client.post("/api/generate", json={"map": data_url(edited), "base": token}).json()
+        held = held.copy()
+        if a["box"] is None:
+            held = heights(a)
+        else:
+            t, b, left, right = a["box"]
+            held[t:b, left:right] = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(b - t, right - left)
+        token, boxes = a["token"], boxes + (a["box"] is not None)
+        np.testing.assert_allclose(held, shipped_pipeline.generate(edited, edits=None).height, atol=2e-5, rtol=0)
+        np.testing.assert_allclose(held, heights(client.post("/api/generate", json={"map": data_url(edited)}).json()),
+                                   atol=1e-6, rtol=0)
+    assert boxes >= 3
+    same = client.post("/api/generate", json={"map": data_url(edited), "base": token}).json()
+    assert same["box"] == [0, 0, 0, 0] and same["data"] == ""
+    for body in ({"map": data_url(edited), "base": "0123abcd"}, {"map": data_url(edited)},
+                 {"map": data_url(real_maps[4]), "base": a["token"]}):
+        full = client.post("/api/generate", json=body).json()
+        assert full["box"] is None and heights(full).shape == (full["height"], full["width"])
+    assert client.post("/api/generate", json={"map": data_url(m), "base": "not hex!"}).status_code == 422
+
+
 def test_variants_adopt_exactly(client, real_maps):
     m = data_url(real_maps[1])
     answer = client.post("/api/variants", json={"map": m, "n": 4, "seed": 10, "temperature": 1.0}).json()

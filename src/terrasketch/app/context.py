@@ -6,7 +6,10 @@ from __future__ import annotations
 import base64
 import io
 import json
-from dataclasses import dataclass
+import secrets
+import threading
+from collections import OrderedDict
+from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 
@@ -45,6 +48,8 @@ class AppContext:
     model_name: str
     #: the pipeline's edit cache (None for patch models): a stroke regenerates only what it reaches
     edits: object = None
+    #: the terrains answered lately, so that the next answer to a client can be what changed
+    shown: "Shown" = field(default_factory=lambda: Shown())
 
     def the_map(self, text: str, what: str = "map") -> np.ndarray:
         """A map sent as a PNG data URL, checked, as an array."""
@@ -82,14 +87,81 @@ def png_data_url(arr: np.ndarray) -> str:
 
 def heights_json(result: TerrainResult, **extra) -> bytes:
     """A terrain's 0..1 heights for the page as a JSON object (the API's ``Heights``, plus
-    ``extra``): width, height and little-endian float32 rows in base64.
+    ``extra``): width, height and little-endian float32 rows in base64."""
+    h = np.ascontiguousarray(result.height, dtype="<f4")
+    return _heights_bytes(h, h.shape, **extra)
+
+
+def _heights_bytes(rows: np.ndarray, shape, **extra) -> bytes:
+    """``{"width", "height", **extra, "data"}`` of ``rows`` (the whole terrain of ``shape``, or
+    the box ``extra`` names).
 
     Written by hand: the base64 text needs no escaping, and ``json.dumps`` scanning it took
     ~110 ms at 2048 px (22 MB); SIMD base64 (pybase64) takes 2.5 ms there, the standard
     library's ~40."""
-    h = np.ascontiguousarray(result.height, dtype="<f4")
-    head = json.dumps({"width": int(h.shape[1]), "height": int(h.shape[0]), **extra})
-    return head[:-1].encode() + b', "data": "' + pybase64.b64encode(memoryview(h).cast("B")) + b'"}'
+    rows = np.ascontiguousarray(rows, dtype="<f4")
+    head = json.dumps({"width": int(shape[1]), "height": int(shape[0]), **extra})
+    data = pybase64.b64encode(memoryview(rows).cast("B")) if rows.size else b""
+    return head[:-1].encode() + b', "data": "' + data + b'"}'
+
+
+class Shown:
+    """The terrains ``/api/generate`` answered lately, by token, as their clients hold them. A
+    client names the one it holds as its next request's ``base``; when the new terrain
+    differs from it by more than ``TOLERANCE`` only inside a box (a ridge or valley on a
+    large canvas changes ~5-30 % of it), the answer carries that box alone, which is less to
+    send, decode and draw. What the client then holds (the base outside the box, the new
+    terrain inside) is what is kept under the new token, so a client's terrain is never more
+    than ``TOLERANCE`` from the true one, however many edits follow. At most ``keep``
+    terrains, and fewer when they would take over ``max_bytes``; an unknown or evicted base
+    gets a whole answer."""
+
+    #: heights (0..1) closer than this to the base count as unchanged: an edit regenerates
+    #: crops, whose kept pixels come back a float32 rounding (~1e-7) off in places, and the
+    #: box of exact changes was up to twice the box of real ones
+    TOLERANCE = 1e-6
+    #: a box answer only while the box is at most this share of the terrain
+    MAX_BOX_SHARE = 0.6
+
+    def __init__(self, keep: int = 8, max_bytes: int = 128 * 2 ** 20):
+        self.keep, self.max_bytes = keep, max_bytes
+        self._made: OrderedDict[str, np.ndarray] = OrderedDict()
+        self._lock = threading.Lock()
+        self.boxes = 0       # answers that carried a box only
+
+    def answer(self, result: TerrainResult, base: str | None = None, **extra) -> "JSONBytes":
+        """The API's ``GenerateAnswer`` of ``result``: a new token, and the box that differs
+        from ``base`` when that is known and the box is small enough."""
+        h = np.ascontiguousarray(result.height, dtype="<f4")
+        with self._lock:
+            old = self._made.get(base) if base else None
+        box, held = None, h
+        if old is not None and old.shape == h.shape:
+            box = _changed_box(np.abs(old - h) > self.TOLERANCE)
+            if (box[1] - box[0]) * (box[3] - box[2]) <= self.MAX_BOX_SHARE * h.size:
+                held = old.copy()
+                held[box[0]:box[1], box[2]:box[3]] = h[box[0]:box[1], box[2]:box[3]]
+            else:
+                box = None
+        token = secrets.token_hex(8)
+        with self._lock:
+            self._made[token] = held
+            while len(self._made) > self.keep or (len(self._made) > 1 and
+                                                  sum(a.nbytes for a in self._made.values()) > self.max_bytes):
+                self._made.popitem(last=False)
+        if box is None:
+            return JSONBytes(_heights_bytes(h, h.shape, **extra, token=token, box=None))
+        self.boxes += 1
+        return JSONBytes(_heights_bytes(h[box[0]:box[1], box[2]:box[3]], h.shape, **extra, token=token,
+                                        box=list(box)))
+
+
+def _changed_box(changed: np.ndarray) -> tuple[int, int, int, int]:
+    """(top, bottom, left, right) of the set pixels of ``changed``; all 0 when none."""
+    rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
+    if not rows.size:
+        return 0, 0, 0, 0
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
 class JSONBytes(Response):
@@ -97,11 +169,6 @@ class JSONBytes(Response):
     through as it is, and the route's ``response_model`` still documents it."""
 
     media_type = "application/json"
-
-
-def heights_answer(result: TerrainResult, **extra) -> JSONBytes:
-    """:func:`heights_json` as the route's answer."""
-    return JSONBytes(heights_json(result, **extra))
 
 
 def variants_answer(results, seeds) -> JSONBytes:

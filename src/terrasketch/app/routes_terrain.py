@@ -11,13 +11,13 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 from starlette.concurrency import run_in_threadpool
 
-from terrasketch.app.context import AppContext, context, heights_answer, variants_answer
+from terrasketch.app.context import AppContext, context, variants_answer
 from terrasketch.app.gate import ClientGone
 from terrasketch.app.schemas import (
     AnimationRequest,
     ExportRequest,
     GenerateAnswer,
-    Terrain,
+    GenerateRequest,
     VariantsAnswer,
     VariantsRequest,
 )
@@ -33,18 +33,19 @@ FILES = {"content": {m: {} for _, m in DOWNLOADS.values()}, "description": "the 
 
 
 @router.post("/api/generate", response_model=GenerateAnswer)
-async def generate(t: Terrain, request: Request, ctx: AppContext = Depends(context)):
+async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depends(context)):
     """Heights (0..1) of a map, a seeded sample of it, or an A/B blend. Concurrent requests
-    for maps of one size share a model call."""
+    for maps of one size share a model call. With ``base``, the answer may carry only the
+    box that differs from that terrain."""
     if t.map_b is None and t.g is None:
         a = await run_in_threadpool(ctx.the_map, t.map)
         result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature), a.shape)
-        return await run_in_threadpool(heights_answer, result, ms=round(ms, 2))
+        return await run_in_threadpool(ctx.shown.answer, result, t.base, ms=round(ms, 2))
 
     def work():
         t0 = time.perf_counter()
         result = ctx.terrain(t)
-        return heights_answer(result, ms=round((time.perf_counter() - t0) * 1e3, 2))
+        return ctx.shown.answer(result, t.base, ms=round((time.perf_counter() - t0) * 1e3, 2))
     return await ctx.gate.run(request, work)
 
 

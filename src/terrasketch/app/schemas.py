@@ -23,6 +23,12 @@ class Terrain(BaseModel):
     g: float | None = Field(None, ge=0, le=1, allow_inf_nan=False, description="the interpolation weight of map (A)")
 
 
+class GenerateRequest(Terrain):
+    base: str | None = Field(None, pattern=r"^[0-9a-f]{1,64}$",
+                             description="the token of a terrain the client holds (an earlier answer's): "
+                                         "the answer may then carry only the box of heights that differ from it")
+
+
 class Units(BaseModel):
     min_elevation: float = Field(0.0, ge=-12000, le=9000, allow_inf_nan=False, description="metres at height 0")
     max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False,
@@ -71,6 +77,11 @@ class Heights(BaseModel):
 
 class GenerateAnswer(Heights):
     ms: float = Field(description="the model call's time on the server, ms")
+    token: str = Field(description="names this terrain: send it as the next request's base")
+    box: list[int] | None = Field(None, min_length=4, max_length=4,
+                                  description="[top, bottom, left, right), set when the request's base is "
+                                              "known: data holds only these rows and columns, and every other "
+                                              "height is within 1e-6 of the base terrain's (keep the base's)")
 
 
 class Variant(Heights):

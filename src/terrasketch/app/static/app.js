@@ -1,6 +1,6 @@
 // The terrasketch page: wires the drawing canvas, the API and the two terrain views.
 import { MapCanvas } from "./draw.js";
-import { decodeHeights, drawHillshade } from "./shade.js";
+import { decodeHeights, drawHillshade, pasteHeights } from "./shade.js";
 import { TerrainView } from "./view3d.js";
 import { call, report, status } from "./api.js";
 import { cancelJob, estimateMs, jobRunning, longJob } from "./jobs.js";
@@ -56,20 +56,21 @@ function spec() {   // what the current terrain is, as the API describes it
   return t;
 }
 
-function show(heights, w, h) {   // a new terrain
-  state.terrain = { heights, w, h };
-  paint();
+// A new terrain; ``token`` names it to the server, ``box`` is where it differs from the last.
+function show(heights, w, h, token = null, box = null) {
+  state.terrain = { heights, w, h, token };
+  paint(box);
   state.generation++;
   if (state.editAt !== null) { state.editToTerrain.push(performance.now() - state.editAt); state.editAt = null; }
 }
 
-function paint() {                  // draw the current terrain in both views
+function paint(box = null) {        // draw the current terrain in both views (the 2D one in ``box`` only)
   if (!state.terrain) return;
   const { heights, w, h } = state.terrain;
   let u;
   try { u = units(); } catch (e) { u = { min_elevation: 0, max_elevation: state.info.typical_relief_m, pixel_size: state.info.typical_pixel_size_m }; }
   const opts = { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size };
-  drawHillshade($("shade"), heights, w, h, { ...opts, exaggeration: parseFloat($("exaggeration").value), sun: parseFloat($("sun").value) });
+  drawHillshade($("shade"), heights, w, h, { ...opts, exaggeration: parseFloat($("exaggeration").value), sun: parseFloat($("sun").value) }, box);
   view.setTerrain(heights, w, h, opts);
 }
 
@@ -88,10 +89,16 @@ async function fetchTerrain() {
   const slow = setTimeout(() => status(`generating ${canvas.size} px terrain…`), 250);
   try {
     const t0 = performance.now(), body = spec(), t1 = performance.now();
+    // the terrain shown now is the base: the server may then send only the box that changed
+    const held = state.terrain;
+    if (held && held.token) body.base = held.token;
     const r = await call("/api/generate", body, { signal: ctl.signal });
     if (ctl.signal.aborted) return;
-    const t2 = performance.now(), heights = decodeHeights(r.data), t3 = performance.now();
-    show(heights, r.width, r.height);
+    const t2 = performance.now();
+    let heights = decodeHeights(r.data);
+    if (r.box) { heights = pasteHeights(held.heights, r.width, heights, r.box); state.boxAnswers++; }
+    const t3 = performance.now();
+    show(heights, r.width, r.height, r.token, r.box);
     const t4 = performance.now(), ms = t4 - t0;
     state.timings.push(ms);
     const steps = state.steps;

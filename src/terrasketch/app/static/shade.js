@@ -27,29 +27,46 @@ const LUT = (() => {
 })();
 
 // heights: Float32Array (w*h, 0..1); relief and pixel in metres; sun azimuth in degrees
-// (clockwise from north), 45 degrees up.  Draws into the canvas at the terrain's size.
-export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30, exaggeration = 2, sun = 315 } = {}) {
-  canvas.width = w; canvas.height = h;
-  const ctx = canvas.getContext("2d"), img = ctx.createImageData(w, h), d = img.data;
+// (clockwise from north), 45 degrees up.  Draws into the canvas at the terrain's size; with
+// ``box`` ([top, bottom, left, right) of the heights that changed, on a canvas already
+// showing this terrain's size), only the pixels whose shading they reach.
+export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30, exaggeration = 2, sun = 315 } = {}, box = null) {
+  let [r0, r1, c0, c1] = [0, h, 0, w];
+  if (box && canvas.width === w && canvas.height === h) {
+    // a pixel's shade reads its four neighbours
+    [r0, r1, c0, c1] = [Math.max(0, box[0] - 1), Math.min(h, box[1] + 1), Math.max(0, box[2] - 1), Math.min(w, box[3] + 1)];
+    if (r1 <= r0 || c1 <= c0) return;
+  } else {
+    canvas.width = w; canvas.height = h;
+  }
+  const bw = c1 - c0, ctx = canvas.getContext("2d"), img = ctx.createImageData(bw, r1 - r0), d = img.data;
   const az = (sun * Math.PI) / 180, alt = Math.PI / 4;
   const lx = Math.sin(az) * Math.cos(alt), ly = -Math.cos(az) * Math.cos(alt), lz = Math.sin(alt);
   const z = (relief * exaggeration) / pixel;  // height units per pixel step
-  for (let j = 0; j < h; j++) {
+  for (let j = r0; j < r1; j++) {
     const row = j * w, up = Math.max(0, j - 1) * w, down = Math.min(h - 1, j + 1) * w;
-    for (let i = 0; i < w; i++) {
-      const p = row + i;
+    for (let i = c0; i < c1; i++) {
+      const p = row + i, q = 4 * ((j - r0) * bw + i - c0);
       const xl = heights[row + Math.max(0, i - 1)], xr = heights[row + Math.min(w - 1, i + 1)];
       const gx = ((xr - xl) / 2) * z, gy = ((heights[down + i] - heights[up + i]) / 2) * z;   // y grows southwards
       const shade = Math.max(0, (-gx * lx - gy * ly + lz) / Math.sqrt(gx * gx + gy * gy + 1));
       const k = 3 * Math.round(Math.min(1, Math.max(0, heights[p])) * LUT_STEPS);
       const s = 0.35 + 0.75 * shade;   // d is clamped: bright slopes saturate at 255
-      d[4 * p] = LUT[k] * s;
-      d[4 * p + 1] = LUT[k + 1] * s;
-      d[4 * p + 2] = LUT[k + 2] * s;
-      d[4 * p + 3] = 255;
+      d[q] = LUT[k] * s;
+      d[q + 1] = LUT[k + 1] * s;
+      d[q + 2] = LUT[k + 2] * s;
+      d[q + 3] = 255;
     }
   }
-  ctx.putImageData(img, 0, 0);
+  ctx.putImageData(img, c0, r0);
+}
+
+// A box answer's heights ([top, bottom, left, right) of rows ``part``) pasted into a copy of
+// the terrain ``heights`` (w wide) they were made against.
+export function pasteHeights(heights, w, part, box) {
+  const out = new Float32Array(heights), bw = box[3] - box[2];
+  for (let j = box[0]; j < box[1]; j++) out.set(part.subarray((j - box[0]) * bw, (j - box[0] + 1) * bw), j * w + box[2]);
+  return out;
 }
 
 // The API's base64 little-endian float32 heights as a Float32Array (the browser's own base64

@@ -3,7 +3,7 @@ export const state = {
   info: null,
   mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
   slots: { a: null, b: null },
-  terrain: null,          // {heights, w, h}
+  terrain: null,          // {heights, w, h, token}: token names it to the server (null: unnamed)
   georef: null,           // {crs, transform} of a DEM upload's map: exports land where the DEM was
   generation: 0,          // terrains shown so far
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
@@ -12,6 +12,7 @@ export const state = {
   // where each round trip's ms went: map encoding, waiting (of which the server's model
   // call), heights decoding, drawing
   steps: { encode: [], wait: [], model: [], decode: [], paint: [] },
+  boxAnswers: 0,          // terrains that came back as the box that changed, pasted into the last
   superseded: 0,          // requests aborted because a newer edit replaced them
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
