@@ -116,6 +116,44 @@ def test_capped_stroke_distances_are_redone_only_around_an_edit_and_carve_the_sa
                                   np.minimum(distance_to(wide), np.float32(cap)))
 
 
+def test_band_boundaries_are_redone_around_an_edit_to_the_whole_transform():
+    """A repainted patch of bands redoes each boundary's distances around it only, and they
+    equal the whole transform bit for bit: patches small and large, at the map's edges,
+    making islands, and ties where a pixel is as far from the edit as from its old nearest
+    pixel across (float32 distances compared with slack). An edit over most of the map takes
+    one whole transform."""
+    from PIL import Image, ImageDraw
+
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.contour import _across, _across_update
+    rng = np.random.default_rng(5)
+    local = 0
+    for i in range(12):
+        size = (256, 512)[i % 2]
+        b = decode_bands(Samples().maps[i][..., BAND])
+        b = np.asarray(Image.fromarray(b.astype(np.uint8)).resize((size, size), Image.NEAREST)).astype(np.int8)
+        for _ in range(3):
+            im = Image.fromarray(b.view(np.uint8).copy())
+            p0 = rng.integers(0, size, 2)
+            end = p0 + rng.integers(-80, 80, 2)
+            ImageDraw.Draw(im).line([tuple(p0.tolist()), tuple(end.tolist())], fill=int(rng.integers(0, 4)),
+                                    width=int(rng.choice([1, 3, 8, 30])))
+            new = np.asarray(im).astype(np.int8)
+            before = band_boundaries(b)
+            got = band_boundaries(new, before, b)
+            for c, d in band_boundaries(new).items():
+                np.testing.assert_array_equal(got[c], d)
+                above, old = new >= c, b >= c
+                if c in before and (above != old).any():
+                    local += _across_update(above, above != old, before[c]) is not None
+            b = new
+    assert local >= 20
+    b = decode_bands(Samples().maps[0][..., BAND])
+    flipped = b.copy()
+    flipped[8:120, 8:120] = 3 - flipped[8:120, 8:120]
+    assert _across_update(flipped >= 2, (flipped >= 2) != (b >= 2), _across(b >= 2)) is None
+
+
 def test_contour_fraction_of_a_ramp_is_linear():
     b = np.repeat((np.arange(40)[None, :] // 10).astype(np.int8), 5, 0)   # four 10 px bands
     h = contour_surface(b, 4)[2]

@@ -23,7 +23,8 @@ Unset pixels (band -1) take the nearest set pixel's band first.
 
 Distances are exact Euclidean distance transforms from the ``edt`` package (float32, several
 times faster than scipy's on large maps): one multi-label transform per band boundary, and
-one per stroke kind for the carving.
+one per stroke kind for the carving. After an edit, each is redone only where the edit can
+have moved it, to the same values.
 """
 
 from __future__ import annotations
@@ -81,6 +82,63 @@ def _across(above: np.ndarray) -> np.ndarray:
                    parallel=_threads(above.size))
 
 
+#: float32 distances are within this of the exact ones on maps up to 4096 px (their rounding
+#: is under 3e-4 there)
+SLACK = 0.01
+
+
+def _across_update(above: np.ndarray, changed: np.ndarray, old_d: np.ndarray,
+                   max_share: float = 0.5) -> np.ndarray | None:
+    """:func:`_across` of ``above``, from ``old_d`` (the same of a mask that differs from it
+    in the pixels ``changed``, at least one), redone only where it can have changed; None
+    when that would cover more than ``max_share`` of the map (one whole transform is then
+    made instead).
+
+    Exact: a pixel whose side did not change and whose old distance is shorter than its
+    distance to the box around the changes keeps its nearest pixel across (that one did not
+    change sides), and nothing that changed sides is nearer. The others (``todo``) get a
+    transform of a crop around them, grown until every one of them has its nearest pixel
+    across nearer than the crop's cut edges (the map's own edges cut nothing)."""
+    h, w = above.shape
+    r0, r1, c0, c1 = _box_of(changed)
+    if (r1 - r0) * (c1 - c0) > max_share * h * w:
+        return None
+    rows, cols = np.arange(h), np.arange(w)
+    dy = np.maximum(np.maximum(r0 - rows, rows - (r1 - 1)), 0).astype(np.float64)
+    dx = np.maximum(np.maximum(c0 - cols, cols - (c1 - 1)), 0).astype(np.float64)
+    # a pixel as far from the box as from its old nearest pixel across may have lost that one
+    # to the change: the float32 distances are compared with some slack (more pixels are
+    # redone, none is missed)
+    # rows and columns with no pixel whose old distance reaches the box hold nothing to redo
+    live_r = np.flatnonzero(dy <= old_d.max(1) + SLACK)
+    live_c = np.flatnonzero(dx <= old_d.max(0) + SLACK)
+    sr, sc = slice(live_r[0], live_r[-1] + 1), slice(live_c[0], live_c[-1] + 1)
+    todo = np.zeros((h, w), bool)
+    todo[sr, sc] = (old_d[sr, sc].astype(np.float64) + SLACK) ** 2 >= dy[sr, None] ** 2 + dx[None, sc] ** 2
+    todo |= changed
+    t0, t1, u0, u1 = _box_of(todo)
+    grow = int(math.ceil(float(old_d[todo].max()))) + 2
+    while True:
+        cr = slice(max(0, t0 - grow), min(h, t1 + grow))
+        cc = slice(max(0, u0 - grow), min(w, u1 + grow))
+        if (cr.stop - cr.start) * (cc.stop - cc.start) > max_share * h * w:
+            return None
+        part = _across(above[cr, cc])
+        # each pixel's distance to the nearest pixel outside the crop (inf where the crop is the map's edge)
+        inf = np.float32(np.inf)
+        py = np.arange(cr.start, cr.stop, dtype=np.float32)
+        px = np.arange(cc.start, cc.stop, dtype=np.float32)
+        out_y = np.minimum(py - cr.start + 1 if cr.start > 0 else inf, cr.stop - py if cr.stop < h else inf)
+        out_x = np.minimum(px - cc.start + 1 if cc.start > 0 else inf, cc.stop - px if cc.stop < w else inf)
+        mine = todo[cr, cc]
+        reach = np.minimum(out_y[:, None], out_x[None, :])
+        if np.all(part[mine] <= reach[mine]):
+            d = old_d.copy()
+            d[cr, cc][mine] = part[mine]
+            return d
+        grow *= 2
+
+
 def _present(b: np.ndarray) -> np.ndarray:
     """The bands present in a band map that :func:`fill_unset` made (int8, none unset),
     ascending: ``np.unique`` by counting, ~10x faster."""
@@ -91,8 +149,15 @@ def _boundaries(b: np.ndarray, present: np.ndarray, reuse: dict | None, old: np.
     out = {}
     for c in present[1:].tolist():
         above = b >= c
-        same = old is not None and c in reuse and old.shape == b.shape and np.array_equal(above, old >= c)
-        out[c] = reuse[c] if same else _across(above)
+        if old is None or c not in reuse or old.shape != b.shape:
+            out[c] = _across(above)
+            continue
+        changed = above != (old >= c)
+        if not changed.any():
+            out[c] = reuse[c]
+            continue
+        d = _across_update(above, changed, reuse[c])
+        out[c] = _across(above) if d is None else d
     return out
 
 
@@ -100,8 +165,9 @@ def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
                     reuse_bands: np.ndarray | None = None) -> dict[int, np.ndarray]:
     """``{c: distances across the boundary between bands >= c and the rest}`` for each present
     band ``c`` above the lowest: what :func:`contour_fraction` is made of. A boundary that is
-    the same in ``reuse_bands`` (the bands ``reuse`` was made from) is taken from ``reuse``:
-    an edit that repaints one band redoes one transform."""
+    the same in ``reuse_bands`` (the bands ``reuse`` was made from) is taken from ``reuse``,
+    and one that moved in a region is redone around it only (:func:`_across_update`): an
+    edit that repaints one band redoes one transform, or a part of one."""
     b = fill_unset(np.asarray(bands))
     old = None if reuse is None or reuse_bands is None else fill_unset(np.asarray(reuse_bands))
     return _boundaries(b, _present(b), reuse, old)
