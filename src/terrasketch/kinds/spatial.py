@@ -636,10 +636,11 @@ class _Made:
     base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
     bounds: dict | None = None      # its distance transforms (contour.band_boundaries)
     dist: dict | None = None        # the decoded strokes' (contour.stroke_distances)
+    recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
 
     @property
     def nbytes(self) -> int:
-        arrays = [self.idx, self.base, *(self.bounds or {}).values()]
+        arrays = [self.idx, self.base, self.recon, *(self.bounds or {}).values()]
         for mask, d in (self.dist or {}).values():
             arrays += [mask, d]
         arrays = sum(a.nbytes for a in arrays if a is not None)
@@ -716,79 +717,102 @@ class EditCache:
         return int(ys.min()), int(ys.max()) + 1, int(xs.min()), int(xs.max()) + 1
 
     # -- making
-    def _guide(self, soft: torch.Tensor, idx: torch.Tensor, prev: _Made | None):
-        """The generator's guide (as :func:`fractions`), its uncarved contour part and the
-        distance transforms both are made of. The contour part is global, but it depends on
-        the decoded bands only: when they are those of ``prev``, it is reused and only the
-        strokes' carving, which fades within a few sigma, is redone around the strokes that
-        changed. When they are not, each distance transform whose mask (a band boundary, a
-        stroke kind) is unchanged is still reused."""
+    def _guide(self, soft: torch.Tensor, idx: torch.Tensor, prev: _Made | None = None,
+               old_idx: np.ndarray | None = None, stroke_box=None):
+        """The generator's guide (as :func:`fractions`), its uncarved contour part, the distance
+        transforms both are made of, and where the guide changed (an ``H x W`` bool tensor, or
+        None: everywhere). The contour part is global, but it depends on the decoded bands
+        only: when they are those of ``prev`` (``old_idx`` None), it is reused and only the
+        strokes' carving, which fades within a few sigma, is redone around ``stroke_box``,
+        where the decoded strokes changed; ``prev``'s guide is then updated in place. When
+        they are not (``old_idx``: ``prev``'s bands), each distance transform whose mask (a
+        band boundary, a stroke kind) is unchanged is still reused, and one that moved is
+        redone around the move."""
         rt = self.rt
         if not rt.generator.config.use_contour:
-            return None, None, None, None
+            return None, None, None, None, None
         bands = idx[0].cpu().numpy()
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
-        if prev is None or prev.base is None or not np.array_equal(bands, prev.idx):
-            bounds = band_boundaries(bands, *((prev.bounds, prev.idx) if prev is not None else ()))
+        if prev is None or prev.base is None or old_idx is not None:
+            bounds = band_boundaries(bands, *((prev.bounds, old_idx) if prev is not None else ()))
             # distances past the carving's reach (+1 px, clear of float rounding) are not needed:
             # capped there, a stroke's edit redoes them around the stroke only
             dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
                                     smooth=rt.carve_smooth, cap=carve_reach(rt.carve) + 1.0)
             base = contour_fraction(bands, rt.bands, bounds)
             guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
-            return torch.from_numpy(guide[None]).to(soft.device, soft.dtype), base, bounds, dist
-        before = (prev.soft[0, rt.bands:] > 0.5).cpu().numpy()
-        box = self._box(torch.from_numpy((strokes != before).any(0)))
-        guide = prev.guide.clone()
-        if box is not None:
+            guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
+            changed = None if prev is None else (guide != prev.guide).any(1)[0]
+            return guide, base, bounds, dist, changed
+        guide = prev.guide
+        changed = torch.zeros(bands.shape, dtype=torch.bool, device=soft.device)
+        if stroke_box is not None:
             # the carving fades out at carve_reach from a stroke; a smoothed distance looks
             # a further smooth_reach around, and three of those keep the crop exact (a pixel
             # that far from every change sees only distances >= the carving's reach, before
             # and after, so its weight stays 0)
             reach = math.ceil(carve_reach(rt.carve)) + 3 * smooth_reach(rt.carve_smooth)
-            cr, cc, kr, kc = self._crop(box, reach, bands.shape)
+            cr, cc, kr, kc = self._crop(stroke_box, reach, bands.shape)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rt.carve,
                                           with_weight=True, smooth=rt.carve_smooth))
-            keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
-            guide[0, :, kr, kc] = torch.from_numpy(keep).to(guide.device, guide.dtype)
-        return guide, prev.base, prev.bounds, prev.dist   # (dist keeps its own, older masks)
+            keep = torch.from_numpy(part[:, kr.start - cr.start:kr.stop - cr.start,
+                                         kc.start - cc.start:kc.stop - cc.start]).to(guide.device, guide.dtype)
+            changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
+            guide[0, :, kr, kc] = keep
+        return guide, prev.base, prev.bounds, prev.dist, changed   # (dist keeps its own, older masks)
 
     def _whole(self, x: torch.Tensor) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = rt.vae.decode_map(mu)
         idx = band_argmax(soft, rt.bands)
-        guide, base, bounds, dist = self._guide(soft, idx, None)
+        guide, base, bounds, dist, _ = self._guide(soft, idx)
         h = rt.generator(soft, guide, self._zero_v(soft), idx[:, None].to(soft.dtype))
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist, self._recon(soft, idx))
+
+    def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
+        """The decoded map of a soft map (and its argmax bands), ``H x W x 3`` uint8."""
+        m = soft_to_map(soft, self.rt.bands, idx)[0].permute(1, 2, 0).cpu().numpy()
+        return (m * 255).round().astype(np.uint8)
 
     def _edit(self, prev: _Made, x: torch.Tensor, box) -> _Made:
+        """``prev`` (out of the cache: its arrays are updated in place) edited to the map
+        ``x``, which differs from ``prev.x`` within ``box``."""
         rt = self.rt
         shape = x.shape[-2:]
         # stage 1 on a crop around the changed pixels
         cr, cc, kr, kc = self._crop(box, self.vae_reach, shape)
         mu_c, _ = rt.vae.encode(rt.vae.features(*split_map(x[..., cr, cc], rt.bands)))
         soft_c = rt.vae.decode_map(mu_c)
-        soft = prev.soft.clone()
         new_part = soft_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
-        # what changed in the soft map, and its bands, are found in the kept part only
+        soft = prev.soft
+        # what changed in the soft map, its bands and its strokes are found in the kept part only
         changed = torch.zeros(shape, dtype=torch.bool, device=soft.device)
         changed[kr, kc] = (new_part != soft[..., kr, kc]).any(1)[0]
+        b = rt.bands
+        moved = ((new_part[0, b:] > 0.5) != (soft[0, b:, kr, kc] > 0.5)).any(0)
+        stroke_box = self._box(moved)
+        if stroke_box is not None:
+            stroke_box = (stroke_box[0] + kr.start, stroke_box[1] + kr.start,
+                          stroke_box[2] + kc.start, stroke_box[3] + kc.start)
         soft[..., kr, kc] = new_part
-        idx = torch.from_numpy(prev.idx.copy())[None].to(soft.device)
-        idx[:, kr, kc] = band_argmax(new_part, rt.bands)
+        new_idx = band_argmax(new_part, b)[0].cpu().numpy()
+        old_idx = None if np.array_equal(new_idx, prev.idx[kr, kc]) else prev.idx.copy()
+        prev.idx[kr, kc] = new_idx
+        idx = torch.from_numpy(prev.idx)[None].to(soft.device)
+        prev.recon[kr, kc] = self._recon(new_part, idx[:, kr, kc])
         f = rt.factor      # the latent grid: keep the cells whose pixels are kept
-        mu = prev.mu.clone()
+        mu = prev.mu
         lr = slice(-(-kr.start // f), kr.stop // f)
         lc = slice(-(-kc.start // f), kc.stop // f)
         mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
                                lc.start - cc.start // f:lc.stop - cc.start // f]
-        guide, base, bounds, dist = self._guide(soft, idx, prev)
+        guide, base, bounds, dist, moved_guide = self._guide(soft, idx, prev, old_idx, stroke_box)
         if guide is not None:
-            changed |= (guide != prev.guide).any(1)[0]
+            changed |= True if moved_guide is None else moved_guide
         box2 = self._box(changed)
-        h = prev.h.clone()
+        h = prev.h
         if box2 is not None:   # stage 2 on a crop around what changed in its inputs
             cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
             soft_c = soft[..., cr, cc]
@@ -800,12 +824,13 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist)
+        return _Made(x, mu, soft, guide, h, prev.idx, base, bounds, dist, prev.recon)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
         """The terrain of one prepared map at z = mu, as :meth:`SpatialRuntime.decode` gives it
-        (heights at the padded size, the reconstructed map), and mu."""
+        (heights at the padded size, the reconstructed map), and mu. The heights and the
+        map are copies: the cache edits its own in place."""
         x = self.rt._padded([prepared])
         best, box = None, None
         for made in self.made:
@@ -819,16 +844,16 @@ class EditCache:
                 best, box = made, b
         if best is not None and box is None:
             out = best
+            self.made.remove(best)
         elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * x.shape[-1] * x.shape[-2]:
+            self.made.remove(best)   # edited in place: out of the cache until it is made
             out = self._edit(best, x, box)
         else:
+            if best is not None:
+                self.made.remove(best)
             out = self._whole(x)
-        if best is not None:
-            self.made.remove(best)
         self.made = [out, *self.made][:self.size]
         while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
             self.made.pop()   # a 2048 px map's parts take ~210 MB: few of them are kept
-        idx = torch.from_numpy(out.idx)[None].to(out.soft.device)
-        recon = soft_to_map(out.soft, self.rt.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
         v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)
-        return out.h[:, 0], (recon * 255).round().astype(np.uint8), torch.cat([out.mu, v], 1)
+        return out.h[:, 0].clone(), out.recon[None].copy(), torch.cat([out.mu, v], 1)
