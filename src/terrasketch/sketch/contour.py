@@ -45,6 +45,12 @@ BLUR_FRACTION = 1 / 32
 PARALLEL_PIXELS = 512 * 512
 
 
+#: Boundaries of maps of at least this many pixels are redone around an edit
+#: (:func:`_across_update`); on smaller ones a whole transform is as quick (alternated in one
+#: process: 1.4 ms slower per edit at 128 px with it, 2 ms faster at 384 px).
+LOCAL_PIXELS = 320 * 320
+
+
 def _threads(size: int) -> int:
     return (os.cpu_count() or 1) if size >= PARALLEL_PIXELS else 1
 
@@ -156,7 +162,7 @@ def _boundaries(b: np.ndarray, present: np.ndarray, reuse: dict | None, old: np.
         if not changed.any():
             out[c] = reuse[c]
             continue
-        d = _across_update(above, changed, reuse[c])
+        d = _across_update(above, changed, reuse[c]) if b.size >= LOCAL_PIXELS else None
         out[c] = _across(above) if d is None else d
     return out
 
