@@ -1,5 +1,5 @@
-"""Array operations every layer shares, each in one place: min-max normalisation and the two
-ways of resampling a grid.
+"""Array operations every layer shares, each in one place: min-max normalisation, the box
+around a mask's pixels and the two ways of resampling a grid.
 
 *Cells* (:func:`resize_cells`): each value is the mean over a pixel's area, as in a raster
 or a map; shrinking averages whole areas (box filter), growing is bilinear between pixel
@@ -23,6 +23,15 @@ def minmax01(x, dtype=np.float64) -> np.ndarray:
     lo, hi = (float(a.min()), float(a.max())) if a.size else (0.0, 0.0)
     out = (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
     return out.astype(dtype, copy=False)
+
+
+def box_of(mask: np.ndarray) -> tuple[int, int, int, int] | None:
+    """(top, bottom, left, right), ends exclusive, of the rows and columns spanned by the set
+    pixels of a 2-D mask; None when none is set."""
+    rows, cols = np.flatnonzero(mask.any(1)), np.flatnonzero(mask.any(0))
+    if not rows.size:
+        return None
+    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
 def resize_cells(a: np.ndarray, height: int, width: int) -> np.ndarray:

@@ -22,6 +22,7 @@ from PIL import Image
 from terrasketch.app.gate import ModelGate
 from terrasketch.app.schemas import Terrain
 from terrasketch.app.uploads import UploadError, data_url_bytes, map_array, open_png
+from terrasketch.arrays import box_of
 from terrasketch.limits import MAX_CANVAS
 from terrasketch.pipeline import TerrainPipeline, TerrainResult
 
@@ -137,7 +138,7 @@ class Shown:
             old = self._made.get(base) if base else None
         box, held = None, h
         if old is not None and old.shape == h.shape:
-            box = _changed_box(np.abs(old - h) > self.TOLERANCE)
+            box = box_of(np.abs(old - h) > self.TOLERANCE) or (0, 0, 0, 0)
             if (box[1] - box[0]) * (box[3] - box[2]) <= self.MAX_BOX_SHARE * h.size:
                 held = old.copy()
                 held[box[0]:box[1], box[2]:box[3]] = h[box[0]:box[1], box[2]:box[3]]
@@ -154,14 +155,6 @@ class Shown:
         self.boxes += 1
         return JSONBytes(_heights_bytes(h[box[0]:box[1], box[2]:box[3]], h.shape, **extra, token=token,
                                         box=list(box)))
-
-
-def _changed_box(changed: np.ndarray) -> tuple[int, int, int, int]:
-    """(top, bottom, left, right) of the set pixels of ``changed``; all 0 when none."""
-    rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
-    if not rows.size:
-        return 0, 0, 0, 0
-    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
 
 
 class JSONBytes(Response):

@@ -36,6 +36,8 @@ import edt
 import numpy as np
 from scipy import ndimage
 
+from terrasketch.arrays import box_of
+
 #: Sigma of the band-midpoint blur as a fraction of sqrt(H*W) (4 px at 128 px).
 BLUR_FRACTION = 1 / 32
 
@@ -106,7 +108,7 @@ def _across_update(above: np.ndarray, changed: np.ndarray, old_d: np.ndarray,
     transform of a crop around them, grown until every one of them has its nearest pixel
     across nearer than the crop's cut edges (the map's own edges cut nothing)."""
     h, w = above.shape
-    r0, r1, c0, c1 = _box_of(changed)
+    r0, r1, c0, c1 = box_of(changed)
     if (r1 - r0) * (c1 - c0) > max_share * h * w:
         return None
     rows, cols = np.arange(h), np.arange(w)
@@ -122,7 +124,7 @@ def _across_update(above: np.ndarray, changed: np.ndarray, old_d: np.ndarray,
     todo = np.zeros((h, w), bool)
     todo[sr, sc] = (old_d[sr, sc].astype(np.float64) + SLACK) ** 2 >= dy[sr, None] ** 2 + dx[None, sc] ** 2
     todo |= changed
-    t0, t1, u0, u1 = _box_of(todo)
+    t0, t1, u0, u1 = box_of(todo)
     grow = int(math.ceil(float(old_d[todo].max()))) + 2
     while True:
         cr = slice(max(0, t0 - grow), min(h, t1 + grow))
@@ -223,12 +225,6 @@ def carve_reach(width: float) -> float:
     return CARVE_REACH * width
 
 
-def _box_of(changed: np.ndarray) -> tuple[int, int, int, int]:
-    """Rows and columns (start, stop) spanned by the set pixels of ``changed`` (at least one)."""
-    rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
-    return int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
-
-
 def _capped_update(changed: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap: float,
                    max_share: float = 0.5) -> np.ndarray | None:
     """The distance to ``mask`` clipped to ``cap``, from ``old_d`` (the same of the mask
@@ -240,7 +236,7 @@ def _capped_update(changed: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap
     nearer than ``cap`` to it is unchanged, and every changed one is farther), and a pixel
     within ``cap`` of a change has every stroke pixel nearer than ``cap`` inside the crop,
     which reaches ``cap`` further."""
-    r0, r1, c0, c1 = _box_of(changed)
+    r0, r1, c0, c1 = box_of(changed)
     r = int(math.ceil(cap))
     h, w = mask.shape
     cr, cc = slice(max(0, r0 - 2 * r), min(h, r1 + 2 * r)), slice(max(0, c0 - 2 * r), min(w, c1 + 2 * r))

@@ -20,12 +20,13 @@ import threading
 from collections import OrderedDict
 from pathlib import Path
 
+import edt
 import numpy as np
 from PIL import Image
 from scipy import ndimage
 from skimage.morphology import skeletonize
 
-from terrasketch.arrays import resize_cells
+from terrasketch.arrays import box_of, resize_cells
 from terrasketch.errors import TerrasketchError
 from terrasketch.limits import MAX_MAP_SIDE as MAX_SIDE
 from terrasketch.sketch.encoding import BAND, DEFAULT_BANDS, RIDGE, VALLEY, band_levels, decode_bands
@@ -210,14 +211,11 @@ def _rethin(stroke: np.ndarray, width: int, recent: list) -> tuple[np.ndarray, n
     the crop's cut edges nor the change's reach beyond them, and every pixel outside keeps
     its remembered value. The depth is taken over the whole crop, grown until it holds.
     Equal to thinning afresh on the tests' random edits (``test_rethinning_...``)."""
-    import edt
     best = None
     for mask, centre, out in recent:
-        changed = mask != stroke
-        rows, cols = np.flatnonzero(changed.any(1)), np.flatnonzero(changed.any(0))
-        if not rows.size:
+        box = box_of(mask != stroke)
+        if box is None:
             return centre, out
-        box = int(rows[0]), int(rows[-1]) + 1, int(cols[0]), int(cols[-1]) + 1
         area = (box[1] - box[0]) * (box[3] - box[2])
         if best is None or area < best[0]:
             best = area, box, mask, centre, out
