@@ -114,13 +114,13 @@ def _across_update(above: np.ndarray, changed: np.ndarray, old_d: np.ndarray,
     rows, cols = np.arange(h), np.arange(w)
     dy = np.maximum(np.maximum(r0 - rows, rows - (r1 - 1)), 0).astype(np.float64)
     dx = np.maximum(np.maximum(c0 - cols, cols - (c1 - 1)), 0).astype(np.float64)
-    # a pixel as far from the box as from its old nearest pixel across may have lost that one
-    # to the change: the float32 distances are compared with some slack (more pixels are
-    # redone, none is missed)
     # rows and columns with no pixel whose old distance reaches the box hold nothing to redo
     live_r = np.flatnonzero(dy <= old_d.max(1) + SLACK)
     live_c = np.flatnonzero(dx <= old_d.max(0) + SLACK)
     sr, sc = slice(live_r[0], live_r[-1] + 1), slice(live_c[0], live_c[-1] + 1)
+    # a pixel as far from the box as from its old nearest pixel across may have lost that one
+    # to the change: the float32 distances are compared with some slack (more pixels are
+    # redone, none is missed)
     todo = np.zeros((h, w), bool)
     todo[sr, sc] = (old_d[sr, sc].astype(np.float64) + SLACK) ** 2 >= dy[sr, None] ** 2 + dx[None, sc] ** 2
     todo |= changed
