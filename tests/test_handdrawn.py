@@ -145,7 +145,10 @@ def test_band_boundaries_are_redone_around_an_edit_to_the_whole_transform():
                 np.testing.assert_array_equal(got[c], d)
                 above, old = new >= c, b >= c
                 if c in before and (above != old).any():
-                    local += _across_update(above, above != old, before[c]) is not None
+                    redone = _across_update(above, above != old, before[c])
+                    if redone is not None:                 # at every size, not only through band_boundaries
+                        np.testing.assert_array_equal(redone, d)
+                        local += 1
             b = new
     assert local >= 20
     b = decode_bands(Samples().maps[0][..., BAND])

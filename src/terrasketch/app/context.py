@@ -128,7 +128,6 @@ class Shown:
         self.keep, self.max_bytes = keep, max_bytes
         self._made: OrderedDict[str, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()
-        self.boxes = 0       # answers that carried a box only
 
     def answer(self, result: TerrainResult, base: str | None = None, **extra) -> "JSONBytes":
         """The API's ``GenerateAnswer`` of ``result``: a new token, and the box that differs
@@ -152,7 +151,6 @@ class Shown:
                 self._made.popitem(last=False)
         if box is None:
             return JSONBytes(_heights_bytes(h, h.shape, **extra, token=token, box=None))
-        self.boxes += 1
         return JSONBytes(_heights_bytes(h[box[0]:box[1], box[2]:box[3]], h.shape, **extra, token=token,
                                         box=list(box)))
 

@@ -810,7 +810,7 @@ class EditCache:
                                lc.start - cc.start // f:lc.stop - cc.start // f]
         guide, base, bounds, dist, moved_guide = self._guide(soft, idx, prev, old_idx, stroke_box)
         if guide is not None:
-            changed |= True if moved_guide is None else moved_guide
+            changed |= moved_guide
         box2 = self._box(changed)
         h = prev.h
         if box2 is not None:   # stage 2 on a crop around what changed in its inputs
