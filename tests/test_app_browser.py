@@ -401,6 +401,20 @@ def test_undo_brings_back_the_units_and_caption_of_the_map(page):
     assert _units(page) == after and page.text_content("#real-info") == new_caption
 
 
+def test_clear_drops_the_caption_of_the_patch_and_undo_brings_it_back(page):
+    caption, units = page.text_content("#real-info"), _units(page)
+    assert caption.startswith("held-out test patch")
+    n = generation(page)
+    page.click("#clear")
+    wait_generation(page, n + 1)
+    assert page.text_content("#real-info") == "" and _units(page) == units
+    assert not map_pixels(page)[..., [0, 2]].any()
+    n = generation(page)
+    page.click("#undo")
+    wait_generation(page, n + 1)
+    assert page.text_content("#real-info") == caption
+
+
 def test_undo_stops_at_the_opening_map_and_the_buttons_say_so(page):
     assert page.is_disabled("#undo") and page.is_disabled("#redo")
     opening = map_pixels(page)

@@ -435,7 +435,9 @@ async function wireFiles() {
   $("hints-ok").onclick = () => { $("hints").hidden = true; localStorage.setItem("terrasketch.hints-seen", "1"); };
   $("undo").onclick = () => canvas.undo();
   $("redo").onclick = () => canvas.redo();
-  $("clear").onclick = () => { canvas.clear(); state.georef = null; };
+  // a cleared map is no longer the patch or DEM it came from: its place and caption go
+  // (after the undo checkpoint, so undo brings them back); the units stay the user's
+  $("clear").onclick = () => { canvas.clear(); state.georef = null; $("real-info").textContent = ""; };
   $("save-map").onclick = () => canvas.toBlob((b) => download(b, "map.png"));
   $("load-map").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
