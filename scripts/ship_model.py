@@ -1,11 +1,13 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
-                                 [--generator-from FOLDER]
+                                 [--generator-from FOLDER] [--far-end map|region]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
-that was kept; the card says where each part came from.
+that was kept; the card says where each part came from. ``--far-end`` sets the rule by which
+the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
+when it is not the one the generator was trained with; the card says so.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -23,6 +25,7 @@ from pathlib import Path
 
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
+from terrasketch.sketch.contour import FAR_ENDS
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
 
@@ -57,6 +60,8 @@ def main() -> None:
     ap.add_argument("--results", type=Path, help="an evaluation folder of the shipped model")
     ap.add_argument("--generator-from", type=Path,
                     help="a model folder whose stage 2 (generator/, gan_log.csv) is shipped with this run's stage 1")
+    ap.add_argument("--far-end", choices=FAR_ENDS,
+                    help="the guide's far-end rule at inference, when not the one stage 2 was trained with")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -85,6 +90,12 @@ def main() -> None:
         shutil.rmtree(dest / last_part)
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
+    trained_far_end = None
+    if a.far_end is not None:
+        g = json.loads((dest / last_part / "config.json").read_text())
+        trained_far_end = g["config"].get("far_end", "region")
+        g["config"]["far_end"] = a.far_end
+        (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
     # record the dataset by its name, never by this machine's path to it
     for meta in dest.rglob("*.json"):
         text = meta.read_text().replace(json.dumps(str(store.root))[1:-1], cfg["dataset"])
@@ -111,6 +122,9 @@ def main() -> None:
                      else f"`{a.generator_from}`")
             from_ += (f"; kept from {where} (`--generator-from`): trained on the decodes of that "
                       "model's stage 1, not of this one; its log rows are that run's")
+        if s == last and trained_far_end not in (None, a.far_end):
+            from_ += (f"; its guide's far end is `{a.far_end}` at inference, where it was trained with "
+                      f"`{trained_far_end}` (`--far-end`; measured in `docs/results.md`)")
         return f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h{pick}{from_} ({_section(cfg, s)})"
     stages = "\n".join(stage_line(s) for s in kind.stages)
     val_note = (f"the first {cfg['val_batches']} batches of 16 val patches" if cfg["val_batches"] * 16 < m["counts"]["val"]
@@ -119,6 +133,8 @@ def main() -> None:
         val_note += "; a stage taken from another run: as that run logged it"
     keep_step = (f"  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the {last} line above"
                  if other is not None else "")
+    if a.far_end is not None:
+        keep_step += f" --far-end {a.far_end}"
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.

@@ -56,6 +56,34 @@ def test_contour_fraction_matches_its_definition(real):
         np.testing.assert_allclose(f[region], lo / np.maximum(lo + hi, 1e-9), atol=1e-6)
 
 
+@pytest.mark.parametrize("far_end", ["map", "region"])
+def test_the_top_and_bottom_bands_reach_their_edge_at_the_far_end(real, far_end):
+    # the top band: d_lo over the distance from the band below to the far end, the farthest
+    # top-band pixel in the whole map ("map") or in the pixel's own region ("region");
+    # the bottom band the same way down
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    f = contour_fraction(b, 4, far_end=far_end)
+    for band, other in ((3, b < 3), (0, b > 0)):
+        region = b == band
+        d = distance_to(other)
+        labels, n = ndimage.label(region)
+        far = (np.full(n + 1, d[region].max()) if far_end == "map"
+               else ndimage.maximum(d, labels, np.arange(n + 1)))
+        t = d[region] / far[labels[region]]
+        np.testing.assert_allclose(f[region], t if band == 3 else 1 - t, atol=1e-6)
+    # a wide hill and a one-pixel island of the top band: under "map" the island barely rises
+    # into it, under "region" it peaks at the band's top as the hill does
+    plain = np.zeros((64, 64), np.int8)
+    plain[8:40, 8:40] = 3
+    plain[55, 55] = 3
+    f = contour_fraction(plain, 4, far_end=far_end)
+    assert f[8:40, 8:40].max() == pytest.approx(1.0)
+    assert f[55, 55] == (pytest.approx(1.0) if far_end == "region" else pytest.approx(1 / 16))
+    with pytest.raises(ValueError, match="far_end"):
+        contour_fraction(plain, 4, far_end="nowhere")
+
+
 def test_distance_transforms_are_reused_only_where_their_masks_are_unchanged(real):
     topo, _ = real
     b = decode_bands(topo[..., BAND])

@@ -294,6 +294,29 @@ def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_p
 def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_pipeline):
     """The live editor's path (an edit cache): stroke, erase, band and edge edits of real
     maps give what a full regeneration gives, to float rounding, made from regions."""
+    _edits_give_the_whole_terrain(shipped_pipeline)
+
+
+def test_edits_give_the_whole_terrain_with_the_other_far_end_too(shipped_pipeline, tmp_path):
+    """The same with the guide's top and bottom bands reaching their edge by the rule the
+    shipped generator does not use (``far_end``): under "map" an edit can move every pixel
+    of those bands, and the cache must find them all."""
+    import json
+    import shutil
+
+    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
+    other = {"map": "region", "region": "map"}[shipped_pipeline.runtime.far_end]
+    folder = tmp_path / "model"
+    shutil.copytree(shipped_model_dir(), folder)
+    meta = json.loads((folder / "generator" / "config.json").read_text())
+    meta["config"]["far_end"] = other
+    (folder / "generator" / "config.json").write_text(json.dumps(meta))
+    pipe = TerrainPipeline.from_pretrained(folder)
+    assert pipe.runtime.far_end == other
+    _edits_give_the_whole_terrain(pipe)
+
+
+def _edits_give_the_whole_terrain(shipped_pipeline):
     from terrasketch.app.context import Samples
     from terrasketch.sketch.drawing import resize_map
     cache = shipped_pipeline.edit_cache()

@@ -93,6 +93,10 @@ class SpatialGANStage(StageConfig):
     carve_width: float = 0.0
     #: sigma (px) of the smoothing of the strokes' distances in that surface (0: none)
     carve_smooth: float = 0.0
+    #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
+    #: pixel in the whole map) or "region" (each connected region's own, as every run before
+    #: the option; ``contour.contour_fraction``)
+    far_end: str = "region"
     d_width: float = 0.25
     lr: float = 2e-4
     beta1: float = 0.5
@@ -134,14 +138,15 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
 
 
 def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | None = None,
-              smooth: float = 0.0) -> torch.Tensor:
+              smooth: float = 0.0, far_end: str = "region") -> torch.Tensor:
     """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
     decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
-    px wide, their distances smoothed by ``smooth``) and the carving's weight. ``idx``: the
-    decoded bands, when already known."""
+    px wide, their distances smoothed by ``smooth``; the top and bottom bands reaching their
+    edge at ``far_end``) and the carving's weight. ``idx``: the decoded bands, when already
+    known."""
     idx = (band_argmax(soft, bands) if idx is None else idx).cpu().numpy()
     strokes = (soft[:, bands:] > 0.5).cpu().numpy()
-    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands), s[0], s[1], width, with_weight=True,
+    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands, far_end=far_end), s[0], s[1], width, with_weight=True,
                                            smooth=smooth))
                     for b, s in zip(idx, strokes)])
     return torch.from_numpy(out).to(soft.device, soft.dtype)
@@ -201,7 +206,7 @@ class SpatialKind(Kind):
                                               width=c.gan.width, levels=c.gan.levels,
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                               carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
-                                              noise_channels=c.gan.noise_channels,
+                                              far_end=c.gan.far_end, noise_channels=c.gan.noise_channels,
                                               upsample=c.gan.upsample))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
@@ -300,7 +305,7 @@ class SpatialKind(Kind):
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
-        return soft, fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth)
+        return soft, fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth, far_end=self.cfg.gan.far_end)
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
         """One epoch of stage 2 on the frozen VAE's decoded maps (cvae_gan_step), the EMA generator
@@ -350,7 +355,7 @@ class SpatialKind(Kind):
             gen = None
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
-                frac = fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth)
+                frac = fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth, far_end=self.cfg.gan.far_end)
                 z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels),
                                 *latent_shape(soft.shape[-2:], self.cfg.gan.z_factor), device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
@@ -482,6 +487,7 @@ class SpatialRuntime(Runtime):
         self.v_packed = self.v_channels // (self.pack * self.pack)
         self.carve = carve_sigma(self.generator.config.carve_width, self.size)
         self.carve_smooth = self.generator.config.carve_smooth
+        self.far_end = self.generator.config.far_end
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -516,7 +522,7 @@ class SpatialRuntime(Runtime):
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
-            fraction = fractions(soft, self.bands, self.carve, idx, self.carve_smooth)
+            fraction = fractions(soft, self.bands, self.carve, idx, self.carve_smooth, self.far_end)
         band = idx[:, None].to(soft.dtype) if band is None else band
         h = self.generator(soft, fraction, v, band)[:, 0]
         recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
@@ -549,7 +555,7 @@ class SpatialRuntime(Runtime):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         idx = band_argmax(soft, self.bands)
-        frac = (fractions(soft, self.bands, self.carve, idx, self.carve_smooth)
+        frac = (fractions(soft, self.bands, self.carve, idx, self.carve_smooth, self.far_end)
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
@@ -739,7 +745,7 @@ class EditCache:
             # capped there, a stroke's edit redoes them around the stroke only
             dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
                                     smooth=rt.carve_smooth, cap=carve_reach(rt.carve) + 1.0)
-            base = contour_fraction(bands, rt.bands, bounds)
+            base = contour_fraction(bands, rt.bands, bounds, rt.far_end)
             guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
             guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
             changed = None if prev is None else (guide != prev.guide).any(1)[0]

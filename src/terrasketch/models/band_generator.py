@@ -53,6 +53,7 @@ from torch import nn
 
 from terrasketch.models._config import require
 from terrasketch.models.fuse import conv_of_concat
+from terrasketch.sketch.contour import FAR_ENDS
 
 #: ``t`` is clamped to this margin before the logit, so the residual can still move it.
 FRACTION_MARGIN = 0.02
@@ -78,6 +79,10 @@ class BandGeneratorConfig:
     #: sigma (px) of the Gaussian smoothing of the strokes' distance fields in that surface
     #: (0: none, as every folder before it; ``contour.stroke_distances``)
     carve_smooth: float = 0.0
+    #: where the top and bottom bands of that surface reach their edge
+    #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
+    #: "region" (each connected region's own; every folder before the option)
+    far_end: str = "region"
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
     #: how decoder levels upsample before their 3x3 conv: "nearest" (every folder so far) or
@@ -89,6 +94,7 @@ class BandGeneratorConfig:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
+        require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,
                 f"upsample must be one of {', '.join(UPSAMPLING)}, not {self.upsample!r}")

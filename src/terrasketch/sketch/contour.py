@@ -4,8 +4,14 @@
   edge) .. 1 (its upper edge), by distances to the bands around it: a pixel of band ``k``
   gets ``d_lo / (d_lo + d_hi)``, with ``d_lo`` / ``d_hi`` its Euclidean distances to the
   nearest pixel of a lower / higher band.  Where no higher band exists anywhere (the top
-  band), ``d_hi`` is replaced by the distance still to go to the farthest pixel of that
-  band region from a lower band (so peaks reach the band's top); likewise at the bottom.
+  band), ``d_hi`` is replaced by the distance still to go to a far end (``far_end``):
+  ``"region"`` (the default, and the classical rows' rule), each connected region's own
+  farthest pixel from a lower band, so every region, however small, peaks at the band's top;
+  ``"map"``, the top band's farthest pixel anywhere in the map, so the whole top band rises
+  at one rate and only its widest region reaches the band's top. Likewise at the bottom. On
+  real terrain a small island of the top band barely crosses into it: as contour
+  interpolation, ``"map"`` scores RMSE 15.67 / 15.46 / 15.20 against 16.32 / 16.14 / 15.77
+  for ``"region"`` on the default dataset's train / val / test splits (``docs/results.md``).
   A map of one band gets 0.5 everywhere.
 * :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
   interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
@@ -74,9 +80,15 @@ def distance_to(mask: np.ndarray) -> np.ndarray:
     return edt.edt(np.ascontiguousarray(~mask), black_border=False, parallel=_threads(mask.size))
 
 
-def _to_far_end(d: np.ndarray, region: np.ndarray) -> np.ndarray:
-    """For each pixel of ``region``, the distance still to go to its connected component's
-    largest ``d`` (the far end of the band region)."""
+#: The far ends of the top and bottom bands (:func:`contour_fraction`).
+FAR_ENDS = ("map", "region")
+
+
+def _to_far_end(d: np.ndarray, region: np.ndarray, far_end: str) -> np.ndarray:
+    """For each pixel of ``region``, the distance still to go to the largest ``d`` of the
+    whole region (``"map"``) or of its connected component (``"region"``): the far end."""
+    if far_end == "map":
+        return np.maximum(d[region].max() - d, 0.0)
     labels, n = ndimage.label(region)
     top = np.zeros(n + 1, np.float64)              # each component's largest d (0: outside)
     np.maximum.at(top, labels[region], d[region])
@@ -181,12 +193,17 @@ def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
     return _boundaries(b, _present(b), reuse, old)
 
 
-def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None) -> np.ndarray:
+def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
+                     far_end: str = "region") -> np.ndarray:
     """Each pixel's position 0..1 inside its band (see the module docstring), float32.
 
     One distance transform per boundary between present bands gives both sides' distances:
     band ``c``'s distance to the bands below it, and the band below's distance up to it.
-    ``boundaries``: :func:`band_boundaries` of these bands, when already made."""
+    ``boundaries``: :func:`band_boundaries` of these bands, when already made. ``far_end``:
+    where the top and bottom bands reach their edge, ``"map"`` or ``"region"`` (module
+    docstring)."""
+    if far_end not in FAR_ENDS:
+        raise ValueError(f"far_end must be one of {FAR_ENDS}, not {far_end!r}")
     b = fill_unset(np.asarray(bands))
     present = _present(b)
     out = np.full(b.shape, 0.5, np.float32)
@@ -201,8 +218,8 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None) 
         np.copyto(lo, d, where=b == c)
         np.copyto(hi, d, where=b == below)
     bottom, top = b == present[0], b == present[-1]
-    np.copyto(lo, _to_far_end(hi, bottom), where=bottom)   # no lower band: down to the far end
-    np.copyto(hi, _to_far_end(lo, top), where=top)         # no higher band: up to the far end
+    np.copyto(lo, _to_far_end(hi, bottom, far_end), where=bottom)   # no lower band: down to the far end
+    np.copyto(hi, _to_far_end(lo, top, far_end), where=top)         # no higher band: up to the far end
     tot = lo + hi
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
