@@ -1,0 +1,91 @@
+"""Where the top and bottom bands of the guide end (``far_end``, docs/results.md): the two rules
+of ``contour.contour_fraction`` scored as contour interpolation, and a model's terrain under
+each.
+
+    python scripts/far_end_probe.py [--model DIR] [--splits train val test] [--picture docs/img/far_end.png]
+
+* For each split of the default dataset: the RMSE (0..255, mean over patches, each surface
+  min-max normalised as the evaluation does) of contour interpolation with each pixel's
+  top or bottom band reaching its edge at its own region's far end (``"region"``) or at the
+  band's farthest pixel in the whole map (``"map"``).
+* ``--picture``: validation maps, their real terrain and the model's terrain with its
+  guide built by each rule at inference (the model's own rule is marked), and a drawn peak
+  with small islands of every band, hillshaded.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from terrasketch.arrays import minmax01
+from terrasketch.data.store import DatasetStore
+from terrasketch.pipeline import TerrainPipeline
+from terrasketch.render import grid, hillshade, save_png
+from terrasketch.sketch.contour import FAR_ENDS, contour_fraction, fill_unset
+from terrasketch.sketch.encoding import BAND, decode_bands, encode_map
+from terrasketch.train.loop import resolve_dataset
+
+#: validation patches shown in the picture
+SHOWN = (3, 50, 120, 200)
+
+
+def contour_rmse(store: DatasetStore, split: str, far_end: str) -> float:
+    errors = []
+    for rec in store.records(split):
+        topo, elev = store.pair(rec)
+        b = fill_unset(decode_bands(topo[..., BAND]))
+        h = minmax01((b + contour_fraction(b, 4, far_end=far_end)) / 4.0)
+        errors.append(float(np.sqrt(np.mean((h - minmax01(elev)) ** 2))) * 255)
+    return float(np.mean(errors))
+
+
+def drawn_peak(n: int = 128) -> np.ndarray:
+    """Rings of the four bands, with small islands of the upper three beside them."""
+    yy, xx = np.mgrid[:n, :n]
+    r = np.hypot(xx - n / 2, yy - n / 2)
+    b = np.zeros((n, n), np.int8)
+    for k, radius in ((1, 56), (2, 36), (3, 15)):
+        b[r < radius] = k
+    for k, (x, y, radius) in ((1, (14, 14, 4)), (2, (100, 30, 5)), (3, (80, 72, 2.5)), (3, (48, 84, 1.2))):
+        b[np.hypot(xx - x, yy - y) < radius] = k
+    none = np.zeros((n, n), bool)
+    return encode_map(b, none, none)
+
+
+def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path) -> None:
+    own = pipe.runtime.far_end
+    cells, labels = [], []
+    maps = [store.pair(store.records("val")[i]) for i in SHOWN] + [(drawn_peak(), None)]
+    names = [f"val {i}" for i in SHOWN] + ["drawn peak"]
+    for (topo, elev), name in zip(maps, names):
+        cells += [topo, hillshade(minmax01(elev)) if elev is not None else np.zeros_like(topo)]
+        labels += [name, "real" if elev is not None else ""]
+        for rule in FAR_ENDS:
+            pipe.runtime.far_end = rule
+            cells.append(hillshade(pipe.generate(topo).height))
+            labels.append(f'"{rule}"' + (" (its own)" if rule == own else ""))
+    pipe.runtime.far_end = own
+    save_png(path, grid(cells, 2 + len(FAR_ENDS), labels))
+    print(f"wrote {path}")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", default=None, help="model folder (default: the shipped model)")
+    ap.add_argument("--splits", nargs="*", default=["train", "val", "test"])
+    ap.add_argument("--picture", type=Path, default=None)
+    a = ap.parse_args()
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    store = DatasetStore(resolve_dataset("default", pipe.size))
+    for split in a.splits:
+        scores = "   ".join(f'"{rule}" {contour_rmse(store, split, rule):.2f}' for rule in FAR_ENDS)
+        print(f"contour interpolation, {split} ({len(store.records(split))} patches): RMSE {scores}")
+    if a.picture is not None:
+        picture(pipe, store, a.picture)
+
+
+if __name__ == "__main__":
+    main()
