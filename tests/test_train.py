@@ -176,7 +176,7 @@ def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
 
     from terrasketch.kinds import get_kind
     from terrasketch.train.loop import selected_epoch
-    run_dir, _ = tiny_spatial
+    run_dir, pipe = tiny_spatial
     rows = list(csv.DictReader(open(run_dir / "gan_log.csv")))
     best = int(np.argmin([float(r["val_l1"]) for r in rows])) + 1
     info = json.loads((run_dir / "model" / "pipeline.json").read_text())
@@ -184,6 +184,9 @@ def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
     kind = get_kind("spatial")
     assert selected_epoch(kind, "gan", [{"val_l1": 0.3}, {"val_l1": 0.1}, {"val_l1": 0.2}]) == 2
     assert selected_epoch(kind, "vae", [{"val_total": 3}, {"val_total": 4}]) == 2   # not selected: last
+    # the guide's far-end rule it was trained with travels in its folder (tiny-spatial: "map")
+    assert json.loads((run_dir / "model" / "generator" / "config.json").read_text())["config"]["far_end"] == "map"
+    assert pipe.runtime.far_end == "map"
     exported = load_file(run_dir / "model" / "generator" / "model.safetensors")
     last = load_state(run_dir)["models"]["g_ema"]
     same = all(torch.equal(exported[k], last[k]) for k in exported)
