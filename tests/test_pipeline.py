@@ -255,6 +255,20 @@ def test_rethinning_around_an_edit_equals_thinning_afresh():
     np.testing.assert_array_equal(drawing._thin(everywhere, 2), afresh(everywhere, 2))
 
 
+def _shipped_with(tmp_path, **generator):
+    """The shipped model from a copy of its folder with these generator config values."""
+    import json
+    import shutil
+
+    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
+    folder = tmp_path / "model"
+    shutil.copytree(shipped_model_dir(), folder)
+    meta = json.loads((folder / "generator" / "config.json").read_text())
+    meta["config"].update(generator)
+    (folder / "generator" / "config.json").write_text(json.dumps(meta))
+    return TerrainPipeline.from_pretrained(folder)
+
+
 @pytest.mark.parametrize("smooth", [0.0, 1.0])
 def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
@@ -262,17 +276,8 @@ def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_p
     new one. Exact, with the strokes' distances exact (as shipped) or smoothed (carve_smooth).
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
-    import json
-    import shutil
-
-    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
     from terrasketch.sketch.encoding import BAND, encode_map
-    folder = tmp_path / "model"
-    shutil.copytree(shipped_model_dir(), folder)
-    meta = json.loads((folder / "generator" / "config.json").read_text())
-    meta["config"]["carve_smooth"] = smooth
-    (folder / "generator" / "config.json").write_text(json.dumps(meta))
-    pipe = TerrainPipeline.from_pretrained(folder)
+    pipe = _shipped_with(tmp_path, carve_smooth=smooth)
     assert pipe.runtime.carve_smooth == smooth
     cache = pipe.edit_cache()
     n = 256
@@ -301,17 +306,8 @@ def test_edits_give_the_whole_terrain_with_the_other_far_end_too(shipped_pipelin
     """The same with the guide's top and bottom bands reaching their edge by the rule the
     shipped generator does not use (``far_end``): under "map" an edit can move every pixel
     of those bands, and the cache must find them all."""
-    import json
-    import shutil
-
-    from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
     other = {"map": "region", "region": "map"}[shipped_pipeline.runtime.far_end]
-    folder = tmp_path / "model"
-    shutil.copytree(shipped_model_dir(), folder)
-    meta = json.loads((folder / "generator" / "config.json").read_text())
-    meta["config"]["far_end"] = other
-    (folder / "generator" / "config.json").write_text(json.dumps(meta))
-    pipe = TerrainPipeline.from_pretrained(folder)
+    pipe = _shipped_with(tmp_path, far_end=other)
     assert pipe.runtime.far_end == other
     _edits_give_the_whole_terrain(pipe)
 
