@@ -24,7 +24,7 @@ from terrasketch.arrays import minmax01
 from terrasketch.data.store import DatasetStore
 from terrasketch.pipeline import TerrainPipeline
 from terrasketch.render import grid, hillshade, save_png
-from terrasketch.sketch.contour import FAR_ENDS, contour_fraction, fill_unset
+from terrasketch.sketch.contour import FAR_ENDS, contour_surface
 from terrasketch.sketch.encoding import BAND, decode_bands, encode_map
 from terrasketch.train.loop import resolve_dataset
 
@@ -36,8 +36,7 @@ def contour_rmse(store: DatasetStore, split: str, far_end: str) -> float:
     errors = []
     for rec in store.records(split):
         topo, elev = store.pair(rec)
-        b = fill_unset(decode_bands(topo[..., BAND]))
-        h = minmax01((b + contour_fraction(b, 4, far_end=far_end)) / 4.0)
+        h = minmax01(contour_surface(decode_bands(topo[..., BAND]), 4, far_end))
         errors.append(float(np.sqrt(np.mean((h - minmax01(elev)) ** 2))) * 255)
     return float(np.mean(errors))
 

@@ -330,10 +330,11 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
     return (t.astype(np.float32), weight) if with_weight else t.astype(np.float32)
 
 
-def contour_surface(bands: np.ndarray, k: int) -> np.ndarray:
-    """Contour interpolation of a band-index map: heights 0..1, float32."""
+def contour_surface(bands: np.ndarray, k: int, far_end: str = "region") -> np.ndarray:
+    """Contour interpolation of a band-index map: heights 0..1, float32 (``far_end``: see
+    :func:`contour_fraction`)."""
     b = fill_unset(np.asarray(bands))
-    return ((b + contour_fraction(b, k)) / k).astype(np.float32)
+    return ((b + contour_fraction(b, k, far_end=far_end)) / k).astype(np.float32)
 
 
 def carved_surface(bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
