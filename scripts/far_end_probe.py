@@ -16,6 +16,7 @@ each.
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -55,7 +56,8 @@ def drawn_peak(n: int = 128) -> np.ndarray:
 
 
 def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path) -> None:
-    own = pipe.runtime.far_end
+    own_rule = pipe.runtime.guide
+    own = own_rule.far_end
     cells, labels = [], []
     maps = [store.pair(store.records("val")[i]) for i in SHOWN] + [(drawn_peak(), None)]
     names = [f"val {i}" for i in SHOWN] + ["drawn peak"]
@@ -63,10 +65,10 @@ def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path) -> None:
         cells += [topo, hillshade(minmax01(elev)) if elev is not None else np.zeros_like(topo)]
         labels += [name, "real" if elev is not None else ""]
         for rule in FAR_ENDS:
-            pipe.runtime.far_end = rule
+            pipe.runtime.guide = replace(own_rule, far_end=rule)
             cells.append(hillshade(pipe.generate(topo).height))
             labels.append(f'"{rule}"' + (" (its own)" if rule == own else ""))
-    pipe.runtime.far_end = own
+    pipe.runtime.guide = own_rule
     save_png(path, grid(cells, 2 + len(FAR_ENDS), labels))
     print(f"wrote {path}")
 

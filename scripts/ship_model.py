@@ -1,13 +1,15 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
-                                 [--generator-from FOLDER] [--far-end map|region]
+                                 [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
 that was kept; the card says where each part came from. ``--far-end`` sets the rule by which
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
-when it is not the one the generator was trained with; the card says so.
+when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
+band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
+0: not at all); the card says so.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -62,6 +64,8 @@ def main() -> None:
                     help="a model folder whose stage 2 (generator/, gan_log.csv) is shipped with this run's stage 1")
     ap.add_argument("--far-end", choices=FAR_ENDS,
                     help="the guide's far-end rule at inference, when not the one stage 2 was trained with")
+    ap.add_argument("--ground-reach", type=float, metavar="PX",
+                    help="the guide's ground reach at inference (px; 0: off), when not the one stage 2 was trained with")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -90,12 +94,17 @@ def main() -> None:
         shutil.rmtree(dest / last_part)
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
-    trained_far_end = None
-    if a.far_end is not None:
-        g = json.loads((dest / last_part / "config.json").read_text())
-        trained_far_end = g["config"].get("far_end", "region")
-        g["config"]["far_end"] = a.far_end
-        (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
+    # the guide's settings changed at ship time: {key: (trained, shipped, option)}
+    asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach")}
+    changed = {}
+    g = json.loads((dest / last_part / "config.json").read_text())
+    for key, (value, default, option) in asked.items():
+        if value is not None:
+            trained = g["config"].get(key, default)
+            g["config"][key] = value
+            if trained != value:
+                changed[key] = (trained, value, option)
+    (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
     # record the dataset by its name, never by this machine's path to it
     for meta in dest.rglob("*.json"):
         text = meta.read_text().replace(json.dumps(str(store.root))[1:-1], cfg["dataset"])
@@ -122,9 +131,10 @@ def main() -> None:
                      else f"`{a.generator_from}`")
             from_ += (f"; kept from {where} (`--generator-from`): trained on the decodes of that "
                       "model's stage 1, not of this one; its log rows are that run's")
-        if s == last and trained_far_end not in (None, a.far_end):
-            from_ += (f"; its guide's far end is `{a.far_end}` at inference, where it was trained with "
-                      f"`{trained_far_end}` (`--far-end`; measured in `docs/results.md`)")
+        if s == last:
+            for key, (trained, value, option) in changed.items():
+                from_ += (f"; its guide's `{key}` is `{value}` at inference, where it was trained with "
+                          f"`{trained}` (`{option}`; measured in `docs/results.md`)")
         return f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h{pick}{from_} ({_section(cfg, s)})"
     stages = "\n".join(stage_line(s) for s in kind.stages)
     val_note = (f"the first {cfg['val_batches']} batches of 16 val patches" if cfg["val_batches"] * 16 < m["counts"]["val"]
@@ -133,8 +143,9 @@ def main() -> None:
         val_note += "; a stage taken from another run: as that run logged it"
     keep_step = (f"  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the {last} line above"
                  if other is not None else "")
-    if a.far_end is not None:
-        keep_step += f" --far-end {a.far_end}"
+    for key, (value, _, option) in asked.items():
+        if value is not None:
+            keep_step += f" {option} {value:g}" if isinstance(value, float) else f" {option} {value}"
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.

@@ -19,6 +19,7 @@ also each model with its guide's stroke distances smoothed by that sigma (the ge
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 import math
 from pathlib import Path
 
@@ -74,9 +75,10 @@ def main() -> None:
     for folder in a.model:
         pipe = TerrainPipeline.from_pretrained(folder)
         name = "shipped" if folder is None else (folder.parent.name if folder.name == "model" else folder.name)
-        own = pipe.runtime.carve_smooth
+        own_rule = pipe.runtime.guide
+        own = own_rule.smooth
         for smooth in [own, *[s for s in a.smooth if s != own]]:
-            pipe.runtime.carve_smooth = smooth
+            pipe.runtime.guide = replace(own_rule, smooth=smooth)
             row = [f"{name}, carve_smooth {smooth:g}" + (" (its folder's)" if smooth == own else "")]
             for kind in "rv":
                 for angle in ANGLES:
@@ -88,7 +90,7 @@ def main() -> None:
                         tiles.append(np.asarray(Image.fromarray(shade).resize((192, 192), Image.NEAREST)))
                         labels.append(f"{name}, S {smooth:g}, valley {angle} deg")
             rows.append(row)
-        pipe.runtime.carve_smooth = own
+        pipe.runtime.guide = own_rule
     head = ["model"] + [f"{k} {g}°" for k in ("ridge", "valley") for g in ANGLES]
     print("| " + " | ".join(head) + " |")
     print("|" + "---|" * len(head))

@@ -12,6 +12,8 @@ from terrasketch.evaluate.metrics import minmax01
 from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.contour import (
     CARVE_REACH,
+    GROUND_CAP,
+    band_edge_distance,
     band_blur_surface,
     band_boundaries,
     carve_reach,
@@ -20,7 +22,9 @@ from terrasketch.sketch.contour import (
     contour_fraction,
     contour_surface,
     distance_to,
+    ground_fraction,
     stroke_distances,
+    stroke_ground,
 )
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, band_index, decode_bands
 
@@ -207,6 +211,55 @@ def test_carving_lowers_valleys_and_raises_ridges():
     c, w = carve_strokes(np.full((32, 64), 0.5, np.float32), np.zeros_like(wide), wide, 2.0, with_weight=True)
     far = np.arange(64) - 5 >= CARVE_REACH * 2.0
     assert (w[:, far] == 0).all() and (c[:, far] == 0.5).all() and (w[:, ~far] > 0).all()
+
+
+def test_the_ground_falls_from_the_ridges_to_the_valleys_within_its_cap():
+    n = 160
+    r, v = np.zeros((n, n), bool), np.zeros((n, n), bool)
+    r[:, 20] = True
+    v[:, 50] = True
+    s = stroke_ground(stroke_distances(r, v), (n, n))
+    assert s.dtype == np.float32
+    assert (s[:, 20] == 1).all() and (s[:, 50] == 0).all()
+    row = s[0]
+    assert np.all(np.diff(row[20:51]) < 0)                         # down from the ridge to the valley
+    assert row[35] == pytest.approx(0.5)                           # half-way: half-way up
+    assert row[50 + 10] == pytest.approx(10 / (10 + 40))           # past the valley both distances count
+    assert np.allclose(row[50 + int(GROUND_CAP) + 20:], 0.5)       # both capped: level ground
+    # a lone valley: the ground rises from it to 0.5 at the cap; a lone ridge falls to it
+    lone = stroke_ground(stroke_distances(np.zeros_like(v), v), (n, n))[0]
+    assert lone[50] == 0 and lone[50 + 20] == pytest.approx(20 / 60) and lone[50 + 45] == pytest.approx(0.5)
+    none = stroke_ground(stroke_distances(np.zeros_like(v), np.zeros_like(v)), (n, n))
+    assert (none == 0.5).all()
+    # a pixel drawn as both (decoded maps can have it) is half-way, not undefined
+    both = stroke_ground(stroke_distances(r, r), (n, n))
+    assert np.isfinite(both).all() and (both[:, 20] == 0.5).all()
+
+
+def test_the_ground_takes_over_from_the_bands_only_away_from_their_edges(real):
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    r, v = topo[..., RIDGE] > 0, topo[..., VALLEY] > 0
+    bounds, dist = band_boundaries(b), stroke_distances(r, v)
+    t = contour_fraction(b, 4, bounds)
+    g = ground_fraction(t, bounds, dist, 6.0)
+    edge = band_edge_distance(bounds)
+    # the distance to the nearest other band, against its definition (a pixel's own band out)
+    want = np.full(b.shape, np.inf)
+    for k in np.unique(b):
+        want = np.where(b == k, np.minimum(want, distance_to(b != k)), want)
+    assert np.allclose(edge, want)
+    s = stroke_ground(dist, b.shape)
+    lam = np.minimum(edge / 6.0, 1.0)
+    assert np.allclose(g, (1 - lam) * t + lam * s, atol=1e-6)
+    assert (edge >= 6).any() and np.allclose(g[edge >= 6], s[edge >= 6])     # far from edges: the ground
+    near = edge <= 1                                                           # at an edge: mostly the bands
+    assert np.abs(g - t)[near].max() <= np.abs(s - t)[near].max() / 6 + 1e-6
+    # a map of one band: the strokes' ground everywhere
+    one = np.ones_like(b)
+    ob = band_boundaries(one)
+    assert band_edge_distance(ob) is None
+    assert np.array_equal(ground_fraction(contour_fraction(one, 4, ob), ob, dist, 6.0), s)
 
 
 def test_smoothed_stroke_distances_take_the_staircase_out_of_a_slanted_stroke():

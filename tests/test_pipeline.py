@@ -269,16 +269,17 @@ def _shipped_with(tmp_path, **generator):
     return TerrainPipeline.from_pretrained(folder)
 
 
-@pytest.mark.parametrize("smooth", [0.0, 1.0])
-def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, tmp_path):
+@pytest.mark.parametrize("smooth, ground", [(0.0, 0.0), (1.0, 0.0), (0.0, 80.0), (1.0, 80.0)])
+def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, ground, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
-    then reuses the contour part of the guide and burns the strokes in again only around the
-    new one. Exact, with the strokes' distances exact (as shipped) or smoothed (carve_smooth).
+    then reuses the contour part of the guide and makes the rest again only around the new
+    stroke. Exact, with the strokes' distances exact or smoothed (carve_smooth), and with the
+    ground between the strokes off or on (ground_reach: on a plain field it is all ground).
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     from terrasketch.sketch.encoding import BAND, encode_map
-    pipe = _shipped_with(tmp_path, carve_smooth=smooth)
-    assert pipe.runtime.carve_smooth == smooth
+    pipe = _shipped_with(tmp_path, carve_smooth=smooth, ground_reach=ground)
+    assert pipe.runtime.guide.smooth == smooth and pipe.runtime.guide.ground_reach == ground
     cache = pipe.edit_cache()
     n = 256
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)
@@ -306,9 +307,19 @@ def test_edits_give_the_whole_terrain_with_the_other_far_end_too(shipped_pipelin
     """The same with the guide's top and bottom bands reaching their edge by the rule the
     shipped generator does not use (``far_end``): under "map" an edit can move every pixel
     of those bands, and the cache must find them all."""
-    other = {"map": "region", "region": "map"}[shipped_pipeline.runtime.far_end]
+    other = {"map": "region", "region": "map"}[shipped_pipeline.runtime.guide.far_end]
     pipe = _shipped_with(tmp_path, far_end=other)
-    assert pipe.runtime.far_end == other
+    assert pipe.runtime.guide.far_end == other
+    _edits_give_the_whole_terrain(pipe)
+
+
+def test_edits_give_the_whole_terrain_with_the_strokes_ground_switched(shipped_pipeline, tmp_path):
+    """The same with the ground between the strokes switched from the shipped setting
+    (``ground_reach``): with it, a stroke moves the guide as far as the ground's cap, and a
+    band edit as far as its reach."""
+    other = 0.0 if shipped_pipeline.runtime.guide.ground_reach else 80.0
+    pipe = _shipped_with(tmp_path, ground_reach=other)
+    assert pipe.runtime.guide.ground_reach == other
     _edits_give_the_whole_terrain(pipe)
 
 

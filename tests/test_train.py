@@ -184,9 +184,11 @@ def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
     kind = get_kind("spatial")
     assert selected_epoch(kind, "gan", [{"val_l1": 0.3}, {"val_l1": 0.1}, {"val_l1": 0.2}]) == 2
     assert selected_epoch(kind, "vae", [{"val_total": 3}, {"val_total": 4}]) == 2   # not selected: last
-    # the guide's far-end rule it was trained with travels in its folder (tiny-spatial: "map")
-    assert json.loads((run_dir / "model" / "generator" / "config.json").read_text())["config"]["far_end"] == "map"
-    assert pipe.runtime.far_end == "map"
+    # the guide's rule it was trained with travels in its folder (tiny-spatial: "map", a ground)
+    trained = json.loads((run_dir / "model" / "generator" / "config.json").read_text())["config"]
+    assert (trained["far_end"], trained["ground_reach"], trained["ground_cap"]) == ("map", 16.0, 12.0)
+    g = pipe.runtime.guide
+    assert (g.far_end, g.ground_reach, g.ground_cap) == ("map", 16.0, 12.0)
     exported = load_file(run_dir / "model" / "generator" / "model.safetensors")
     last = load_state(run_dir)["models"]["g_ema"]
     same = all(torch.equal(exported[k], last[k]) for k in exported)

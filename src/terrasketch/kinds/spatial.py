@@ -8,7 +8,9 @@ height inside the drawn bands. The paper's framework, rebuilt so the terrain obe
   maps (:mod:`terrasketch.data.augment`).
 * **Stage 2** (:class:`~terrasketch.models.band_generator.BandGenerator`): trained on the frozen
   VAE's decode(mu), like the paper's stage 2. It reads the soft map and the map's
-  contour-interpolation surface and places height in each pixel's band; a variation latent
+  starting surface (the guide, :class:`GuideRule`: contour interpolation, the ground that the
+  strokes shape where no band edge is near, the strokes burnt in) and places height in each
+  pixel's band; a variation latent
   ``v`` (:class:`~terrasketch.models.band_generator.DemEncoder`, a conditional VAE) carries
   what the map leaves open. Loss: L1 (heavier near drawn strokes) + adversarial (PatchGAN)
   + ``kl_weight`` x KL(v); the exported generator is an exponential moving average.
@@ -47,10 +49,12 @@ from terrasketch.models.band_generator import (
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
+    GROUND_CAP,
     band_boundaries,
     carve_reach,
     carve_strokes,
     contour_fraction,
+    ground_fraction,
     smooth_reach,
     stroke_distances,
 )
@@ -97,6 +101,10 @@ class SpatialGANStage(StageConfig):
     #: pixel in the whole map) or "region" (each connected region's own, as every run before
     #: the option; ``contour.contour_fraction``)
     far_end: str = "region"
+    #: how far (px) from the nearest band edge the ground between the strokes takes over from
+    #: contour interpolation, and the cap of its stroke distances (``GuideRule``; 0: not at all)
+    ground_reach: float = 0.0
+    ground_cap: float = GROUND_CAP
     d_width: float = 0.25
     lr: float = 2e-4
     beta1: float = 0.5
@@ -137,25 +145,78 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
     return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
 
 
-def fractions(soft: torch.Tensor, bands: int, width: float, idx: torch.Tensor | None = None,
-              smooth: float = 0.0, far_end: str = "region") -> torch.Tensor:
-    """The generator's guide, ``B x 2 x H x W``: each pixel's starting position in its
-    decoded band (contour interpolation with the decoded strokes, > 0.5, burnt in ``width``
-    px wide, their distances smoothed by ``smooth``; the top and bottom bands reaching their
-    edge at ``far_end``) and the carving's weight. ``idx``: the decoded bands, when already
-    known."""
-    idx = (band_argmax(soft, bands) if idx is None else idx).cpu().numpy()
-    strokes = (soft[:, bands:] > 0.5).cpu().numpy()
-    out = np.stack([np.stack(carve_strokes(contour_fraction(b, bands, far_end=far_end), s[0], s[1], width, with_weight=True,
-                                           smooth=smooth))
-                    for b, s in zip(idx, strokes)])
-    return torch.from_numpy(out).to(soft.device, soft.dtype)
-
-
 def carve_sigma(carve_width: float, image_size: int) -> float:
     """The carve width a generator was trained with: ``carve_width``, or (0, and folders
     from before it was configurable) the training stroke width at ``image_size``."""
     return carve_width or stroke_width(image_size)
+
+
+@dataclass(frozen=True)
+class GuideRule:
+    """How the generator's guide is made from a decoded map, one rule for training, inference
+    and live edits: contour interpolation (its top and bottom bands reaching their edge at
+    ``far_end``), blended towards the ground the strokes shape where no band edge is within
+    ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
+    ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, their distances smoothed by
+    ``smooth`` (``contour.carve_strokes``)."""
+    carve: float
+    smooth: float = 0.0
+    far_end: str = "region"
+    ground_reach: float = 0.0
+    ground_cap: float = GROUND_CAP
+
+    @classmethod
+    def of(cls, config) -> "GuideRule":
+        """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
+        return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
+                   config.ground_reach, config.ground_cap)
+
+    @property
+    def distance_cap(self) -> float:
+        """How far the strokes' distances must be exact (past it they may be capped): the
+        carving's reach (+1 px, clear of float rounding), and the ground's cap when it is used."""
+        cap = carve_reach(self.carve) + 1.0
+        return max(cap, self.ground_cap) if self.ground_reach else cap
+
+    @property
+    def stroke_reach(self) -> int:
+        """How far (px) from a stroke that changed the guide can change, bands unchanged: a
+        smoothed distance looks a further ``smooth_reach`` around, and three of those keep an
+        edit's crop exact."""
+        reach = carve_reach(self.carve)
+        if self.ground_reach:   # the ground moves where a capped distance does
+            reach = max(reach, self.ground_cap + 1.0)
+        return math.ceil(reach) + 3 * smooth_reach(self.smooth)
+
+    def grounded(self, base: np.ndarray, boundaries: dict, distances: dict) -> np.ndarray:
+        """The contour fraction ``base`` with the strokes' ground blended in (or ``base``)."""
+        if not self.ground_reach:
+            return base
+        return ground_fraction(base, boundaries, distances, self.ground_reach, self.ground_cap)
+
+    def surface(self, bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
+                boundaries: dict | None = None, distances: dict | None = None):
+        """The guide of one decoded map (``2 x H x W`` float32: the fraction, the carving's
+        weight), the contour fraction under it, and the band boundaries' and strokes' distance
+        transforms it was made of (given ones are used as they are)."""
+        if boundaries is None:
+            boundaries = band_boundaries(bands)
+        if distances is None:
+            distances = stroke_distances(ridges, valleys, smooth=self.smooth)
+        base = contour_fraction(bands, k, boundaries, self.far_end)
+        t = self.grounded(base, boundaries, distances)
+        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=distances))
+        return guide, base, boundaries, distances
+
+
+def fractions(soft: torch.Tensor, bands: int, rule: GuideRule, idx: torch.Tensor | None = None) -> torch.Tensor:
+    """The generator's guide, ``B x 2 x H x W``, by ``rule`` from the decoded bands and strokes
+    (> 0.5): each pixel's starting position in its band and the carving's weight. ``idx``: the
+    decoded bands, when already known."""
+    idx = (band_argmax(soft, bands) if idx is None else idx).cpu().numpy()
+    strokes = (soft[:, bands:] > 0.5).cpu().numpy()
+    out = np.stack([rule.surface(b, s[0], s[1], bands)[0] for b, s in zip(idx, strokes)])
+    return torch.from_numpy(out).to(soft.device, soft.dtype)
 
 
 def stroke_weights(soft: torch.Tensor, bands: int, extra: float) -> torch.Tensor:
@@ -189,9 +250,11 @@ class SpatialKind(Kind):
         return problems
 
     @property
-    def carve(self) -> float:
-        """Sigma (px) of the strokes burnt into stage 2's starting surface."""
-        return carve_sigma(self.cfg.gan.carve_width, self.cfg.image_size)
+    def guide(self) -> GuideRule:
+        """How stage 2's guide is made (the generator's config carries the same)."""
+        g = self.cfg.gan
+        return GuideRule(carve_sigma(g.carve_width, self.cfg.image_size), g.carve_smooth, g.far_end,
+                         g.ground_reach, g.ground_cap)
 
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
@@ -206,7 +269,8 @@ class SpatialKind(Kind):
                                               width=c.gan.width, levels=c.gan.levels,
                                               use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                               carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
-                                              far_end=c.gan.far_end, noise_channels=c.gan.noise_channels,
+                                              far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
+                                              ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
                                               upsample=c.gan.upsample))
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
@@ -305,7 +369,7 @@ class SpatialKind(Kind):
         v = unwrap(vae)
         mu, _ = v.encode(v.features(*split_map(maps, 4)))
         soft = v.decode_map(mu)
-        return soft, fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth, far_end=self.cfg.gan.far_end)
+        return soft, fractions(soft, 4, self.guide)
 
     def train_gan_epoch(self, nets, loader, opts, bar=None) -> dict:
         """One epoch of stage 2 on the frozen VAE's decoded maps (cvae_gan_step), the EMA generator
@@ -355,7 +419,7 @@ class SpatialKind(Kind):
             gen = None
             soft = vae.decode_map(vae.encode(vae.features(bands, ridges, valleys))[0])
             if stage == "gan":
-                frac = fractions(soft, 4, self.carve, smooth=self.cfg.gan.carve_smooth, far_end=self.cfg.gan.far_end)
+                frac = fractions(soft, 4, self.guide)
                 z = torch.zeros(soft.shape[0], max(1, self.cfg.gan.z_channels),
                                 *latent_shape(soft.shape[-2:], self.cfg.gan.z_factor), device=soft.device)
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
@@ -485,9 +549,7 @@ class SpatialRuntime(Runtime):
         # grid (depth-to-space), which keeps eps i.i.d. per coarse cell when sampling
         self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
         self.v_packed = self.v_channels // (self.pack * self.pack)
-        self.carve = carve_sigma(self.generator.config.carve_width, self.size)
-        self.carve_smooth = self.generator.config.carve_smooth
-        self.far_end = self.generator.config.far_end
+        self.guide = GuideRule.of(self.generator.config)
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -522,7 +584,7 @@ class SpatialRuntime(Runtime):
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
         idx = band_argmax(soft, self.bands)   # once: the guide, the generator and the map share it
         if fraction is None and self.generator.config.use_contour:
-            fraction = fractions(soft, self.bands, self.carve, idx, self.carve_smooth, self.far_end)
+            fraction = fractions(soft, self.bands, self.guide, idx)
         band = idx[:, None].to(soft.dtype) if band is None else band
         h = self.generator(soft, fraction, v, band)[:, 0]
         recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
@@ -555,7 +617,7 @@ class SpatialRuntime(Runtime):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         idx = band_argmax(soft, self.bands)
-        frac = (fractions(soft, self.bands, self.carve, idx, self.carve_smooth, self.far_end)
+        frac = (fractions(soft, self.bands, self.guide, idx)
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
@@ -734,38 +796,46 @@ class EditCache:
         they are not (``old_idx``: ``prev``'s bands), each distance transform whose mask (a
         band boundary, a stroke kind) is unchanged is still reused, and one that moved is
         redone around the move."""
-        rt = self.rt
+        rt, rule = self.rt, self.rt.guide
         if not rt.generator.config.use_contour:
             return None, None, None, None, None
         bands = idx[0].cpu().numpy()
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
         if prev is None or prev.base is None or old_idx is not None:
             bounds = band_boundaries(bands, *((prev.bounds, old_idx) if prev is not None else ()))
-            # distances past the carving's reach (+1 px, clear of float rounding) are not needed:
-            # capped there, a stroke's edit redoes them around the stroke only
+            # distances past rule.distance_cap are not needed: capped there, a stroke's edit
+            # redoes them around the stroke only
             dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
-                                    smooth=rt.carve_smooth, cap=carve_reach(rt.carve) + 1.0)
-            base = contour_fraction(bands, rt.bands, bounds, rt.far_end)
-            guide = np.stack(carve_strokes(base, strokes[0], strokes[1], rt.carve, with_weight=True, distances=dist))
+                                    smooth=rule.smooth, cap=rule.distance_cap)
+            guide, base, _, _ = rule.surface(bands, strokes[0], strokes[1], rt.bands, bounds, dist)
             guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
             changed = None if prev is None else (guide != prev.guide).any(1)[0]
             return guide, base, bounds, dist, changed
-        guide = prev.guide
+        guide, dist = prev.guide, prev.dist
         changed = torch.zeros(bands.shape, dtype=torch.bool, device=soft.device)
-        if stroke_box is not None:
-            # the carving fades out at carve_reach from a stroke; a smoothed distance looks
-            # a further smooth_reach around, and three of those keep the crop exact (a pixel
-            # that far from every change sees only distances >= the carving's reach, before
-            # and after, so its weight stays 0)
-            reach = math.ceil(carve_reach(rt.carve)) + 3 * smooth_reach(rt.carve_smooth)
-            cr, cc, kr, kc = self._crop(stroke_box, reach, bands.shape)
-            part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rt.carve,
-                                          with_weight=True, smooth=rt.carve_smooth))
-            keep = torch.from_numpy(part[:, kr.start - cr.start:kr.stop - cr.start,
-                                         kc.start - cc.start:kc.stop - cc.start]).to(guide.device, guide.dtype)
-            changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
-            guide[0, :, kr, kc] = keep
-        return guide, prev.base, prev.bounds, prev.dist, changed   # (dist keeps its own, older masks)
+        if stroke_box is None:
+            return guide, prev.base, prev.bounds, dist, changed
+        # a pixel farther than rule.stroke_reach from every change keeps its guide
+        cr, cc, kr, kc = self._crop(stroke_box, rule.stroke_reach, bands.shape)
+        if rule.ground_reach:
+            # the ground reads the strokes' distances everywhere they are under its cap: they
+            # are brought up to date (around the change only) and read in the kept part
+            dist = stroke_distances(strokes[0], strokes[1], prev.dist, smooth=rule.smooth, cap=rule.distance_cap)
+            sub = {k: (m[kr, kc], None if d is None else d[kr, kc]) for k, (m, d) in dist.items()}
+            t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
+            keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve,
+                                          with_weight=True, distances=sub))
+        else:
+            # the carving fades out within the reach: a pixel that far from every change sees
+            # only distances past it, before and after, so its weight stays 0; the crop's own
+            # transforms are exact in the kept part (dist keeps its own, older masks)
+            part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
+                                          with_weight=True, smooth=rule.smooth))
+            keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+        keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
+        changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
+        guide[0, :, kr, kc] = keep
+        return guide, prev.base, prev.bounds, dist, changed
 
     def _whole(self, x: torch.Tensor) -> _Made:
         rt = self.rt

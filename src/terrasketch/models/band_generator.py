@@ -53,7 +53,7 @@ from torch import nn
 
 from terrasketch.models._config import require
 from terrasketch.models.fuse import conv_of_concat
-from terrasketch.sketch.contour import FAR_ENDS
+from terrasketch.sketch.contour import FAR_ENDS, GROUND_CAP
 
 #: ``t`` is clamped to this margin before the logit, so the residual can still move it.
 FRACTION_MARGIN = 0.02
@@ -83,6 +83,11 @@ class BandGeneratorConfig:
     #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
     #: "region" (each connected region's own; every folder before the option)
     far_end: str = "region"
+    #: how far (px) from the nearest band edge the ground between the strokes takes over from
+    #: contour interpolation in that surface (``contour.ground_fraction``; 0: not at all, as
+    #: every folder before the option), and the cap (px) of the stroke distances it reads
+    ground_reach: float = 0.0
+    ground_cap: float = GROUND_CAP
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
     #: how decoder levels upsample before their 3x3 conv: "nearest" (every folder so far) or
@@ -94,6 +99,8 @@ class BandGeneratorConfig:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
+        require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
+        require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,

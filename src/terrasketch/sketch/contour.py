@@ -16,6 +16,13 @@
 * :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
   interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
   kind ``contour``).
+* :func:`ground_fraction`: the fraction blended, away from the band edges, towards the ground
+  the strokes shape (:func:`stroke_ground`: 0 on valleys, 1 on ridges, ``d_v / (d_v + d_r)``
+  between, distances capped). Contour interpolation is flat on a map of one band and a guess
+  of the far end inside a wide top or bottom band; there the strokes say which way the
+  ground falls, and a drainage extractor then finds them again in the terrain: on 60
+  validation maps with the shipped generator, sketch F1 of one-band drawings 0.67 -> 0.88
+  (``docs/results.md``).
 * :func:`carve_strokes`: the fraction with the drawn strokes burnt in, the way GIS "stream
   burning" forces drainage along mapped rivers: near a valley stroke the fraction is scaled
   down towards ``depth`` times itself, near a ridge its distance to the band's top likewise
@@ -328,6 +335,56 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
         t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
         weight[near] = np.maximum(weight[near], w.astype(np.float32))
     return (t.astype(np.float32), weight) if with_weight else t.astype(np.float32)
+
+
+#: Stroke distances past this (px) count as this in :func:`stroke_ground`: a lone stroke shapes
+#: the ground within it only (chosen on the validation split: ``docs/results.md``).
+GROUND_CAP = 40.0
+
+
+def stroke_ground(distances: dict, shape: tuple[int, int], cap: float = GROUND_CAP) -> np.ndarray:
+    """The ground between the strokes, 0 (on a valley) .. 1 (on a ridge): ``d_v / (d_v + d_r)``,
+    each distance capped at ``cap`` px, a kind not drawn counting as ``cap`` away; so ground
+    ``cap`` from every stroke sits at 0.5, and beside a lone valley the ground rises to 0.5
+    at ``cap``; a pixel on both kinds is at 0.5. ``distances``: :func:`stroke_distances`
+    (capped at ``cap`` or more), float32."""
+    capped = {}
+    for name in ("ridges", "valleys"):
+        d = distances[name][1]
+        capped[name] = (np.full(shape, cap, np.float32) if d is None
+                        else np.minimum(d, np.float32(cap)))
+    dv, dr = capped["valleys"], capped["ridges"]
+    tot = dv + dr
+    # a pixel on both kinds (a decoded map can have it) is half-way, as ground far from both
+    return np.where(tot > 0, dv / np.maximum(tot, np.float32(1e-6)), np.float32(0.5)).astype(np.float32)
+
+
+def band_edge_distance(boundaries: dict) -> np.ndarray | None:
+    """Each pixel's distance to the nearest pixel of another band: the least of the band
+    boundaries' distances across (:func:`band_boundaries`); None for a map of one band."""
+    if not boundaries:
+        return None
+    it = iter(boundaries.values())
+    out = np.array(next(it), np.float32)
+    for d in it:
+        np.minimum(out, d, out=out)
+    return out
+
+
+def ground_fraction(fraction: np.ndarray, boundaries: dict, distances: dict, reach: float,
+                    cap: float = GROUND_CAP) -> np.ndarray:
+    """The contour fraction blended towards the :func:`stroke_ground` where the bands say
+    little: with weight ``min(1, d / reach)``, ``d`` the distance to the nearest other band
+    (weight 1 on a map of one band). Contour interpolation knows nothing of the strokes; far
+    from any band edge it is flat or a guess of the far end, and the strokes are then what
+    says which way the ground falls: down to the valleys, up to the ridges (the way the
+    drainage extractor reads a terrain's lines). float32."""
+    s = stroke_ground(distances, fraction.shape, cap)
+    d = band_edge_distance(boundaries)
+    if d is None:
+        return s
+    lam = np.minimum(d / np.float32(reach), np.float32(1.0))
+    return (fraction + lam * (s - fraction)).astype(np.float32)
 
 
 def contour_surface(bands: np.ndarray, k: int, far_end: str = "region") -> np.ndarray:
