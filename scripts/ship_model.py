@@ -27,7 +27,7 @@ from pathlib import Path
 
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
-from terrasketch.sketch.contour import FAR_ENDS
+from terrasketch.sketch.contour import FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
 
@@ -102,6 +102,8 @@ def main() -> None:
         if value is not None:
             trained = g["config"].get(key, default)
             g["config"][key] = value
+            if key == "ground_reach":   # the cap it reads travels with it (the folder describes itself)
+                g["config"].setdefault("ground_cap", GROUND_CAP)
             if trained != value:
                 changed[key] = (trained, value, option)
     (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
@@ -141,11 +143,12 @@ def main() -> None:
                 else f"all {m['counts']['val']} val patches")
     if other is not None or any(rows and rows[0].get("seeded_from") for rows in logs.values()):
         val_note += "; a stage taken from another run: as that run logged it"
-    keep_step = (f"  --generator-from PREVIOUS_MODEL   # stage 2 kept: see the {last} line above"
-                 if other is not None else "")
-    for key, (value, _, option) in asked.items():
+    keep_step = "  --generator-from PREVIOUS_MODEL" if other is not None else ""
+    for value, _, option in asked.values():
         if value is not None:
             keep_step += f" {option} {value:g}" if isinstance(value, float) else f" {option} {value}"
+    if other is not None:
+        keep_step += f"   # stage 2 kept: see the {last} line above"
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.

@@ -19,8 +19,8 @@ also each model with its guide's stroke distances smoothed by that sigma (the ge
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np

@@ -13,9 +13,9 @@ from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.contour import (
     CARVE_REACH,
     GROUND_CAP,
-    band_edge_distance,
     band_blur_surface,
     band_boundaries,
+    band_edge_distance,
     carve_reach,
     carve_strokes,
     carved_surface,
