@@ -130,7 +130,7 @@ def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
     band stretch switches on and off along the way: the frames change more evenly, and the
     endpoints are the same."""
     from terrasketch.app.server import Samples
-    from terrasketch.evaluate.run import evenness
+    from terrasketch.pipeline import evenness
     maps, g, p = Samples().maps, np.linspace(1, 0, 11), shipped_pipeline
     pairs = ((0, 5), (3, 9), (12, 20), (7, 30))
     now = [[f.height for f in p.interpolate(maps[i], maps[j], g)] for i, j in pairs]
@@ -148,7 +148,7 @@ def test_even_gammas_even_out_the_frames(shipped_pipeline):
     """Weights spaced for even change: 1 down to 0 exactly, decreasing, and frames that
     change more evenly than at uniform g; a large map is probed on its small copy."""
     from terrasketch.app.server import Samples
-    from terrasketch.evaluate.run import evenness
+    from terrasketch.pipeline import evenness
     from terrasketch.sketch.drawing import resize_map
     maps, p = Samples().maps, shipped_pipeline
     uniform, even = [], []

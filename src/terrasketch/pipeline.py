@@ -104,6 +104,17 @@ def _check_temperature(temperature: float) -> None:
         raise TerrasketchError(f"the temperature must be >= 0, not {temperature}")
 
 
+def frame_changes(frames: Sequence[np.ndarray]) -> np.ndarray:
+    """The RMS change between consecutive frames of an interpolation."""
+    return np.array([np.sqrt(np.mean((np.asarray(x, np.float64) - y) ** 2)) for x, y in zip(frames, frames[1:])])
+
+
+def evenness(frames: Sequence[np.ndarray]) -> float:
+    """The largest RMS change between consecutive frames over the mean one (1: perfectly even)."""
+    steps = frame_changes(frames)
+    return float(steps.max() / max(steps.mean(), 1e-12))
+
+
 class TerrainPipeline:
     """A loaded model: ``generate``, ``samples``, ``variants``, ``interpolate``, ``encode``,
     ``decode``."""
@@ -428,16 +439,22 @@ class TerrainPipeline:
         shape = a.shape[:2]
         scale = min(1.0, probe_size / max(shape))
         small = (max(PROBE_MIN, round(shape[0] * scale)), max(PROBE_MIN, round(shape[1] * scale)))
-        a_s, b_s = resize_map(a, small, self.bands), resize_map(b, small, self.bands)
+        if scale == 1.0:   # probed as they are: resizing redraws their strokes, another terrain
+            a_s, b_s = a, b
+        else:
+            a_s, b_s = resize_map(a, small, self.bands), resize_map(b, small, self.bands)
         grid = np.linspace(1.0, 0.0, oversample * (steps - 1) + 1)
         frames = [r.height for r in self.interpolate(a_s, b_s, grid)]
-        change = np.array([np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])])
-        length = np.concatenate([[0.0], np.cumsum(change)])
+        length = np.concatenate([[0.0], np.cumsum(frame_changes(frames))])
+        uniform = np.linspace(1.0, 0.0, steps)
         if length[-1] <= 1e-5:   # nothing changes (float rounding aside)
-            return np.linspace(1.0, 0.0, steps)
+            return uniform
         g = np.interp(np.linspace(0.0, length[-1], steps), length, grid)
         g[0], g[-1] = 1.0, 0.0
-        return g
+        # weights read off linearly across a jump can step less evenly than uniform ones:
+        # whichever steps more evenly on the probe is kept (the uniform frames are probed ones)
+        spaced = [frames[0], *(r.height for r in self.interpolate(a_s, b_s, g[1:-1])), frames[-1]]
+        return g if evenness(spaced) <= evenness(frames[::oversample]) else uniform
 
     def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray,
                            progress=None) -> list[TerrainResult]:

@@ -34,6 +34,7 @@ from terrasketch.evaluate.metrics import (
     summarise,
     summarise_table,
 )
+from terrasketch.pipeline import evenness
 from terrasketch.sketch.encoding import RIDGE, VALLEY
 
 
@@ -132,12 +133,6 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
     if strokes:
         out["midway_stroke_ratio"] = summarise(strokes)
     return out
-
-
-def evenness(frames: list[np.ndarray]) -> float:
-    """The largest RMS change between consecutive frames over the mean one."""
-    steps = [np.sqrt(np.mean((x - y) ** 2)) for x, y in zip(frames, frames[1:])]
-    return float(max(steps) / max(np.mean(steps), 1e-12))
 
 
 def write_rows(path: Path, rows: list[dict]) -> None:
