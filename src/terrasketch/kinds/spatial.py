@@ -180,9 +180,9 @@ class GuideRule:
 
     @property
     def stroke_reach(self) -> int:
-        """How far (px) from a stroke that changed the guide can change, bands unchanged: a
+        """How far (px) from a changed stroke the guide can change, the bands unchanged (a
         smoothed distance looks a further ``smooth_reach`` around, and three of those keep an
-        edit's crop exact."""
+        edit's crop exact)."""
         reach = carve_reach(self.carve)
         if self.ground_reach:   # the ground moves where a capped distance does
             reach = max(reach, self.ground_cap + 1.0)
@@ -251,10 +251,8 @@ class SpatialKind(Kind):
 
     @property
     def guide(self) -> GuideRule:
-        """How stage 2's guide is made (the generator's config carries the same)."""
-        g = self.cfg.gan
-        return GuideRule(carve_sigma(g.carve_width, self.cfg.image_size), g.carve_smooth, g.far_end,
-                         g.ground_reach, g.ground_cap)
+        """How stage 2's guide is made (from the generator's config, which carries it)."""
+        return GuideRule.of(self.generator_config())
 
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
@@ -263,15 +261,20 @@ class SpatialKind(Kind):
         return SpatialVAEConfig(image_size=c.image_size, latent_channels=c.vae.latent_channels,
                                 factor=c.vae.factor, width=c.vae.width, inner_width=c.vae.inner_width)
 
+    def generator_config(self) -> BandGeneratorConfig:
+        """The stage-2 network's config from the training config."""
+        c = self.cfg
+        return BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
+                                   width=c.gan.width, levels=c.gan.levels,
+                                   use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
+                                   carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
+                                   far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
+                                   ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
+                                   upsample=c.gan.upsample)
+
     def build(self) -> dict:
         c = self.cfg
-        g = BandGenerator(BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
-                                              width=c.gan.width, levels=c.gan.levels,
-                                              use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
-                                              carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
-                                              far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
-                                              ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
-                                              upsample=c.gan.upsample))
+        g = BandGenerator(self.generator_config())
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.gan.z_factor)),
