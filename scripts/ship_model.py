@@ -97,16 +97,17 @@ def main() -> None:
     # the guide's settings changed at ship time: {key: (trained, shipped, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach")}
     changed = {}
-    g = json.loads((dest / last_part / "config.json").read_text())
-    for key, (value, default, option) in asked.items():
-        if value is not None:
-            trained = g["config"].get(key, default)
-            g["config"][key] = value
-            if key == "ground_reach":   # the cap it reads travels with it (the folder describes itself)
-                g["config"].setdefault("ground_cap", GROUND_CAP)
-            if trained != value:
-                changed[key] = (trained, value, option)
-    (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
+    if any(value is not None for value, _, _ in asked.values()):
+        g = json.loads((dest / last_part / "config.json").read_text())
+        for key, (value, default, option) in asked.items():
+            if value is not None:
+                trained = g["config"].get(key, default)
+                g["config"][key] = value
+                if key == "ground_reach":   # the cap it reads travels with it (the folder describes itself)
+                    g["config"].setdefault("ground_cap", GROUND_CAP)
+                if trained != value:
+                    changed[key] = (trained, value, option)
+        (dest / last_part / "config.json").write_text(json.dumps(g, indent=1) + "\n")
     # record the dataset by its name, never by this machine's path to it
     for meta in dest.rglob("*.json"):
         text = meta.read_text().replace(json.dumps(str(store.root))[1:-1], cfg["dataset"])

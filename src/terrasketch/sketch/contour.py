@@ -20,8 +20,8 @@
   the strokes shape (:func:`stroke_ground`: 0 on valleys, 1 on ridges, ``d_v / (d_v + d_r)``
   between, distances capped). Contour interpolation is flat on a map of one band and a guess
   of the far end inside a wide top or bottom band; there the strokes say which way the
-  ground falls, and a drainage extractor then finds them again in the terrain: on 60
-  validation maps with the shipped generator, sketch F1 of one-band drawings 0.67 -> 0.88
+  ground falls, and a drainage extractor then finds them again in the terrain: with the
+  shipped generator, sketch F1 of the test split's one-band drawings 0.630 -> 0.857
   (``docs/results.md``).
 * :func:`carve_strokes`: the fraction with the drawn strokes burnt in, the way GIS "stream
   burning" forces drainage along mapped rivers: near a valley stroke the fraction is scaled
