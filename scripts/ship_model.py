@@ -2,6 +2,7 @@
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
                                  [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
+                                 [--carve-smooth SIGMA] [--carve-smooth-from PX]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -9,7 +10,8 @@ that was kept; the card says where each part came from. ``--far-end`` sets the r
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
 when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
-0: not at all); the card says so.
+0: not at all); ``--carve-smooth`` and ``--carve-smooth-from`` how its stroke distances are
+smoothed (``contour.smoothed_distance``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -66,6 +68,10 @@ def main() -> None:
                     help="the guide's far-end rule at inference, when not the one stage 2 was trained with")
     ap.add_argument("--ground-reach", type=float, metavar="PX",
                     help="the guide's ground reach at inference (px; 0: off), when not the one stage 2 was trained with")
+    ap.add_argument("--carve-smooth", type=float, metavar="SIGMA",
+                    help="the smoothing of the guide's stroke distances at inference (px; 0: off), when not the trained one")
+    ap.add_argument("--carve-smooth-from", type=float, metavar="PX",
+                    help="how far from a stroke those distances stay exact at inference (0: smoothed everywhere)")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -95,13 +101,16 @@ def main() -> None:
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's settings changed at ship time: {key: (trained, shipped, option)}
-    asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach")}
+    asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
+             "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
+             "carve_smooth_from": (a.carve_smooth_from, 0.0, "--carve-smooth-from")}
     changed = {}
     if any(value is not None for value, _, _ in asked.values()):
         g = json.loads((dest / last_part / "config.json").read_text())
         for key, (value, default, option) in asked.items():
             if value is not None:
-                trained = g["config"].get(key, default)
+                # the run's recipe, not the folder's config: that may carry an earlier ship's setting
+                trained = cfg.get(last, {}).get(key, default)
                 g["config"][key] = value
                 if key == "ground_reach":   # the cap it reads travels with it (the folder describes itself)
                     g["config"].setdefault("ground_cap", GROUND_CAP)

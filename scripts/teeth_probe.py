@@ -1,7 +1,8 @@
 """The teeth along a slanted stroke: how much the terrain wiggles beside a straight ridge or
 valley drawn at an angle (docs/results.md).
 
-    python scripts/teeth_probe.py [--model DIR ...] [--smooth S ...] [--picture out/teeth.png]
+    python scripts/teeth_probe.py [--model DIR ...] [--smooth S ...] [--smooth-from PX]
+                                  [--picture out/teeth.png]
 
 A straight 2 px ridge or valley, 90 px long, is drawn through the middle of a plain band-1
 field (128 px) at 10, 20, 30 and 45 degrees, and each model makes its terrain
@@ -12,7 +13,8 @@ stroke drawn at a slant is a pixel staircase, and teeth along its flanks show up
 staircase's period (1 / tan(angle) px). At 45 degrees, where the staircase is finest, the
 shipped model reads 0.013-0.018: the texture noise's grain is in every figure. ``--smooth``:
 also each model with its guide's stroke distances smoothed by that sigma (the generator's
-``carve_smooth``) at inference only.
+``carve_smooth``) at inference only; ``--smooth-from``: kept exact that far from the stroke
+(``carve_smooth_from``).
 ``--picture``: zoomed hillshades of the 10 and 30 degree valleys of each row.
 """
 
@@ -69,6 +71,8 @@ def main() -> None:
     ap.add_argument("--model", type=Path, nargs="+", default=[None],
                     help="model folders (default: the shipped model)")
     ap.add_argument("--smooth", type=float, nargs="*", default=[], help="carve_smooth values to try at inference")
+    ap.add_argument("--smooth-from", type=float, metavar="PX",
+                    help="carve_smooth_from for those values (default: each folder's own)")
     ap.add_argument("--picture", type=Path, help="write zoomed hillshades of the 10 and 30 degree valleys here")
     a = ap.parse_args()
     rows, tiles, labels = [], [], []
@@ -77,9 +81,12 @@ def main() -> None:
         name = "shipped" if folder is None else (folder.parent.name if folder.name == "model" else folder.name)
         own_rule = pipe.runtime.guide
         own = own_rule.smooth
+        start = own_rule.smooth_from if a.smooth_from is None else a.smooth_from
         for smooth in [own, *[s for s in a.smooth if s != own]]:
-            pipe.runtime.guide = replace(own_rule, smooth=smooth)
-            row = [f"{name}, carve_smooth {smooth:g}" + (" (its folder's)" if smooth == own else "")]
+            rule = own_rule if smooth == own else replace(own_rule, smooth=smooth, smooth_from=start)
+            pipe.runtime.guide = rule
+            where = f" from {rule.smooth_from:g} px" if smooth and rule.smooth_from else ""
+            row = [f"{name}, carve_smooth {smooth:g}{where}" + (" (its folder's)" if smooth == own else "")]
             for kind in "rv":
                 for angle in ANGLES:
                     h = pipe.generate(straight_stroke(angle, kind)).height

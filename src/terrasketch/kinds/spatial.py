@@ -95,8 +95,10 @@ class SpatialGANStage(StageConfig):
     #: width (2 px at 128). Wider than the stroke, so a whole drawn stroke stands out, not
     #: only the decoded line's pixels (chosen on the validation split: docs/results.md)
     carve_width: float = 0.0
-    #: sigma (px) of the smoothing of the strokes' distances in that surface (0: none)
+    #: sigma (px) of the smoothing of the strokes' distances in that surface (0: none), and
+    #: how far from a stroke they stay exact (0: smoothed everywhere)
     carve_smooth: float = 0.0
+    carve_smooth_from: float = 0.0
     #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
     #: pixel in the whole map) or "region" (each connected region's own, as every run before
     #: the option; ``contour.contour_fraction``)
@@ -158,18 +160,24 @@ class GuideRule:
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, their distances smoothed by
-    ``smooth`` (``contour.carve_strokes``)."""
+    ``smooth`` from ``smooth_from`` px out (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
     ground_reach: float = 0.0
     ground_cap: float = GROUND_CAP
+    smooth_from: float = 0.0
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
-                   config.ground_reach, config.ground_cap)
+                   config.ground_reach, config.ground_cap, config.carve_smooth_from)
+
+    def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
+                  cap: float | None = None) -> dict:
+        """The strokes' distance transforms as this rule measures them (``contour.stroke_distances``)."""
+        return stroke_distances(ridges, valleys, reuse, smooth=self.smooth, cap=cap, smooth_from=self.smooth_from)
 
     @property
     def distance_cap(self) -> float:
@@ -202,7 +210,7 @@ class GuideRule:
         if boundaries is None:
             boundaries = band_boundaries(bands)
         if distances is None:
-            distances = stroke_distances(ridges, valleys, smooth=self.smooth)
+            distances = self.distances(ridges, valleys)
         base = contour_fraction(bands, k, boundaries, self.far_end)
         t = self.grounded(base, boundaries, distances)
         guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=distances))
@@ -268,6 +276,7 @@ class SpatialKind(Kind):
                                    width=c.gan.width, levels=c.gan.levels,
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
+                                   carve_smooth_from=c.gan.carve_smooth_from,
                                    far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
                                    ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
                                    upsample=c.gan.upsample)
@@ -712,8 +721,8 @@ class _Made:
     @property
     def nbytes(self) -> int:
         arrays = [self.idx, self.base, self.recon, *(self.bounds or {}).values()]
-        for mask, d in (self.dist or {}).values():
-            arrays += [mask, d]
+        for mask, d, raw in (self.dist or {}).values():
+            arrays += [mask, d, raw]
         arrays = sum(a.nbytes for a in arrays if a is not None)
         return arrays + sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
                             if t is not None)
@@ -808,8 +817,8 @@ class EditCache:
             bounds = band_boundaries(bands, *((prev.bounds, old_idx) if prev is not None else ()))
             # distances past rule.distance_cap are not needed: capped there, a stroke's edit
             # redoes them around the stroke only
-            dist = stroke_distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
-                                    smooth=rule.smooth, cap=rule.distance_cap)
+            dist = rule.distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
+                                  cap=rule.distance_cap)
             guide, base, _, _ = rule.surface(bands, strokes[0], strokes[1], rt.bands, bounds, dist)
             guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
             changed = None if prev is None else (guide != prev.guide).any(1)[0]
@@ -823,8 +832,8 @@ class EditCache:
         if rule.ground_reach:
             # the ground reads the strokes' distances everywhere they are under its cap: they
             # are brought up to date (around the change only) and read in the kept part
-            dist = stroke_distances(strokes[0], strokes[1], prev.dist, smooth=rule.smooth, cap=rule.distance_cap)
-            sub = {k: (m[kr, kc], None if d is None else d[kr, kc]) for k, (m, d) in dist.items()}
+            dist = rule.distances(strokes[0], strokes[1], prev.dist, cap=rule.distance_cap)
+            sub = {k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in dist.items()}
             t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
             keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve,
                                           with_weight=True, distances=sub))
@@ -833,7 +842,7 @@ class EditCache:
             # only distances past it, before and after, so its weight stays 0; the crop's own
             # transforms are exact in the kept part (dist keeps its own, older masks)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
-                                          with_weight=True, smooth=rule.smooth))
+                                          with_weight=True, smooth=rule.smooth, smooth_from=rule.smooth_from))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)

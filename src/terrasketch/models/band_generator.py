@@ -79,6 +79,9 @@ class BandGeneratorConfig:
     #: sigma (px) of the Gaussian smoothing of the strokes' distance fields in that surface
     #: (0: none, as every folder before it; ``contour.stroke_distances``)
     carve_smooth: float = 0.0
+    #: how far (px) from a stroke those distances stay exact before the smoothing takes over
+    #: (0: smoothed everywhere; ``contour.smoothed_distance``)
+    carve_smooth_from: float = 0.0
     #: where the top and bottom bands of that surface reach their edge
     #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
     #: "region" (each connected region's own; every folder before the option)
@@ -99,6 +102,7 @@ class BandGeneratorConfig:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
+        require(self.carve_smooth_from >= 0, f"carve_smooth_from must be >= 0, not {self.carve_smooth_from}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
         require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")

@@ -277,22 +277,48 @@ def _capped_update(changed: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap
     return d
 
 
+#: Smoothed stroke distances kept exact up to ``smooth_from`` px pass into the smoothed ones
+#: over this many px further (:func:`smoothed_distance`)
+SMOOTH_BLEND = 2.0
+
+
+def smoothed_distance(d: np.ndarray, smooth: float, smooth_from: float = 0.0) -> np.ndarray:
+    """A stroke's distance field ``d`` smoothed by a Gaussian of sigma ``smooth`` px (float32).
+    ``smooth_from`` > 0: kept exact where ``d`` is at most that, and blended into the smoothed
+    field over the next :data:`SMOOTH_BLEND` px, so the stroke and its edge keep their full
+    carving while the flanks lose the staircase's ripple (0: smoothed everywhere). Each value
+    depends on ``d`` within :func:`smooth_reach` of its pixel only."""
+    s = ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
+    if smooth_from <= 0:
+        return s
+    w = np.clip((d - np.float32(smooth_from)) / np.float32(SMOOTH_BLEND), 0, 1)
+    return (d + w * (s - d)).astype(np.float32)
+
+
 def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
-                     smooth: float = 0.0, cap: float | None = None) -> dict:
-    """``{"ridges": (mask, distance to it or None), "valleys": ...}``: what
+                     smooth: float = 0.0, cap: float | None = None, smooth_from: float = 0.0) -> dict:
+    """``{"ridges": (mask, distance to it or None, raw or None), "valleys": ...}``: what
     :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` (made with the
-    same ``smooth`` and ``cap``) keeps its distances.
+    same ``smooth``, ``smooth_from`` and ``cap``) keeps its distances.
 
-    ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px). A stroke
-    drawn at a slant is a staircase of pixels, and its exact distance ripples with the steps;
-    carved as it is, the ripple comes out as teeth along the stroke's flanks.
+    ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px), from
+    ``smooth_from`` px out (:func:`smoothed_distance`). A stroke drawn at a slant is a
+    staircase of pixels, and its exact distance ripples with the steps; carved as it is, the
+    ripple comes out as teeth along the stroke's flanks.
 
-    ``cap`` (with ``smooth`` 0): the distances are clipped to it, which the carving cannot
-    tell apart when ``cap`` is at least :func:`carve_reach` of its width. A kind whose mask
-    differs from the one in ``reuse`` only in a region is then redone around that region
-    only (exactly: :func:`_capped_update`), as a stroke drawn on a large map is."""
+    ``cap``: the distances need to be right up to it only (the carving cannot tell the rest
+    apart when ``cap`` is at least :func:`carve_reach` of its width, nor the ground when it is
+    at least its own cap). A kind whose mask differs from the one in ``reuse`` only in a
+    region is then redone around that region only, as a stroke drawn on a large map is:
+    exact distances clipped to ``cap`` (:func:`_capped_update`); smoothed ones from the exact
+    distances clipped two smoothing reaches + 1 px further (``raw``, kept for the next edit),
+    smoothed again around where those changed. Each smoothed value is then the one smoothing
+    the unclipped distances gives, or both are over ``cap`` + 1: where a clipped distance is
+    within a smoothing reach of a pixel, that pixel's own distance is over ``cap`` + 1 + a
+    reach, so nothing within its reach is under ``cap`` + 1."""
     out = {}
-    capped = cap is not None and smooth == 0
+    reach = smooth_reach(smooth)
+    raw_cap = None if cap is None else float(cap) + (2 * reach + 1 if smooth > 0 else 0)
     for name, mask in (("ridges", ridges), ("valleys", valleys)):
         mask = np.asarray(mask, bool)
         old = reuse[name] if reuse is not None and reuse[name][0].shape == mask.shape else None
@@ -301,30 +327,55 @@ def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None
             out[name] = old
             continue
         if not mask.any():
-            out[name] = (mask, None)
+            out[name] = (mask, None, None)
             continue
-        d = _capped_update(changed, old[1], mask, cap) if capped and old is not None and old[1] is not None else None
-        if d is None:
-            d = distance_to(mask)
-            if smooth > 0:
-                d = ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
-            elif capped:
-                np.minimum(d, np.float32(cap), out=d)
-        out[name] = (mask, d)
+        old_raw = None if old is None else (old[2] if smooth > 0 else old[1])
+        raw = (_capped_update(changed, old_raw, mask, raw_cap)
+               if raw_cap is not None and old_raw is not None else None)
+        local = raw is not None
+        if raw is None:
+            raw = distance_to(mask)
+            if raw_cap is not None:
+                np.minimum(raw, np.float32(raw_cap), out=raw)
+        if smooth == 0:
+            out[name] = (mask, raw, None)
+            continue
+        d = (_smoothed_update(raw, old[1], changed, math.ceil(raw_cap), smooth, smooth_from) if local
+             else smoothed_distance(raw, smooth, smooth_from))
+        out[name] = (mask, d, raw if cap is not None else None)
     return out
+
+
+def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, moved: int,
+                     smooth: float, smooth_from: float) -> np.ndarray:
+    """:func:`smoothed_distance` of ``raw``, from ``old_d`` (the same of distances that
+    differ from ``raw`` only within ``moved`` px of the pixels ``changed``), redone around
+    them: a value reads ``raw`` within a smoothing reach, so the crop read reaches two
+    further and the part kept one (the map's own edges are the filter's, as for the whole)."""
+    h, w = raw.shape
+    r0, r1, c0, c1 = box_of(changed)
+    k = moved + smooth_reach(smooth)
+    kr, kc = slice(max(0, r0 - k), min(h, r1 + k)), slice(max(0, c0 - k), min(w, c1 + k))
+    k += smooth_reach(smooth)
+    cr, cc = slice(max(0, r0 - k), min(h, r1 + k)), slice(max(0, c0 - k), min(w, c1 + k))
+    part = smoothed_distance(raw[cr, cc], smooth, smooth_from)
+    d = old_d.copy()
+    d[kr, kc] = part[kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+    return d
 
 
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
                   depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None,
-                  smooth: float = 0.0):
+                  smooth: float = 0.0, smooth_from: float = 0.0):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
     With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
     0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
-    when already made; otherwise they are made, smoothed by ``smooth`` (see there)."""
+    when already made; otherwise they are made, smoothed by ``smooth`` from ``smooth_from``
+    (see there)."""
     t = np.array(fraction, np.float64)
     weight = np.zeros(t.shape, np.float32)
     if distances is None:
-        distances = stroke_distances(ridges, valleys, smooth=smooth)
+        distances = stroke_distances(ridges, valleys, smooth=smooth, smooth_from=smooth_from)
     for name in ("valleys", "ridges"):
         d = distances[name][1]
         if d is None:
