@@ -117,14 +117,18 @@ def main():
         cases = list(hd[0][2]["cases"])
         print(f"\n### The hand-drawn protocol ({hd[0][2]['patches']} test maps per case)\n")
         for key, title, d in (("sketch_f1", "sketch F1", 3),
+                              ("drawn_f1", "sketch F1 over the kinds each drawing has (a kind left out "
+                               "entirely scores 0 in the F1 above, for any terrain)", 3),
                               ("obedience", "stroke obedience (mean of ridge and valley, one-band rule)", 3),
                               ("band_agreement", "band agreement", 3), ("rmse_255", "RMSE 0..255 against the real DEM", 1)):
             print(f"\n{title}:\n\n| row | " + " | ".join(cases) + " |\n|---|" + "---|" * len(cases))
             for _n, label, h in hd:
+                if key not in h["cases"][cases[0]]:
+                    continue   # a row scored before the metric was added
                 print(f"| {label} | " + " | ".join(fmt(h["cases"][c][key], d) if h["cases"][c][key]["n"] else "n/a"
                                                    for c in cases) + " |")
             real = hd[0][2].get("real")
-            if real and key in ("sketch_f1", "obedience"):   # the real DEM against the same drawings
+            if real and key in ("sketch_f1", "drawn_f1", "obedience"):   # the real DEM against the same drawings
                 print("| the real terrain, scored against the same drawings (reference) | "
                       + " | ".join(fmt(real[c][key], d) for c in cases) + " |")
         print("\nSingle strokes on plain fields (a stroke is continuous when >= 90 % of its pixels stand "
@@ -218,8 +222,16 @@ def targets(rows, hd) -> None:
 
         def beside(case, key):   # what the real terrain scores on the same drawings
             return f" (real terrain: {real[case][key]['mean']:.3f})" if case in real else ""
+
+        def drawn(case):   # the same over the kinds the drawings have
+            c = h["cases"][case]
+            if "drawn_f1" not in c or "drawn_f1" not in real.get(case, {}):
+                return ""
+            return (f"; over the kinds each drawing has {c['drawn_f1']['mean']:.3f}, real terrain "
+                    f"{real[case]['drawn_f1']['mean']:.3f}")
         check(f"hand-drawn sketch F1, worst case ({worst_f1[0]})", f"{worst_f1[1]['sketch_f1']['mean']:.3f}",
-              worst_f1[1]["sketch_f1"]["mean"] >= 0.70, ">= 0.70" + beside(worst_f1[0], "sketch_f1"))
+              worst_f1[1]["sketch_f1"]["mean"] >= 0.70,
+              ">= 0.70" + beside(worst_f1[0], "sketch_f1") + drawn(worst_f1[0]))
         check(f"hand-drawn obedience, worst case ({worst_ob[0]})", f"{worst_ob[1]['obedience']['mean']:.3f}",
               worst_ob[1]["obedience"]["mean"] >= 0.85, ">= 0.85" + beside(worst_ob[0], "obedience"))
         for kind in ("ridge", "valley"):

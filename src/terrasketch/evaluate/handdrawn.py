@@ -17,7 +17,13 @@ Test-split maps are drawn again, each way below from the same map (the perturbat
 Each generated terrain is scored against the map *as drawn*: sketch F1 (ridges and valleys
 re-extracted from the terrain, 3 px tolerance), stroke obedience (one-band rule) and band
 agreement (against the drawn bands; undefined for a one-band map), plus RMSE against the
-real DEM the map came from (0..255), for reference.
+real DEM the map came from (0..255), for reference. Sketch F1 is the mean of the ridge and
+the valley F1, and a kind the drawing leaves out entirely scores 0 there for any terrain that
+has lines of that kind (every terrain the extractor reads does): dropping 40 % of the strokes
+(``dropped``, ``messy``) leaves a quarter of the test maps with no ridge and a quarter with
+no valley (46 % without one kind or the other). ``drawn_f1`` is the mean
+over the kinds the drawing has (undefined where it has neither): how well the terrain keeps
+what was drawn.
 
 The real DEM is scored the same way against each drawn map (``real`` in the result): what
 real terrain itself gets when the drawing leaves things out. Where strokes are dropped, the
@@ -146,7 +152,9 @@ def score_drawn(height: np.ndarray, drawn: np.ndarray, dem01: np.ndarray, bands:
     """One redrawn map's scores (see the module docstring)."""
     fid = sketch_fidelity(height, drawn)
     ob = stroke_obedience(height, drawn, bands)
+    drawn_f1 = [fid[f"{k}_f1"] for k, c in (("ridge", RIDGE), ("valley", VALLEY)) if (drawn[..., c] > 0).any()]
     row = {"sketch_f1": fid["f1"], "ridge_f1": fid["ridge_f1"], "valley_f1": fid["valley_f1"],
+           "drawn_f1": float(np.mean(drawn_f1)) if drawn_f1 else float("nan"),
            "ridge_share": ob["ridge_share_one_band"], "valley_share": ob["valley_share_one_band"],
            "band_agreement": band_agreement(height, drawn, bands),
            "rmse_255": 255.0 * float(np.sqrt(np.mean((minmax01(height) - dem01) ** 2)))}
