@@ -20,6 +20,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from _guides import shaded_under
 
 from terrasketch.arrays import minmax01
 from terrasketch.data.store import DatasetStore
@@ -57,18 +58,14 @@ def drawn_peak(n: int = 128) -> np.ndarray:
 
 def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path) -> None:
     own_rule = pipe.runtime.guide
-    own = own_rule.far_end
     cells, labels = [], []
     maps = [store.pair(store.records("val")[i]) for i in SHOWN] + [(drawn_peak(), None)]
     names = [f"val {i}" for i in SHOWN] + ["drawn peak"]
+    rules = {f'"{rule}"': replace(own_rule, far_end=rule) for rule in FAR_ENDS}
     for (topo, elev), name in zip(maps, names):
-        cells += [topo, hillshade(minmax01(elev)) if elev is not None else np.zeros_like(topo)]
-        labels += [name, "real" if elev is not None else ""]
-        for rule in FAR_ENDS:
-            pipe.runtime.guide = replace(own_rule, far_end=rule)
-            cells.append(hillshade(pipe.generate(topo).height))
-            labels.append(f'"{rule}"' + (" (its own)" if rule == own else ""))
-    pipe.runtime.guide = own_rule
+        shaded, under = shaded_under(pipe, topo, rules)
+        cells += [topo, hillshade(minmax01(elev)) if elev is not None else np.zeros_like(topo), *shaded]
+        labels += [name, "real" if elev is not None else "", *under]
     save_png(path, grid(cells, 2 + len(FAR_ENDS), labels))
     print(f"wrote {path}")
 

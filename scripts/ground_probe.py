@@ -19,6 +19,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from _guides import shaded_under
 from scipy import ndimage
 from tqdm import tqdm
 
@@ -26,7 +27,7 @@ from terrasketch.arrays import minmax01
 from terrasketch.data.store import DatasetStore
 from terrasketch.evaluate.handdrawn import CASES, redraw, score_drawn
 from terrasketch.pipeline import TerrainPipeline
-from terrasketch.render import grid, hillshade, save_png
+from terrasketch.render import grid, save_png
 from terrasketch.sketch.encoding import encode_map
 from terrasketch.train.loop import resolve_dataset
 
@@ -93,15 +94,12 @@ def score(pipe: TerrainPipeline, store: DatasetStore, split: str, cases: list[st
 
 def picture(pipe: TerrainPipeline, reaches: list[float], path: Path) -> None:
     own = pipe.runtime.guide
+    rules = {f"ground_reach {reach:g}": replace(own, ground_reach=reach) for reach in reaches}
     cells, labels = [], []
     for name, m in drawings().items():
-        cells.append(m)
-        labels.append(name)
-        for reach in reaches:
-            pipe.runtime.guide = replace(own, ground_reach=reach)
-            cells.append(hillshade(pipe.generate(m).height))
-            labels.append(f"ground_reach {reach:g}" + (" (its own)" if reach == own.ground_reach else ""))
-    pipe.runtime.guide = own
+        shaded, under = shaded_under(pipe, m, rules)
+        cells += [m, *shaded]
+        labels += [name, *under]
     save_png(path, grid(cells, 1 + len(reaches), labels))
     print(f"wrote {path}")
 

@@ -2,7 +2,7 @@
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
                                  [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
-                                 [--carve-smooth SIGMA] [--carve-smooth-from PX]
+                                 [--carve-smooth SIGMA] [--lock-smooth SIGMA]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -10,8 +10,8 @@ that was kept; the card says where each part came from. ``--far-end`` sets the r
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
 when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
-0: not at all); ``--carve-smooth`` and ``--carve-smooth-from`` how its stroke distances are
-smoothed (``contour.smoothed_distance``). The card says which were set.
+0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and of its
+lock weight are smoothed (``contour.carve_strokes``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -70,8 +70,9 @@ def main() -> None:
                     help="the guide's ground reach at inference (px; 0: off), when not the one stage 2 was trained with")
     ap.add_argument("--carve-smooth", type=float, metavar="SIGMA",
                     help="the smoothing of the guide's stroke distances at inference (px; 0: off), when not the trained one")
-    ap.add_argument("--carve-smooth-from", type=float, metavar="PX",
-                    help="how far from a stroke those distances stay exact at inference (0: smoothed everywhere)")
+    ap.add_argument("--lock-smooth", type=float, metavar="SIGMA",
+                    help="the smoothing of the distances the guide's lock weight is made of at inference "
+                         "(px; 0: the carving's), when not the trained one")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -103,7 +104,7 @@ def main() -> None:
     # the guide's settings changed at ship time: {key: (trained, shipped, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
-             "carve_smooth_from": (a.carve_smooth_from, 0.0, "--carve-smooth-from")}
+             "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth")}
     changed = {}
     if any(value is not None for value, _, _ in asked.values()):
         g = json.loads((dest / last_part / "config.json").read_text())

@@ -1,8 +1,8 @@
 """The teeth along a slanted stroke: how much the terrain wiggles beside a straight ridge or
 valley drawn at an angle (docs/results.md).
 
-    python scripts/teeth_probe.py [--model DIR ...] [--smooth S ...] [--smooth-from PX]
-                                  [--picture out/teeth.png]
+    python scripts/teeth_probe.py [--model DIR ...] [--smooth S ...] [--lock-smooth S ...]
+                                  [--picture out/teeth.png] [--drawings out/drawings.png]
 
 A straight 2 px ridge or valley, 90 px long, is drawn through the middle of a plain band-1
 field (128 px) at 10, 20, 30 and 45 degrees, and each model makes its terrain
@@ -13,9 +13,10 @@ stroke drawn at a slant is a pixel staircase, and teeth along its flanks show up
 staircase's period (1 / tan(angle) px). At 45 degrees, where the staircase is finest, the
 shipped model reads 0.013-0.018: the texture noise's grain is in every figure. ``--smooth``:
 also each model with its guide's stroke distances smoothed by that sigma (the generator's
-``carve_smooth``) at inference only; ``--smooth-from``: kept exact that far from the stroke
-(``carve_smooth_from``).
-``--picture``: zoomed hillshades of the 10 and 30 degree valleys of each row.
+``carve_smooth``) at inference only; ``--lock-smooth``: the distances its lock weight is made
+of (``lock_smooth``) smoothed instead, the carving's left as they are.
+``--picture``: zoomed hillshades of the 10 and 30 degree valleys of each row; ``--drawings``:
+the terrains of drawings as a user makes them (``scripts/ground_probe.py``) under each row.
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+from _guides import shaded_under
+from ground_probe import drawings
 from PIL import Image, ImageDraw
 from scipy import ndimage
 
@@ -71,22 +74,28 @@ def main() -> None:
     ap.add_argument("--model", type=Path, nargs="+", default=[None],
                     help="model folders (default: the shipped model)")
     ap.add_argument("--smooth", type=float, nargs="*", default=[], help="carve_smooth values to try at inference")
-    ap.add_argument("--smooth-from", type=float, metavar="PX",
-                    help="carve_smooth_from for those values (default: each folder's own)")
+    ap.add_argument("--lock-smooth", type=float, nargs="*", default=[],
+                    help="lock_smooth values to try at inference (the carving's distances as the folder has them)")
     ap.add_argument("--picture", type=Path, help="write zoomed hillshades of the 10 and 30 degree valleys here")
+    ap.add_argument("--drawings", type=Path,
+                    help="write the terrains of drawings as a user makes them (scripts/ground_probe.py's) under each row here")
     a = ap.parse_args()
     rows, tiles, labels = [], [], []
+    columns = []   # (pipeline, {row label: rule}) for --drawings
     for folder in a.model:
         pipe = TerrainPipeline.from_pretrained(folder)
         name = "shipped" if folder is None else (folder.parent.name if folder.name == "model" else folder.name)
         own_rule = pipe.runtime.guide
-        own = own_rule.smooth
-        start = own_rule.smooth_from if a.smooth_from is None else a.smooth_from
-        for smooth in [own, *[s for s in a.smooth if s != own]]:
-            rule = own_rule if smooth == own else replace(own_rule, smooth=smooth, smooth_from=start)
+        tried = [own_rule]
+        for rule in ([replace(own_rule, smooth=v, lock_smooth=0.0) for v in a.smooth]
+                     + [replace(own_rule, lock_smooth=v) for v in a.lock_smooth]):
+            if rule not in tried:
+                tried.append(rule)
+        for rule in tried:
             pipe.runtime.guide = rule
-            where = f" from {rule.smooth_from:g} px" if smooth and rule.smooth_from else ""
-            row = [f"{name}, carve_smooth {smooth:g}{where}" + (" (its folder's)" if smooth == own else "")]
+            setting = f"carve_smooth {rule.smooth:g}" + (f", lock_smooth {rule.lock_smooth:g}" if rule.lock_smooth else "")
+            columns.append((pipe, {f"{name}, {setting}": rule}))
+            row = [f"{name}, {setting}" + (" (its folder's)" if rule == own_rule else "")]
             for kind in "rv":
                 for angle in ANGLES:
                     h = pipe.generate(straight_stroke(angle, kind)).height
@@ -95,7 +104,7 @@ def main() -> None:
                         box = slice(SIZE // 2 - 24, SIZE // 2 + 24)
                         shade = hillshade(h[box, box] * 200.0)
                         tiles.append(np.asarray(Image.fromarray(shade).resize((192, 192), Image.NEAREST)))
-                        labels.append(f"{name}, S {smooth:g}, valley {angle} deg")
+                        labels.append(f"{name}, {setting}, valley {angle} deg")
             rows.append(row)
         pipe.runtime.guide = own_rule
     head = ["model"] + [f"{k} {g}°" for k in ("ridge", "valley") for g in ANGLES]
@@ -106,6 +115,17 @@ def main() -> None:
     if a.picture:
         save_png(a.picture, grid(tiles, 2, labels))
         print(f"wrote {a.picture}")
+    if a.drawings:
+        cells, names = [], []
+        for name, m in drawings().items():
+            cells.append(m)
+            names.append(name)
+            for pipe, rules in columns:
+                shaded, under = shaded_under(pipe, m, rules)
+                cells += shaded
+                names += under
+        save_png(a.drawings, grid(cells, 1 + len(columns), names))
+        print(f"wrote {a.drawings}")
 
 
 if __name__ == "__main__":

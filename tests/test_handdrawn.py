@@ -149,18 +149,18 @@ def test_capped_stroke_distances_are_redone_only_around_an_edit_and_carve_the_sa
 
 
 def test_smoothed_stroke_distances_are_redone_around_an_edit_to_what_the_whole_map_gives():
-    """Smoothed (from 1.5 px out) and capped, a stroke edit redoes the distances around the
-    edit only; up to the cap they are what smoothing the whole map's exact distances gives,
-    past it both are over the cap, and the carving is the same bit for bit."""
+    """Smoothed and capped, a stroke edit redoes the distances around the edit only; up to the
+    cap they are what smoothing the whole map's exact distances gives, past it both are over
+    the cap, and the carving and its weight (made of them) are the same bit for bit."""
     from terrasketch.sketch.contour import _capped_update, smoothed_distance
-    n, width, smooth, start = 256, 3.0, 1.5, 1.5
+    n, width, smooth = 256, 3.0, 1.5
     cap = carve_reach(width) + 1.0
     ridges = np.zeros((n, n), bool)
     t = np.arange(20, 236)
     ridges[np.round(128 + 40 * np.sin(t / 30)).astype(int), t] = True
     valleys = np.zeros((n, n), bool)
     valleys[t, np.round(60 + t * np.tan(np.deg2rad(12))).astype(int)] = True
-    before = stroke_distances(ridges, valleys, smooth=smooth, cap=cap, smooth_from=start)
+    before = stroke_distances(ridges, valleys, smooth=smooth, cap=cap)
     assert before["ridges"][2] is not None and before["ridges"][2].max() > cap
     added, erased, edge = ridges.copy(), ridges.copy(), ridges.copy()
     k = np.arange(40, 90)
@@ -171,14 +171,14 @@ def test_smoothed_stroke_distances_are_redone_around_an_edit_to_what_the_whole_m
     for new in (added, erased, edge):
         raw_cap = cap + 2 * 6 + 1                               # smooth_reach(1.5) = 6
         assert _capped_update(ridges != new, before["ridges"][2], new, raw_cap) is not None   # the region path
-        got = stroke_distances(new, valleys, before, smooth=smooth, cap=cap, smooth_from=start)
+        got = stroke_distances(new, valleys, before, smooth=smooth, cap=cap)
         assert got["valleys"] is before["valleys"]
-        whole = smoothed_distance(distance_to(new), smooth, start)
+        whole = smoothed_distance(distance_to(new), smooth)
         c = np.float32(cap)
         np.testing.assert_array_equal(np.minimum(got["ridges"][1], c), np.minimum(whole, c))
         np.testing.assert_array_equal(
             np.stack(carve_strokes(f, new, valleys, width, with_weight=True, distances=got)),
-            np.stack(carve_strokes(f, new, valleys, width, with_weight=True, smooth=smooth, smooth_from=start)))
+            np.stack(carve_strokes(f, new, valleys, width, with_weight=True, smooth=smooth)))
 
 
 def test_band_boundaries_are_redone_around_an_edit_to_the_whole_transform():
@@ -321,23 +321,26 @@ def test_smoothed_stroke_distances_take_the_staircase_out_of_a_slanted_stroke():
     s0, _ = ripple(straight, 1.0)
     assert s0 < 1e-3                                       # nothing to smooth along a straight stroke
     assert stroke_distances(slanted, none, smooth=1.0)["valleys"][1] is None
-    # smoothed from 1.5 px out: exact up to there, the smoothed field from 2 px further, and
-    # 4 px out the ripple about as low as smoothed everywhere
-    d_from = stroke_distances(slanted, none, smooth=1.0, smooth_from=1.5)["ridges"][1]
-    assert d_from.dtype == np.float32
-    np.testing.assert_array_equal(d_from[d0 <= 1.5], d0[d0 <= 1.5])
-    np.testing.assert_allclose(d_from[d0 >= 3.5], d1[d0 >= 3.5], rtol=0, atol=1e-6)
-    assert ((d_from >= np.minimum(d0, d1) - 1e-6) & (d_from <= np.maximum(d0, d1) + 1e-6)).all()
-    a = np.deg2rad(10)
-    from scipy.ndimage import map_coordinates
-    u = np.arange(-25.0, 25.5, 0.5)
-    side = map_coordinates(d_from, [48 + u * np.sin(a) + 4 * np.cos(a), 48 + u * np.cos(a) - 4 * np.sin(a)], order=1)
-    assert np.std((side - np.convolve(side, np.ones(25) / 25, mode="same"))[12:-12]) < 0.7 * raw
-    # made with the distances or without, the carving is the same
+    # the lock weight alone made of smoothed distances: the carving as with exact ones, the
+    # weight as with smoothed ones, and its ripple 4 px out lower than the exact weight's
     f = np.full((n, n), 0.5, np.float32)
-    np.testing.assert_array_equal(carve_strokes(f, slanted, none, 3.0, smooth=1.0, smooth_from=1.5),
-                                  carve_strokes(f, slanted, none, 3.0, distances=stroke_distances(
-                                      slanted, none, smooth=1.0, smooth_from=1.5)))
+    t_exact, w_exact = carve_strokes(f, slanted, none, 3.0, with_weight=True)
+    t_smooth, w_smooth = carve_strokes(f, slanted, none, 3.0, with_weight=True, smooth=1.0)
+    t_lock, w_lock = carve_strokes(f, slanted, none, 3.0, with_weight=True, lock_smooth=1.0)
+    np.testing.assert_array_equal(t_lock, t_exact)
+    np.testing.assert_array_equal(w_lock, w_smooth)
+    given = stroke_distances(slanted, none, smooth=1.0)
+    np.testing.assert_array_equal(np.stack(carve_strokes(f, slanted, none, 3.0, with_weight=True, lock_distances=given)),
+                                  np.stack((t_lock, w_lock)))
+    a = np.deg2rad(10)
+    u = np.arange(-25.0, 25.5, 0.5)
+
+    def side_ripple(w):
+        from scipy.ndimage import map_coordinates
+        side = map_coordinates(w, [48 + u * np.sin(a) + 4 * np.cos(a), 48 + u * np.cos(a) - 4 * np.sin(a)], order=1)
+        return np.std((side - np.convolve(side, np.ones(25) / 25, mode="same"))[12:-12])
+    assert side_ripple(w_lock) < 0.7 * side_ripple(w_exact)
+    # made with the distances or without, the carving is the same
     np.testing.assert_array_equal(carve_strokes(f, slanted, none, 3.0, smooth=1.0),
                                   carve_strokes(f, slanted, none, 3.0, distances=stroke_distances(slanted, none, smooth=1.0)))
 
@@ -440,4 +443,13 @@ def test_protocol_cases_and_single_strokes(tiny_spatial, tiny_dataset):
     half[:, : topo.shape[1] // 2, RIDGE] = 0            # the left half's ridges left undrawn
     full, left_out = score_drawn(minmax01(elev), topo, minmax01(elev)), score_drawn(minmax01(elev), half, minmax01(elev))
     assert left_out["ridge_f1"] < full["ridge_f1"] and left_out["valley_f1"] == full["valley_f1"]
+    # a kind not drawn at all scores 0 in sketch F1, and is left out of drawn_f1
+    assert full["drawn_f1"] == full["sketch_f1"]
+    no_ridges = topo.copy()
+    no_ridges[..., RIDGE] = 0
+    only_valleys = score_drawn(minmax01(elev), no_ridges, minmax01(elev))
+    assert only_valleys["ridge_f1"] == 0.0 and only_valleys["drawn_f1"] == only_valleys["valley_f1"] > 0.9
+    no_ridges[..., VALLEY] = 0
+    assert np.isnan(score_drawn(minmax01(elev), no_ridges, minmax01(elev))["drawn_f1"])
+    assert "drawn_f1" in out["cases"]["dropped"] and "drawn_f1" in real["dropped"]
     assert set(out["single_strokes"]) == {"ridge", "valley"}

@@ -96,9 +96,9 @@ class SpatialGANStage(StageConfig):
     #: only the decoded line's pixels (chosen on the validation split: docs/results.md)
     carve_width: float = 0.0
     #: sigma (px) of the smoothing of the strokes' distances in that surface (0: none), and
-    #: how far from a stroke they stay exact (0: smoothed everywhere)
+    #: of those its lock weight is made of (0: the carving's; ``BandGeneratorConfig.lock_smooth``)
     carve_smooth: float = 0.0
-    carve_smooth_from: float = 0.0
+    lock_smooth: float = 0.0
     #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
     #: pixel in the whole map) or "region" (each connected region's own, as every run before
     #: the option; ``contour.contour_fraction``)
@@ -160,24 +160,31 @@ class GuideRule:
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, their distances smoothed by
-    ``smooth`` from ``smooth_from`` px out (``contour.carve_strokes``)."""
+    ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``
+    (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
     ground_reach: float = 0.0
     ground_cap: float = GROUND_CAP
-    smooth_from: float = 0.0
+    lock_smooth: float = 0.0
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
-                   config.ground_reach, config.ground_cap, config.carve_smooth_from)
+                   config.ground_reach, config.ground_cap, config.lock_smooth)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
-                  cap: float | None = None) -> dict:
-        """The strokes' distance transforms as this rule measures them (``contour.stroke_distances``)."""
-        return stroke_distances(ridges, valleys, reuse, smooth=self.smooth, cap=cap, smooth_from=self.smooth_from)
+                  cap: float | None = None) -> tuple[dict, dict | None]:
+        """The strokes' distance transforms as this rule measures them
+        (``contour.stroke_distances``): those the carving and the ground read, and those the
+        lock weight is made of (None: the same). ``reuse``: such a pair made before."""
+        old, old_lock = reuse if reuse is not None else (None, None)
+        dist = stroke_distances(ridges, valleys, old, smooth=self.smooth, cap=cap)
+        if not self.lock_smooth or self.lock_smooth == self.smooth:
+            return dist, None
+        return dist, stroke_distances(ridges, valleys, old_lock, smooth=self.lock_smooth, cap=cap)
 
     @property
     def distance_cap(self) -> float:
@@ -194,7 +201,7 @@ class GuideRule:
         reach = carve_reach(self.carve)
         if self.ground_reach:   # the ground moves where a capped distance does
             reach = max(reach, self.ground_cap + 1.0)
-        return math.ceil(reach) + 3 * smooth_reach(self.smooth)
+        return math.ceil(reach) + 3 * smooth_reach(max(self.smooth, self.lock_smooth))
 
     def grounded(self, base: np.ndarray, boundaries: dict, distances: dict) -> np.ndarray:
         """The contour fraction ``base`` with the strokes' ground blended in (or ``base``)."""
@@ -203,17 +210,20 @@ class GuideRule:
         return ground_fraction(base, boundaries, distances, self.ground_reach, self.ground_cap)
 
     def surface(self, bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
-                boundaries: dict | None = None, distances: dict | None = None):
-        """The guide of one decoded map (``2 x H x W`` float32: the fraction, the carving's
-        weight), the contour fraction under it, and the band boundaries' and strokes' distance
-        transforms it was made of (given ones are used as they are)."""
+                boundaries: dict | None = None, distances: tuple | None = None):
+        """The guide of one decoded map (``2 x H x W`` float32: the fraction, the lock weight),
+        the contour fraction under it, and the band boundaries' and strokes' distance
+        transforms it was made of (given ones are used as they are; the strokes' as
+        :meth:`distances` gives them)."""
         if boundaries is None:
             boundaries = band_boundaries(bands)
         if distances is None:
             distances = self.distances(ridges, valleys)
+        dist, lock = distances
         base = contour_fraction(bands, k, boundaries, self.far_end)
-        t = self.grounded(base, boundaries, distances)
-        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=distances))
+        t = self.grounded(base, boundaries, dist)
+        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=dist,
+                                       lock_distances=lock))
         return guide, base, boundaries, distances
 
 
@@ -276,7 +286,7 @@ class SpatialKind(Kind):
                                    width=c.gan.width, levels=c.gan.levels,
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
-                                   carve_smooth_from=c.gan.carve_smooth_from,
+                                   lock_smooth=c.gan.lock_smooth,
                                    far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
                                    ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
                                    upsample=c.gan.upsample)
@@ -715,15 +725,16 @@ class _Made:
     idx: np.ndarray                 # the decoded bands
     base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
     bounds: dict | None = None      # its distance transforms (contour.band_boundaries)
-    dist: dict | None = None        # the decoded strokes' (contour.stroke_distances)
+    dist: tuple | None = None       # the decoded strokes' (GuideRule.distances: the carving's, the lock's)
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
 
     @property
     def nbytes(self) -> int:
         arrays = [self.idx, self.base, self.recon, *(self.bounds or {}).values()]
-        for mask, d, raw in (self.dist or {}).values():
-            arrays += [mask, d, raw]
-        arrays = sum(a.nbytes for a in arrays if a is not None)
+        for kinds in self.dist or ():
+            for mask, d, raw in (kinds or {}).values():
+                arrays += [mask, d, raw]
+        arrays = sum(a.nbytes for a in {id(a): a for a in arrays if a is not None}.values())
         return arrays + sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
                             if t is not None)
 
@@ -833,16 +844,17 @@ class EditCache:
             # the ground reads the strokes' distances everywhere they are under its cap: they
             # are brought up to date (around the change only) and read in the kept part
             dist = rule.distances(strokes[0], strokes[1], prev.dist, cap=rule.distance_cap)
-            sub = {k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in dist.items()}
+            sub, lock = ({k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in kinds.items()}
+                         if kinds is not None else None for kinds in dist)
             t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
             keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve,
-                                          with_weight=True, distances=sub))
+                                          with_weight=True, distances=sub, lock_distances=lock))
         else:
             # the carving fades out within the reach: a pixel that far from every change sees
             # only distances past it, before and after, so its weight stays 0; the crop's own
             # transforms are exact in the kept part (dist keeps its own, older masks)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
-                                          with_weight=True, smooth=rule.smooth, smooth_from=rule.smooth_from))
+                                          with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)

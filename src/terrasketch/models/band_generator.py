@@ -79,9 +79,11 @@ class BandGeneratorConfig:
     #: sigma (px) of the Gaussian smoothing of the strokes' distance fields in that surface
     #: (0: none, as every folder before it; ``contour.stroke_distances``)
     carve_smooth: float = 0.0
-    #: how far (px) from a stroke those distances stay exact before the smoothing takes over
-    #: (0: smoothed everywhere; ``contour.smoothed_distance``)
-    carve_smooth_from: float = 0.0
+    #: sigma (px) of the smoothing of the strokes' distances that the lock weight (the
+    #: surface's second channel, ``stroke_lock``) is made of: a slanted stroke's pixel
+    #: staircase otherwise gates the residual in teeth along it (0: the carving's own
+    #: distances, as every folder before it; ``contour.carve_strokes``)
+    lock_smooth: float = 0.0
     #: where the top and bottom bands of that surface reach their edge
     #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
     #: "region" (each connected region's own; every folder before the option)
@@ -102,7 +104,7 @@ class BandGeneratorConfig:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
-        require(self.carve_smooth_from >= 0, f"carve_smooth_from must be >= 0, not {self.carve_smooth_from}")
+        require(self.lock_smooth >= 0, f"lock_smooth must be >= 0, not {self.lock_smooth}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
         require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")

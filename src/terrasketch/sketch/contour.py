@@ -277,34 +277,22 @@ def _capped_update(changed: np.ndarray, old_d: np.ndarray, mask: np.ndarray, cap
     return d
 
 
-#: Smoothed stroke distances kept exact up to ``smooth_from`` px pass into the smoothed ones
-#: over this many px further (:func:`smoothed_distance`)
-SMOOTH_BLEND = 2.0
-
-
-def smoothed_distance(d: np.ndarray, smooth: float, smooth_from: float = 0.0) -> np.ndarray:
-    """A stroke's distance field ``d`` smoothed by a Gaussian of sigma ``smooth`` px (float32).
-    ``smooth_from`` > 0: kept exact where ``d`` is at most that, and blended into the smoothed
-    field over the next :data:`SMOOTH_BLEND` px, so the stroke and its edge keep their full
-    carving while the flanks lose the staircase's ripple (0: smoothed everywhere). Each value
-    depends on ``d`` within :func:`smooth_reach` of its pixel only."""
-    s = ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
-    if smooth_from <= 0:
-        return s
-    w = np.clip((d - np.float32(smooth_from)) / np.float32(SMOOTH_BLEND), 0, 1)
-    return (d + w * (s - d)).astype(np.float32)
+def smoothed_distance(d: np.ndarray, smooth: float) -> np.ndarray:
+    """A stroke's distance field ``d`` smoothed by a Gaussian of sigma ``smooth`` px (float32);
+    each value reads ``d`` within :func:`smooth_reach` of its pixel only."""
+    return ndimage.gaussian_filter(d, smooth, mode="nearest", output=np.float32)
 
 
 def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
-                     smooth: float = 0.0, cap: float | None = None, smooth_from: float = 0.0) -> dict:
+                     smooth: float = 0.0, cap: float | None = None) -> dict:
     """``{"ridges": (mask, distance to it or None, raw or None), "valleys": ...}``: what
     :func:`carve_strokes` measures; a kind whose mask is the one in ``reuse`` (made with the
-    same ``smooth``, ``smooth_from`` and ``cap``) keeps its distances.
+    same ``smooth`` and ``cap``) keeps its distances.
 
-    ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px), from
-    ``smooth_from`` px out (:func:`smoothed_distance`). A stroke drawn at a slant is a
-    staircase of pixels, and its exact distance ripples with the steps; carved as it is, the
-    ripple comes out as teeth along the stroke's flanks.
+    ``smooth`` > 0: each distance field is smoothed by a Gaussian of that sigma (px). A stroke
+    drawn at a slant is a staircase of pixels, and its exact distance ripples with the steps;
+    carved as it is, or made into the weight that locks the stroke against the generator's
+    residual, the ripple comes out as teeth along the stroke.
 
     ``cap``: the distances need to be right up to it only (the carving cannot tell the rest
     apart when ``cap`` is at least :func:`carve_reach` of its width, nor the ground when it is
@@ -340,14 +328,14 @@ def stroke_distances(ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None
         if smooth == 0:
             out[name] = (mask, raw, None)
             continue
-        d = (_smoothed_update(raw, old[1], changed, math.ceil(raw_cap), smooth, smooth_from) if local
-             else smoothed_distance(raw, smooth, smooth_from))
+        d = (_smoothed_update(raw, old[1], changed, math.ceil(raw_cap), smooth) if local
+             else smoothed_distance(raw, smooth))
         out[name] = (mask, d, raw if cap is not None else None)
     return out
 
 
 def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, moved: int,
-                     smooth: float, smooth_from: float) -> np.ndarray:
+                     smooth: float) -> np.ndarray:
     """:func:`smoothed_distance` of ``raw``, from ``old_d`` (the same of distances that
     differ from ``raw`` only within ``moved`` px of the pixels ``changed``), redone around
     them: a value reads ``raw`` within a smoothing reach, so the crop read reaches two
@@ -358,7 +346,7 @@ def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, mo
     kr, kc = slice(max(0, r0 - k), min(h, r1 + k)), slice(max(0, c0 - k), min(w, c1 + k))
     k += smooth_reach(smooth)
     cr, cc = slice(max(0, r0 - k), min(h, r1 + k)), slice(max(0, c0 - k), min(w, c1 + k))
-    part = smoothed_distance(raw[cr, cc], smooth, smooth_from)
+    part = smoothed_distance(raw[cr, cc], smooth)
     d = old_d.copy()
     d[kr, kc] = part[kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
     return d
@@ -366,24 +354,33 @@ def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, mo
 
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
                   depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None,
-                  smooth: float = 0.0, smooth_from: float = 0.0):
+                  smooth: float = 0.0, lock_distances: dict | None = None, lock_smooth: float = 0.0):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
     With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
     0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
-    when already made; otherwise they are made, smoothed by ``smooth`` from ``smooth_from``
-    (see there)."""
+    when already made; otherwise they are made, smoothed by ``smooth`` (see there).
+    ``lock_distances``, or with ``lock_smooth`` > 0 the exact distances smoothed by that
+    sigma: what the weight is made of instead of the carving's distances (the default model's
+    generator locks its residual to the weight, so a staircase in it comes out as teeth)."""
     t = np.array(fraction, np.float64)
     weight = np.zeros(t.shape, np.float32)
     if distances is None:
-        distances = stroke_distances(ridges, valleys, smooth=smooth, smooth_from=smooth_from)
+        distances = stroke_distances(ridges, valleys, smooth=smooth)
+    if lock_distances is None and lock_smooth > 0 and with_weight:
+        lock_distances = stroke_distances(ridges, valleys, smooth=lock_smooth)
+    reach = carve_reach(width)
     for name in ("valleys", "ridges"):
         d = distances[name][1]
         if d is None:
             continue
-        near = d < carve_reach(width)           # only there is the weight above float rounding
+        near = d < reach                        # only there is the weight above float rounding
         w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
         keep = 1.0 - (1.0 - depth) * w
         t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
+        if lock_distances is not None:
+            d = lock_distances[name][1]
+            near = d < reach
+            w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
         weight[near] = np.maximum(weight[near], w.astype(np.float32))
     return (t.astype(np.float32), weight) if with_weight else t.astype(np.float32)
 
