@@ -56,6 +56,7 @@ from terrasketch.sketch.contour import (
     contour_fraction,
     ground_fraction,
     smooth_reach,
+    smoothed_distance,
     stroke_distances,
 )
 from terrasketch.sketch.drawing import canonical_map, stroke_width
@@ -184,6 +185,9 @@ class GuideRule:
         dist = stroke_distances(ridges, valleys, old, smooth=self.smooth, cap=cap)
         if not self.lock_smooth or self.lock_smooth == self.smooth:
             return dist, None
+        if cap is None and not self.smooth:   # the exact distances are at hand: smoothed as they are
+            return dist, {k: (m, None if d is None else smoothed_distance(d, self.lock_smooth), None)
+                          for k, (m, d, _) in dist.items()}
         return dist, stroke_distances(ridges, valleys, old_lock, smooth=self.lock_smooth, cap=cap)
 
     @property
