@@ -176,7 +176,7 @@ class GuideRule:
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
                    config.ground_reach, config.ground_cap, config.lock_smooth)
 
-    def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: dict | None = None,
+    def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
         """The strokes' distance transforms as this rule measures them
         (``contour.stroke_distances``): those the carving and the ground read, and those the
