@@ -2,7 +2,7 @@
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
                                  [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
-                                 [--carve-smooth SIGMA] [--lock-smooth SIGMA]
+                                 [--carve-smooth SIGMA] [--lock-smooth SIGMA] [--lock-hold PX]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -11,7 +11,8 @@ the generator's guide reaches the top and bottom bands' edges (``contour.contour
 when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
 0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and of its
-lock weight are smoothed (``contour.carve_strokes``). The card says which were set.
+lock weight are smoothed, and ``--lock-hold`` how far from a stroke that weight stays 1
+(``contour.carve_strokes``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -73,6 +74,8 @@ def main() -> None:
     ap.add_argument("--lock-smooth", type=float, metavar="SIGMA",
                     help="the smoothing of the distances the guide's lock weight is made of at inference "
                          "(px; 0: the carving's), when not the trained one")
+    ap.add_argument("--lock-hold", type=float, metavar="PX",
+                    help="how far from a stroke the guide's lock weight stays 1 at inference, when not the trained one")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -104,7 +107,7 @@ def main() -> None:
     # the guide's settings changed at ship time: {key: (trained, shipped, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
-             "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth")}
+             "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth"), "lock_hold": (a.lock_hold, 0.0, "--lock-hold")}
     changed = {}
     if any(value is not None for value, _, _ in asked.values()):
         g = json.loads((dest / last_part / "config.json").read_text())

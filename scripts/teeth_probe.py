@@ -13,8 +13,9 @@ stroke drawn at a slant is a pixel staircase, and teeth along its flanks show up
 staircase's period (1 / tan(angle) px). At 45 degrees, where the staircase is finest, the
 shipped model reads 0.013-0.018: the texture noise's grain is in every figure. ``--smooth``:
 also each model with its guide's stroke distances smoothed by that sigma (the generator's
-``carve_smooth``) at inference only; ``--lock-smooth``: the distances its lock weight is made
-of (``lock_smooth``) smoothed instead, the carving's left as they are.
+``carve_smooth``; the lock weight made of them, not held) at inference only;
+``--lock-smooth``: the distances its lock weight is made of (``lock_smooth``) smoothed
+instead, the carving's and the folder's ``lock_hold`` left as they are.
 ``--picture``: zoomed hillshades of the 10 and 30 degree valleys of each row; ``--drawings``:
 the terrains of drawings as a user makes them (``scripts/ground_probe.py``) under each row.
 """
@@ -87,13 +88,14 @@ def main() -> None:
         name = "shipped" if folder is None else (folder.parent.name if folder.name == "model" else folder.name)
         own_rule = pipe.runtime.guide
         tried = [own_rule]
-        for rule in ([replace(own_rule, smooth=v, lock_smooth=0.0) for v in a.smooth]
+        for rule in ([replace(own_rule, smooth=v, lock_smooth=0.0, lock_hold=0.0) for v in a.smooth]
                      + [replace(own_rule, lock_smooth=v) for v in a.lock_smooth]):
             if rule not in tried:
                 tried.append(rule)
         for rule in tried:
             pipe.runtime.guide = rule
-            setting = f"carve_smooth {rule.smooth:g}" + (f", lock_smooth {rule.lock_smooth:g}" if rule.lock_smooth else "")
+            setting = (f"carve_smooth {rule.smooth:g}" + (f", lock_smooth {rule.lock_smooth:g}" if rule.lock_smooth else "")
+                       + (f", lock_hold {rule.lock_hold:g}" if rule.lock_hold else ""))
             columns.append((pipe, {f"{name}, {setting}": rule}))
             row = [f"{name}, {setting}" + (" (its folder's)" if rule == own_rule else "")]
             for kind in "rv":

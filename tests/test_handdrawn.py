@@ -340,6 +340,13 @@ def test_smoothed_stroke_distances_take_the_staircase_out_of_a_slanted_stroke():
         side = map_coordinates(w, [48 + u * np.sin(a) + 4 * np.cos(a), 48 + u * np.cos(a) - 4 * np.sin(a)], order=1)
         return np.std((side - np.convolve(side, np.ones(25) / 25, mode="same"))[12:-12])
     assert side_ripple(w_lock) < 0.7 * side_ripple(w_exact)
+    # held: the weight is 1 up to lock_hold px out, and the same fall-off from there
+    t_held, w_held = carve_strokes(f, slanted, none, 3.0, with_weight=True, lock_smooth=1.0, lock_hold=0.5)
+    np.testing.assert_array_equal(t_held, t_exact)
+    dl = given["ridges"][1]
+    assert (w_held[dl <= 0.5] == 1).all() and (w_lock[dl > 0] < 1).all()
+    out = (dl > 0.5) & (dl < 6.5 * 3.0 + 0.5)
+    np.testing.assert_allclose(w_held[out], np.exp(-(dl[out].astype(np.float64) - 0.5) ** 2 / 18.0), rtol=1e-6)
     # made with the distances or without, the carving is the same
     np.testing.assert_array_equal(carve_strokes(f, slanted, none, 3.0, smooth=1.0),
                                   carve_strokes(f, slanted, none, 3.0, distances=stroke_distances(slanted, none, smooth=1.0)))

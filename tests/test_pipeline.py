@@ -269,20 +269,22 @@ def _shipped_with(tmp_path, **generator):
     return TerrainPipeline.from_pretrained(folder)
 
 
-@pytest.mark.parametrize("smooth, lock, ground", [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 80.0),
-                                                  (1.0, 0.0, 80.0), (0.0, 1.25, 0.0), (0.0, 1.25, 80.0)])
-def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, ground, tmp_path):
+@pytest.mark.parametrize("smooth, lock, hold, ground", [(0.0, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 80.0),
+                                                        (1.0, 0.0, 0.0, 80.0), (0.0, 1.25, 0.0, 0.0),
+                                                        (0.0, 1.25, 0.5, 80.0), (0.0, 1.25, 0.5, 0.0)])
+def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
     then reuses the contour part of the guide and makes the rest again only around the new
     stroke. Exact, with the strokes' distances exact or smoothed (carve_smooth), the lock
-    weight's own smoothed or not (lock_smooth), and with the ground between the strokes off or
+    weight's own smoothed or not (lock_smooth, held at 1 near the stroke or not: lock_hold), and
+    with the ground between the strokes off or
     on (ground_reach: on a plain field it is all ground).
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     from terrasketch.sketch.encoding import BAND, encode_map
-    pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, ground_reach=ground)
+    pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, lock_hold=hold, ground_reach=ground)
     rule = pipe.runtime.guide
-    assert (rule.smooth, rule.lock_smooth, rule.ground_reach) == (smooth, lock, ground)
+    assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach) == (smooth, lock, hold, ground)
     cache = pipe.edit_cache()
     n = 256
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)

@@ -100,6 +100,8 @@ class SpatialGANStage(StageConfig):
     #: of those its lock weight is made of (0: the carving's; ``BandGeneratorConfig.lock_smooth``)
     carve_smooth: float = 0.0
     lock_smooth: float = 0.0
+    #: how far (px) from a stroke the lock weight stays 1 (``BandGeneratorConfig.lock_hold``)
+    lock_hold: float = 0.0
     #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
     #: pixel in the whole map) or "region" (each connected region's own, as every run before
     #: the option; ``contour.contour_fraction``)
@@ -161,20 +163,21 @@ class GuideRule:
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, their distances smoothed by
-    ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``
-    (``contour.carve_strokes``)."""
+    ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``,
+    1 up to ``lock_hold`` px from a stroke (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
     ground_reach: float = 0.0
     ground_cap: float = GROUND_CAP
     lock_smooth: float = 0.0
+    lock_hold: float = 0.0
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
-                   config.ground_reach, config.ground_cap, config.lock_smooth)
+                   config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
@@ -193,8 +196,9 @@ class GuideRule:
     @property
     def distance_cap(self) -> float:
         """How far the strokes' distances must be exact (past it they may be capped): the
-        carving's reach (+1 px, clear of float rounding), and the ground's cap when it is used."""
-        cap = carve_reach(self.carve) + 1.0
+        carving's reach (+1 px, clear of float rounding; the lock's, ``lock_hold`` further), and
+        the ground's cap when it is used."""
+        cap = carve_reach(self.carve) + self.lock_hold + 1.0
         return max(cap, self.ground_cap) if self.ground_reach else cap
 
     @property
@@ -202,7 +206,7 @@ class GuideRule:
         """How far (px) from a changed stroke the guide can change, the bands unchanged (a
         smoothed distance looks a further ``smooth_reach`` around, and three of those keep an
         edit's crop exact)."""
-        reach = carve_reach(self.carve)
+        reach = carve_reach(self.carve) + self.lock_hold
         if self.ground_reach:   # the ground moves where a capped distance does
             reach = max(reach, self.ground_cap + 1.0)
         return math.ceil(reach) + 3 * smooth_reach(max(self.smooth, self.lock_smooth))
@@ -227,7 +231,7 @@ class GuideRule:
         base = contour_fraction(bands, k, boundaries, self.far_end)
         t = self.grounded(base, boundaries, dist)
         guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=dist,
-                                       lock_distances=lock))
+                                       lock_distances=lock, lock_hold=self.lock_hold))
         return guide, base, boundaries, distances
 
 
@@ -290,7 +294,7 @@ class SpatialKind(Kind):
                                    width=c.gan.width, levels=c.gan.levels,
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
-                                   lock_smooth=c.gan.lock_smooth,
+                                   lock_smooth=c.gan.lock_smooth, lock_hold=c.gan.lock_hold,
                                    far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
                                    ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
                                    upsample=c.gan.upsample)
@@ -852,13 +856,15 @@ class EditCache:
                          if kinds is not None else None for kinds in dist)
             t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
             keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve,
-                                          with_weight=True, distances=sub, lock_distances=lock))
+                                          with_weight=True, distances=sub, lock_distances=lock,
+                                          lock_hold=rule.lock_hold))
         else:
             # the carving fades out within the reach: a pixel that far from every change sees
             # only distances past it, before and after, so its weight stays 0; the crop's own
             # transforms are exact in the kept part (dist keeps its own, older masks)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
-                                          with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth))
+                                          with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth,
+                                          lock_hold=rule.lock_hold))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)

@@ -84,6 +84,9 @@ class BandGeneratorConfig:
     #: staircase otherwise gates the residual in teeth along it (0: the carving's own
     #: distances, as every folder before it; ``contour.carve_strokes``)
     lock_smooth: float = 0.0
+    #: how far (px) from a stroke that lock weight stays 1 before it falls off (0: on the
+    #: stroke's own pixels only, as every folder before it)
+    lock_hold: float = 0.0
     #: where the top and bottom bands of that surface reach their edge
     #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
     #: "region" (each connected region's own; every folder before the option)
@@ -105,6 +108,7 @@ class BandGeneratorConfig:
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
         require(self.lock_smooth >= 0, f"lock_smooth must be >= 0, not {self.lock_smooth}")
+        require(self.lock_hold >= 0, f"lock_hold must be >= 0, not {self.lock_hold}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
         require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")

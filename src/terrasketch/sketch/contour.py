@@ -354,14 +354,17 @@ def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, mo
 
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
                   depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None,
-                  smooth: float = 0.0, lock_distances: dict | None = None, lock_smooth: float = 0.0):
+                  smooth: float = 0.0, lock_distances: dict | None = None, lock_smooth: float = 0.0,
+                  lock_hold: float = 0.0):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
     With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
     0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
     when already made; otherwise they are made, smoothed by ``smooth`` (see there).
     ``lock_distances``, or with ``lock_smooth`` > 0 the exact distances smoothed by that
     sigma: what the weight is made of instead of the carving's distances (the default model's
-    generator locks its residual to the weight, so a staircase in it comes out as teeth)."""
+    generator locks its residual to the weight, so a staircase in it comes out as teeth).
+    ``lock_hold``: the weight stays 1 that far (px) out from the stroke, and falls off past it
+    (a smoothed distance is over 0 on the stroke itself, which would loosen the lock there)."""
     t = np.array(fraction, np.float64)
     weight = np.zeros(t.shape, np.float32)
     if distances is None:
@@ -377,10 +380,10 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
         w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
         keep = 1.0 - (1.0 - depth) * w
         t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
-        if lock_distances is not None:
-            d = lock_distances[name][1]
+        if lock_distances is not None or lock_hold:
+            d = (lock_distances[name][1] if lock_distances is not None else d) - np.float32(lock_hold)
             near = d < reach
-            w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
+            w = np.exp(-np.maximum(d[near].astype(np.float64), 0.0) ** 2 / (2.0 * width ** 2))
         weight[near] = np.maximum(weight[near], w.astype(np.float32))
     return (t.astype(np.float32), weight) if with_weight else t.astype(np.float32)
 
