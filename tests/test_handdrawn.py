@@ -181,6 +181,39 @@ def test_smoothed_stroke_distances_are_redone_around_an_edit_to_what_the_whole_m
             np.stack(carve_strokes(f, new, valleys, width, with_weight=True, smooth=smooth)))
 
 
+def test_a_rule_with_a_smoothed_lock_gives_the_distances_separate_transforms_give():
+    """GuideRule.distances with an exact carving and a smoothed lock, capped (live edits, over
+    a sequence of edits that reuse what was made) or not (where the lock is made of the
+    carving's own transforms): the carving's and the lock's distances are the ones separate
+    transforms give, bit for bit."""
+    from terrasketch.kinds.spatial import GuideRule
+    n = 256
+    rule = GuideRule(carve=3.0, ground_reach=80.0, lock_smooth=1.25, lock_hold=0.1)
+    cap = rule.distance_cap
+    ridges, valleys = np.zeros((n, n), bool), np.zeros((n, n), bool)
+    t = np.arange(20, 236)
+    ridges[np.round(128 + 40 * np.sin(t / 30)).astype(int), t] = True
+    valleys[t, np.round(60 + t * np.tan(np.deg2rad(12))).astype(int)] = True
+    pair = None
+    for step in range(4):
+        ridges, valleys = ridges.copy(), valleys.copy()   # a new decode each time, as in the edit cache
+        if step == 1:
+            ridges[np.arange(40, 90), np.arange(40, 90) // 2 + 20] = True
+        if step == 2:
+            valleys[:, 100:118] = False
+        pair = rule.distances(ridges, valleys, pair, cap=cap)
+        dist, lock = pair
+        carving = stroke_distances(ridges, valleys, cap=cap)
+        smoothed = stroke_distances(ridges, valleys, smooth=1.25, cap=cap)
+        for k in ("ridges", "valleys"):
+            np.testing.assert_array_equal(dist[k][1], carving[k][1])
+            np.testing.assert_array_equal(lock[k][1], smoothed[k][1])
+    whole, whole_lock = rule.distances(ridges, valleys)
+    for k in ("ridges", "valleys"):
+        np.testing.assert_array_equal(whole[k][1], distance_to(ridges if k == "ridges" else valleys))
+        np.testing.assert_array_equal(whole_lock[k][1], stroke_distances(ridges, valleys, smooth=1.25)[k][1])
+
+
 def test_band_boundaries_are_redone_around_an_edit_to_the_whole_transform():
     """A repainted patch of bands redoes each boundary's distances around it only, and they
     equal the whole transform bit for bit: patches small and large, at the map's edges,
