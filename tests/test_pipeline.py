@@ -269,22 +269,24 @@ def _shipped_with(tmp_path, **generator):
     return TerrainPipeline.from_pretrained(folder)
 
 
-@pytest.mark.parametrize("smooth, lock, hold, ground", [(0.0, 0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 80.0),
-                                                        (1.0, 0.0, 0.0, 80.0), (0.0, 1.25, 0.0, 0.0),
-                                                        (0.0, 1.25, 0.5, 80.0), (0.0, 1.25, 0.5, 0.0)])
-def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, tmp_path):
+@pytest.mark.parametrize("smooth, lock, hold, ground, depth", [
+    (0.0, 0.0, 0.0, 0.0, 0.3), (1.0, 0.0, 0.0, 0.0, 0.3), (0.0, 0.0, 0.0, 80.0, 0.3), (1.0, 0.0, 0.0, 80.0, 0.3),
+    (0.0, 1.25, 0.0, 0.0, 0.3), (0.0, 1.25, 0.5, 80.0, 0.3), (0.0, 1.25, 0.5, 0.0, 0.3),
+    (0.0, 1.25, 0.1, 80.0, 0.6), (0.0, 0.0, 0.0, 0.0, 0.6)])
+def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, depth, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
     then reuses the contour part of the guide and makes the rest again only around the new
     stroke. Exact, with the strokes' distances exact or smoothed (carve_smooth), the lock
-    weight's own smoothed or not (lock_smooth, held at 1 near the stroke or not: lock_hold), and
-    with the ground between the strokes off or
-    on (ground_reach: on a plain field it is all ground).
+    weight's own smoothed or not (lock_smooth, held at 1 near the stroke or not: lock_hold),
+    with the ground between the strokes off or on (ground_reach: on a plain field it is all
+    ground), and the carving as deep as ever or shallower (carve_depth).
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     from terrasketch.sketch.encoding import BAND, encode_map
-    pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, lock_hold=hold, ground_reach=ground)
+    pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, lock_hold=hold, ground_reach=ground,
+                         carve_depth=depth)
     rule = pipe.runtime.guide
-    assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach) == (smooth, lock, hold, ground)
+    assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach, rule.depth) == (smooth, lock, hold, ground, depth)
     cache = pipe.edit_cache()
     n = 256
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)

@@ -175,7 +175,8 @@ def _parser() -> argparse.ArgumentParser:
                         "folder: <stem>.tif/.png each.")
     ge.add_argument("maps", nargs="+", metavar="MAP", help="topographic map PNG(s)")
     ge.add_argument("-o", "--output", required=True, metavar="OUT",
-                    help="file name without suffix (one map), or a folder (several)")
+                    help="a .tif file name (one map; the hillshade is written beside it as .png), or a "
+                    "folder (several)")
     ge.add_argument("--seed", type=int, default=None, help="sample z = mu + sigma*eps (default: z = mu)")
     ge.add_argument("--temperature", type=float, default=1.0, help="spread of --seed samples (default 1)")
     ge.add_argument("--whole", action="store_true",

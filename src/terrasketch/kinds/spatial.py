@@ -49,6 +49,7 @@ from terrasketch.models.band_generator import (
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
+    CARVE_DEPTH,
     GROUND_CAP,
     band_boundaries,
     carve_reach,
@@ -100,6 +101,8 @@ class SpatialGANStage(StageConfig):
     #: of those its lock weight is made of (0: the carving's; ``BandGeneratorConfig.lock_smooth``)
     carve_smooth: float = 0.0
     lock_smooth: float = 0.0
+    #: how far the carving pulls a stroke (``BandGeneratorConfig.carve_depth``; nearer 1 is shallower)
+    carve_depth: float = CARVE_DEPTH
     #: how far (px) from a stroke the lock weight stays 1 (``BandGeneratorConfig.lock_hold``)
     lock_hold: float = 0.0
     #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
@@ -162,8 +165,8 @@ class GuideRule:
     and live edits: contour interpolation (its top and bottom bands reaching their edge at
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
-    ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, their distances smoothed by
-    ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``,
+    ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth``, their
+    distances smoothed by ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``,
     1 up to ``lock_hold`` px from a stroke (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
@@ -172,12 +175,14 @@ class GuideRule:
     ground_cap: float = GROUND_CAP
     lock_smooth: float = 0.0
     lock_hold: float = 0.0
+    depth: float = CARVE_DEPTH
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
-                   config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold)
+                   config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold,
+                   config.carve_depth)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
@@ -230,8 +235,8 @@ class GuideRule:
         dist, lock = distances
         base = contour_fraction(bands, k, boundaries, self.far_end)
         t = self.grounded(base, boundaries, dist)
-        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, with_weight=True, distances=dist,
-                                       lock_distances=lock, lock_hold=self.lock_hold))
+        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, self.depth, with_weight=True,
+                                       distances=dist, lock_distances=lock, lock_hold=self.lock_hold))
         return guide, base, boundaries, distances
 
 
@@ -295,7 +300,7 @@ class SpatialKind(Kind):
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
                                    lock_smooth=c.gan.lock_smooth, lock_hold=c.gan.lock_hold,
-                                   far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
+                                   carve_depth=c.gan.carve_depth, far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
                                    ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
                                    upsample=c.gan.upsample)
 
@@ -855,7 +860,7 @@ class EditCache:
             sub, lock = ({k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in kinds.items()}
                          if kinds is not None else None for kinds in dist)
             t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
-            keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve,
+            keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve, rule.depth,
                                           with_weight=True, distances=sub, lock_distances=lock,
                                           lock_hold=rule.lock_hold))
         else:
@@ -863,7 +868,7 @@ class EditCache:
             # only distances past it, before and after, so its weight stays 0; the crop's own
             # transforms are exact in the kept part (dist keeps its own, older masks)
             part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
-                                          with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth,
+                                          rule.depth, with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth,
                                           lock_hold=rule.lock_hold))
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)

@@ -53,7 +53,7 @@ from torch import nn
 
 from terrasketch.models._config import require
 from terrasketch.models.fuse import conv_of_concat
-from terrasketch.sketch.contour import FAR_ENDS, GROUND_CAP
+from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 #: ``t`` is clamped to this margin before the logit, so the residual can still move it.
 FRACTION_MARGIN = 0.02
@@ -79,6 +79,11 @@ class BandGeneratorConfig:
     #: sigma (px) of the Gaussian smoothing of the strokes' distance fields in that surface
     #: (0: none, as every folder before it; ``contour.stroke_distances``)
     carve_smooth: float = 0.0
+    #: how far the carving pulls a stroke (``contour.carve_strokes``): on a valley the
+    #: fraction is scaled to ``carve_depth`` times itself, on a ridge its distance to the
+    #: band's top likewise (0.3, ``contour.CARVE_DEPTH``, in every folder before the option;
+    #: nearer 1 is shallower)
+    carve_depth: float = CARVE_DEPTH
     #: sigma (px) of the smoothing of the strokes' distances that the lock weight (the
     #: surface's second channel, ``stroke_lock``) is made of: a slanted stroke's pixel
     #: staircase otherwise gates the residual in teeth along it (0: the carving's own
@@ -107,6 +112,7 @@ class BandGeneratorConfig:
         require(self.noise_channels >= 0, f"noise_channels must be >= 0, not {self.noise_channels}")
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
+        require(0.0 <= self.carve_depth < 1.0, f"carve_depth must be in 0..1 (1 excluded), not {self.carve_depth}")
         require(self.lock_smooth >= 0, f"lock_smooth must be >= 0, not {self.lock_smooth}")
         require(self.lock_hold >= 0, f"lock_hold must be >= 0, not {self.lock_hold}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
