@@ -11,8 +11,9 @@ that was kept; the card says where each part came from. ``--far-end`` sets the r
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
 when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
-0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and of its
-lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke, and ``--lock-hold`` how far from a stroke that weight stays 1
+0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and
+of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke, and
+``--lock-hold`` how far from a stroke that weight stays 1
 (``contour.carve_strokes``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when

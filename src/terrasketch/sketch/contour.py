@@ -231,7 +231,9 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
 
-#: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke.
+#: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke. The
+#: classical ``contour_strokes`` surface and generators from before their ``carve_depth``
+#: option carve this deep; the default model's guide carves shallower (its generator config).
 CARVE_DEPTH = 0.3
 #: The carving, exp(-d^2 / 2 sigma^2), is under 1e-9 past this many sigma (below float32
 #: rounding of the guide): it stops there
