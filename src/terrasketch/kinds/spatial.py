@@ -166,8 +166,8 @@ class GuideRule:
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth``, their
-    distances smoothed by ``smooth``; the lock weight made of the strokes' distances smoothed by ``lock_smooth``,
-    1 up to ``lock_hold`` px from a stroke (``contour.carve_strokes``)."""
+    distances smoothed by ``smooth``; the lock weight made of the strokes' distances smoothed
+    by ``lock_smooth``, 1 up to ``lock_hold`` px from a stroke (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
@@ -235,9 +235,17 @@ class GuideRule:
         dist, lock = distances
         base = contour_fraction(bands, k, boundaries, self.far_end)
         t = self.grounded(base, boundaries, dist)
-        guide = np.stack(carve_strokes(t, ridges, valleys, self.carve, self.depth, with_weight=True,
-                                       distances=dist, lock_distances=lock, lock_hold=self.lock_hold))
-        return guide, base, boundaries, distances
+        return self.carved(t, ridges, valleys, dist, lock), base, boundaries, distances
+
+    def carved(self, fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
+               distances: dict | None = None, lock: dict | None = None) -> np.ndarray:
+        """``fraction`` with the strokes burnt in by this rule, and the lock weight (``2 x H x W``
+        float32; ``contour.carve_strokes``). ``distances``, ``lock``: the strokes' distances as
+        :meth:`distances` gives them; without them they are made here, smoothed as the rule says."""
+        kw = (dict(smooth=self.smooth, lock_smooth=self.lock_smooth) if distances is None
+              else dict(distances=distances, lock_distances=lock))
+        return np.stack(carve_strokes(fraction, ridges, valleys, self.carve, self.depth, with_weight=True,
+                                      lock_hold=self.lock_hold, **kw))
 
 
 def fractions(soft: torch.Tensor, bands: int, rule: GuideRule, idx: torch.Tensor | None = None) -> torch.Tensor:
@@ -300,9 +308,9 @@ class SpatialKind(Kind):
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
                                    lock_smooth=c.gan.lock_smooth, lock_hold=c.gan.lock_hold,
-                                   carve_depth=c.gan.carve_depth, far_end=c.gan.far_end, ground_reach=c.gan.ground_reach,
-                                   ground_cap=c.gan.ground_cap, noise_channels=c.gan.noise_channels,
-                                   upsample=c.gan.upsample)
+                                   carve_depth=c.gan.carve_depth, far_end=c.gan.far_end,
+                                   ground_reach=c.gan.ground_reach, ground_cap=c.gan.ground_cap,
+                                   noise_channels=c.gan.noise_channels, upsample=c.gan.upsample)
 
     def build(self) -> dict:
         c = self.cfg
@@ -860,16 +868,12 @@ class EditCache:
             sub, lock = ({k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in kinds.items()}
                          if kinds is not None else None for kinds in dist)
             t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
-            keep = np.stack(carve_strokes(t, strokes[0][kr, kc], strokes[1][kr, kc], rule.carve, rule.depth,
-                                          with_weight=True, distances=sub, lock_distances=lock,
-                                          lock_hold=rule.lock_hold))
+            keep = rule.carved(t, strokes[0][kr, kc], strokes[1][kr, kc], sub, lock)
         else:
             # the carving fades out within the reach: a pixel that far from every change sees
             # only distances past it, before and after, so its weight stays 0; the crop's own
             # transforms are exact in the kept part (dist keeps its own, older masks)
-            part = np.stack(carve_strokes(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc], rule.carve,
-                                          rule.depth, with_weight=True, smooth=rule.smooth, lock_smooth=rule.lock_smooth,
-                                          lock_hold=rule.lock_hold))
+            part = rule.carved(prev.base[cr, cc], strokes[0][cr, cc], strokes[1][cr, cc])
             keep = part[:, kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
