@@ -2,8 +2,8 @@
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
                                  [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
-                                 [--carve-smooth SIGMA] [--carve-depth D] [--lock-smooth SIGMA]
-                                 [--lock-hold PX]
+                                 [--carve-smooth SIGMA] [--carve-depth D] [--ridge-carve-depth D]
+                                 [--lock-smooth SIGMA] [--lock-hold PX]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -12,7 +12,8 @@ the generator's guide reaches the top and bottom bands' edges (``contour.contour
 when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
 0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and
-of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke, and
+of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke
+(``--ridge-carve-depth`` a ridge, when that differs), and
 ``--lock-hold`` how far from a stroke that weight stays 1
 (``contour.carve_strokes``). The card says which were set.
 
@@ -76,6 +77,8 @@ def main() -> None:
     ap.add_argument("--carve-depth", type=float, metavar="D",
                     help="how far the guide's carving pulls a stroke at inference (0..1, nearer 1 shallower), "
                          "when not the trained one")
+    ap.add_argument("--ridge-carve-depth", type=float, metavar="D",
+                    help="the ridges' own carving depth at inference (default: --carve-depth's), when not the trained one")
     ap.add_argument("--lock-smooth", type=float, metavar="SIGMA",
                     help="the smoothing of the distances the guide's lock weight is made of at inference "
                          "(px; 0: the carving's), when not the trained one")
@@ -113,6 +116,7 @@ def main() -> None:
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
              "carve_depth": (a.carve_depth, CARVE_DEPTH, "--carve-depth"),
+             "ridge_carve_depth": (a.ridge_carve_depth, None, "--ridge-carve-depth"),
              "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth"), "lock_hold": (a.lock_hold, 0.0, "--lock-hold")}
     changed = {}
     if any(value is not None for value, _, _ in asked.values()):

@@ -495,19 +495,20 @@ def test_protocol_cases_and_single_strokes(tiny_spatial, tiny_dataset):
     assert set(out["single_strokes"]) == {"ridge", "valley"}
 
 
-@pytest.mark.parametrize("depth", [0.3, 0.6])
-def test_a_rules_carve_depth_is_how_far_a_stroke_is_pulled(depth):
+@pytest.mark.parametrize("depth, ridge_depth", [(0.3, None), (0.6, None), (0.4, 0.5)])
+def test_a_rules_carve_depth_is_how_far_a_stroke_is_pulled(depth, ridge_depth):
     """On a plain field (fraction 0.5), a ridge's own pixels are pulled to 1 - 0.5 * depth of
-    the band and a valley's to 0.5 * depth; the lock weight is 1 on both, whatever the depth,
-    and the guide far from the strokes stays contour interpolation."""
+    the band (its own ``ridge_depth`` when set) and a valley's to 0.5 * depth; the lock weight
+    is 1 on both, whatever the depth, and the guide far from the strokes stays contour
+    interpolation."""
     from terrasketch.kinds.spatial import GuideRule
     n = 128
     bands = np.zeros((n, n), np.int8)
     ridges, valleys = np.zeros((n, n), bool), np.zeros((n, n), bool)
     ridges[30, 10:118] = True
     valleys[90, 10:118] = True
-    guide, base, _, _ = GuideRule(carve=3.0, depth=depth).surface(bands, ridges, valleys, 4)
-    np.testing.assert_allclose(guide[0][ridges], 1 - 0.5 * depth, atol=1e-6)
+    guide, base, _, _ = GuideRule(carve=3.0, depth=depth, ridge_depth=ridge_depth).surface(bands, ridges, valleys, 4)
+    np.testing.assert_allclose(guide[0][ridges], 1 - 0.5 * (depth if ridge_depth is None else ridge_depth), atol=1e-6)
     np.testing.assert_allclose(guide[0][valleys], 0.5 * depth, atol=1e-6)
     assert (guide[1][ridges | valleys] == 1).all()
     np.testing.assert_array_equal(guide[0][60], base[60])     # 30 px from both: untouched

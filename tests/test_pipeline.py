@@ -272,21 +272,24 @@ def _shipped_with(tmp_path, **generator):
 @pytest.mark.parametrize("smooth, lock, hold, ground, depth", [
     (0.0, 0.0, 0.0, 0.0, 0.3), (1.0, 0.0, 0.0, 0.0, 0.3), (0.0, 0.0, 0.0, 80.0, 0.3), (1.0, 0.0, 0.0, 80.0, 0.3),
     (0.0, 1.25, 0.0, 0.0, 0.3), (0.0, 1.25, 0.5, 80.0, 0.3), (0.0, 1.25, 0.5, 0.0, 0.3),
-    (0.0, 1.25, 0.1, 80.0, 0.6), (0.0, 0.0, 0.0, 0.0, 0.6)])
+    (0.0, 1.25, 0.1, 80.0, 0.6), (0.0, 0.0, 0.0, 0.0, 0.6), (0.0, 1.25, 0.3, 80.0, (0.4, 0.5))])
 def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, depth, tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
     then reuses the contour part of the guide and makes the rest again only around the new
     stroke. Exact, with the strokes' distances exact or smoothed (carve_smooth), the lock
     weight's own smoothed or not (lock_smooth, held at 1 near the stroke or not: lock_hold),
     with the ground between the strokes off or on (ground_reach: on a plain field it is all
-    ground), and the carving as deep as ever or shallower (carve_depth).
+    ground), and the carving as deep as ever or shallower (carve_depth, and the ridges' own:
+    ridge_carve_depth).
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     from terrasketch.sketch.encoding import BAND, encode_map
+    depth, ridge_depth = depth if isinstance(depth, tuple) else (depth, None)   # valleys (and ridges), ridges
     pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, lock_hold=hold, ground_reach=ground,
-                         carve_depth=depth)
+                         carve_depth=depth, ridge_carve_depth=ridge_depth)
     rule = pipe.runtime.guide
-    assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach, rule.depth) == (smooth, lock, hold, ground, depth)
+    assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach, rule.depth, rule.ridge_depth) == (
+        smooth, lock, hold, ground, depth, ridge_depth)
     cache = pipe.edit_cache()
     n = 256
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)

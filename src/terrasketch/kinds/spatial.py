@@ -103,6 +103,8 @@ class SpatialGANStage(StageConfig):
     lock_smooth: float = 0.0
     #: how far the carving pulls a stroke (``BandGeneratorConfig.carve_depth``; nearer 1 is shallower)
     carve_depth: float = CARVE_DEPTH
+    #: the ridges' own (``BandGeneratorConfig.ridge_carve_depth``; None: ``carve_depth``)
+    ridge_carve_depth: float | None = None
     #: how far (px) from a stroke the lock weight stays 1 (``BandGeneratorConfig.lock_hold``)
     lock_hold: float = 0.0
     #: where that surface's top and bottom bands reach their edge: "map" (the band's farthest
@@ -165,9 +167,10 @@ class GuideRule:
     and live edits: contour interpolation (its top and bottom bands reaching their edge at
     ``far_end``), blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
-    ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth``, their
-    distances smoothed by ``smooth``; the lock weight made of the strokes' distances smoothed
-    by ``lock_smooth``, 1 up to ``lock_hold`` px from a stroke (``contour.carve_strokes``)."""
+    ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth`` (the ridges
+    to ``ridge_depth`` when it is set), their distances smoothed by ``smooth``; the lock
+    weight made of the strokes' distances smoothed by ``lock_smooth``, 1 up to ``lock_hold``
+    px from a stroke (``contour.carve_strokes``)."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
@@ -176,13 +179,14 @@ class GuideRule:
     lock_smooth: float = 0.0
     lock_hold: float = 0.0
     depth: float = CARVE_DEPTH
+    ridge_depth: float | None = None
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
                    config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold,
-                   config.carve_depth)
+                   config.carve_depth, config.ridge_carve_depth)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
@@ -245,7 +249,7 @@ class GuideRule:
         kw = (dict(smooth=self.smooth, lock_smooth=self.lock_smooth) if distances is None
               else dict(distances=distances, lock_distances=lock))
         return np.stack(carve_strokes(fraction, ridges, valleys, self.carve, self.depth, with_weight=True,
-                                      lock_hold=self.lock_hold, **kw))
+                                      lock_hold=self.lock_hold, ridge_depth=self.ridge_depth, **kw))
 
 
 def fractions(soft: torch.Tensor, bands: int, rule: GuideRule, idx: torch.Tensor | None = None) -> torch.Tensor:
@@ -308,7 +312,8 @@ class SpatialKind(Kind):
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
                                    carve_width=c.gan.carve_width, carve_smooth=c.gan.carve_smooth,
                                    lock_smooth=c.gan.lock_smooth, lock_hold=c.gan.lock_hold,
-                                   carve_depth=c.gan.carve_depth, far_end=c.gan.far_end,
+                                   carve_depth=c.gan.carve_depth, ridge_carve_depth=c.gan.ridge_carve_depth,
+                                   far_end=c.gan.far_end,
                                    ground_reach=c.gan.ground_reach, ground_cap=c.gan.ground_cap,
                                    noise_channels=c.gan.noise_channels, upsample=c.gan.upsample)
 

@@ -84,6 +84,8 @@ class BandGeneratorConfig:
     #: band's top likewise (0.3, ``contour.CARVE_DEPTH``, in every folder before the option;
     #: nearer 1 is shallower)
     carve_depth: float = CARVE_DEPTH
+    #: the ridges' own depth (None: ``carve_depth``, as in every folder before the option)
+    ridge_carve_depth: float | None = None
     #: sigma (px) of the smoothing of the strokes' distances that the lock weight (the
     #: surface's second channel, ``stroke_lock``) is made of: a slanted stroke's pixel
     #: staircase otherwise gates the residual in teeth along it (0: the carving's own
@@ -113,6 +115,8 @@ class BandGeneratorConfig:
         require(self.carve_width >= 0, f"carve_width must be >= 0, not {self.carve_width}")
         require(self.carve_smooth >= 0, f"carve_smooth must be >= 0, not {self.carve_smooth}")
         require(0.0 <= self.carve_depth < 1.0, f"carve_depth must be in 0..1 (1 excluded), not {self.carve_depth}")
+        require(self.ridge_carve_depth is None or 0.0 <= self.ridge_carve_depth < 1.0,
+                f"ridge_carve_depth must be in 0..1 (1 excluded), not {self.ridge_carve_depth}")
         require(self.lock_smooth >= 0, f"lock_smooth must be >= 0, not {self.lock_smooth}")
         require(self.lock_hold >= 0, f"lock_hold must be >= 0, not {self.lock_hold}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")

@@ -357,7 +357,7 @@ def _smoothed_update(raw: np.ndarray, old_d: np.ndarray, changed: np.ndarray, mo
 def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, width: float,
                   depth: float = CARVE_DEPTH, with_weight: bool = False, distances: dict | None = None,
                   smooth: float = 0.0, lock_distances: dict | None = None, lock_smooth: float = 0.0,
-                  lock_hold: float = 0.0):
+                  lock_hold: float = 0.0, ridge_depth: float | None = None):
     """The in-band fraction with ridges raised and valleys lowered (module docstring), float32.
     With ``with_weight``, also the carving's weight (1 on a stroke, falling off with distance,
     0 from ``CARVE_REACH`` sigma on). ``distances``: :func:`stroke_distances` of these strokes,
@@ -366,7 +366,8 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
     sigma: what the weight is made of instead of the carving's distances (the default model's
     generator locks its residual to the weight, so a staircase in it comes out as teeth).
     ``lock_hold``: the weight stays 1 that far (px) out from the stroke, and falls off past it
-    (a smoothed distance is over 0 on the stroke itself, which would loosen the lock there)."""
+    (a smoothed distance is over 0 on the stroke itself, which would loosen the lock there).
+    ``ridge_depth``: the ridges' own depth (None: ``depth``, as for the valleys)."""
     t = np.array(fraction, np.float64)
     weight = np.zeros(t.shape, np.float32)
     if distances is None:
@@ -380,7 +381,7 @@ def carve_strokes(fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
             continue
         near = d < reach                        # only there is the weight above float rounding
         w = np.exp(-d[near].astype(np.float64) ** 2 / (2.0 * width ** 2))
-        keep = 1.0 - (1.0 - depth) * w
+        keep = 1.0 - (1.0 - (depth if name == "valleys" or ridge_depth is None else ridge_depth)) * w
         t[near] = t[near] * keep if name == "valleys" else 1.0 - (1.0 - t[near]) * keep
         if lock_distances is not None or lock_hold:
             d = (lock_distances[name][1] if lock_distances is not None else d) - np.float32(lock_hold)
