@@ -269,11 +269,13 @@ def _shipped_with(tmp_path, **generator):
     return TerrainPipeline.from_pretrained(folder)
 
 
-@pytest.mark.parametrize("smooth, lock, hold, ground, depth", [
-    (0.0, 0.0, 0.0, 0.0, 0.3), (1.0, 0.0, 0.0, 0.0, 0.3), (0.0, 0.0, 0.0, 80.0, 0.3), (1.0, 0.0, 0.0, 80.0, 0.3),
-    (0.0, 1.25, 0.0, 0.0, 0.3), (0.0, 1.25, 0.5, 80.0, 0.3), (0.0, 1.25, 0.5, 0.0, 0.3),
-    (0.0, 1.25, 0.1, 80.0, 0.6), (0.0, 0.0, 0.0, 0.0, 0.6), (0.0, 1.25, 0.3, 80.0, (0.4, 0.5))])
-def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, depth, tmp_path):
+@pytest.mark.parametrize("smooth, lock, hold, ground, depth, ridge_depth", [
+    (0.0, 0.0, 0.0, 0.0, 0.3, None), (1.0, 0.0, 0.0, 0.0, 0.3, None), (0.0, 0.0, 0.0, 80.0, 0.3, None),
+    (1.0, 0.0, 0.0, 80.0, 0.3, None), (0.0, 1.25, 0.0, 0.0, 0.3, None), (0.0, 1.25, 0.5, 80.0, 0.3, None),
+    (0.0, 1.25, 0.5, 0.0, 0.3, None), (0.0, 1.25, 0.1, 80.0, 0.6, None), (0.0, 0.0, 0.0, 0.0, 0.6, None),
+    (0.0, 1.25, 0.3, 80.0, 0.4, 0.5)])
+def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock, hold, ground, depth, ridge_depth,
+                                                                   tmp_path):
     """A ridge added to a plain field leaves the decoded bands as they were: the edit cache
     then reuses the contour part of the guide and makes the rest again only around the new
     stroke. Exact, with the strokes' distances exact or smoothed (carve_smooth), the lock
@@ -284,7 +286,6 @@ def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock,
     (A valley there can move a few pixels to the band below, 3 of 65536 for this one with the
     shipped stage 1; the cache then recomputes the contour part, also exactly.)"""
     from terrasketch.sketch.encoding import BAND, encode_map
-    depth, ridge_depth = depth if isinstance(depth, tuple) else (depth, None)   # valleys (and ridges), ridges
     pipe = _shipped_with(tmp_path, carve_smooth=smooth, lock_smooth=lock, lock_hold=hold, ground_reach=ground,
                          carve_depth=depth, ridge_carve_depth=ridge_depth)
     rule = pipe.runtime.guide
