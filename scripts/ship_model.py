@@ -3,7 +3,7 @@
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
                                  [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
                                  [--carve-smooth SIGMA] [--carve-depth D] [--ridge-carve-depth D]
-                                 [--lock-smooth SIGMA] [--lock-hold PX]
+                                 [--lock-smooth SIGMA] [--lock-hold PX] [--detail A] [--detail-slope S]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -15,7 +15,8 @@ band edges the ground between the strokes takes over in that guide (``contour.gr
 of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke
 (``--ridge-carve-depth`` a ridge, when that differs), and
 ``--lock-hold`` how far from a stroke that weight stays 1
-(``contour.carve_strokes``). The card says which were set.
+(``contour.carve_strokes``); ``--detail`` and ``--detail-slope`` the texture the generator adds
+at inference (``BandGeneratorConfig.detail``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -84,6 +85,10 @@ def main() -> None:
                          "(px; 0: the carving's), when not the trained one")
     ap.add_argument("--lock-hold", type=float, metavar="PX",
                     help="how far from a stroke the guide's lock weight stays 1 at inference, when not the trained one")
+    ap.add_argument("--detail", type=float, metavar="A",
+                    help="the texture added at inference, in logit units per unit noise (0: none)")
+    ap.add_argument("--detail-slope", type=float, metavar="S",
+                    help="the local slope (height 0..1 per pixel) at which that texture has its full amplitude")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -112,12 +117,13 @@ def main() -> None:
         shutil.rmtree(dest / last_part)
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
-    # the guide's settings changed at ship time: {key: (trained, shipped, option)}
+    # the guide's and the texture's settings changed at ship time: {key: (option value, trained, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
              "carve_depth": (a.carve_depth, CARVE_DEPTH, "--carve-depth"),
              "ridge_carve_depth": (a.ridge_carve_depth, None, "--ridge-carve-depth"),
-             "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth"), "lock_hold": (a.lock_hold, 0.0, "--lock-hold")}
+             "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth"), "lock_hold": (a.lock_hold, 0.0, "--lock-hold"),
+             "detail": (a.detail, 0.0, "--detail"), "detail_slope": (a.detail_slope, 0.01, "--detail-slope")}
     changed = {}
     if any(value is not None for value, _, _ in asked.values()):
         g = json.loads((dest / last_part / "config.json").read_text())
@@ -159,7 +165,7 @@ def main() -> None:
                       "model's stage 1, not of this one; its log rows are that run's")
         if s == last:
             for key, (trained, value, option) in changed.items():
-                from_ += (f"; its guide's `{key}` is `{value}` at inference, where it was trained with "
+                from_ += (f"; its `{key}` is `{value}` at inference, where it was trained with "
                           f"`{trained}` (`{option}`; measured in `docs/results.md`)")
         return f"- **{s}**: {len(logs[s])} epochs, {hours[s]:.2f} h{pick}{from_} ({_section(cfg, s)})"
     stages = "\n".join(stage_line(s) for s in kind.stages)

@@ -425,6 +425,55 @@ def test_texture_noise_is_fixed_at_inference_and_fresh_in_training():
     assert not torch.equal(g(soft, guide), g(soft, guide))  # training sees fresh grain
 
 
+def test_the_inference_detail_keeps_bands_and_strokes_and_grains_steep_ground_most():
+    """``detail``: at inference a further channel of the fixed noise, in the logit, scaled by
+    the square root of the local slope. Off (0) the terrain is the network's own; on, every
+    pixel stays in its band, a locked stroke keeps its height, steep ground gets more grain
+    than flat ground, the network's own noise channel is the same field as before, and
+    training never sees it."""
+    from terrasketch.models.band_generator import (
+        BandGenerator,
+        BandGeneratorConfig,
+        local_roughness,
+        texture_noise,
+    )
+    torch.manual_seed(0)
+    cfg = dict(image_size=64, width=4, levels=2, z_channels=0, noise_channels=1, stroke_lock=1.0)
+    plain = BandGenerator(BandGeneratorConfig(**cfg)).eval()
+    torch.nn.init.normal_(plain.out.weight, std=0.05)
+    grained = BandGenerator(BandGeneratorConfig(**cfg, detail=0.5)).eval()
+    grained.load_state_dict(plain.state_dict())
+    assert grained.config.texture_channels == 2 and plain.config.texture_channels == 1
+    # one band; the guide a ramp steep on the right half, flat on the left, a locked stroke down column 8
+    soft = torch.zeros(1, 6, 64, 64)
+    soft[:, 1] = 1.0
+    ramp = torch.cat([torch.full((32,), 0.5), torch.linspace(0.1, 0.9, 32)])
+    guide = torch.stack([ramp.expand(64, 64), torch.zeros(64, 64)])[None].clone()
+    guide[0, 1, :, 8] = 1.0
+    h0, h1 = plain(soft, guide), grained(soft, guide)
+    two = texture_noise(1, 2, 64, 64)
+    assert torch.equal(two[:, :1], texture_noise(1, 1, 64, 64))   # the network's own grain as before
+    assert ((h1 >= 0.25) & (h1 <= 0.5)).all()                   # band 1 of 4: [1/4, 2/4]
+    assert torch.allclose(h1[..., 8], h0[..., 8])               # the lock holds the stroke
+    extra = local_roughness(h1, 8) - local_roughness(h0, 8)
+    assert extra[..., 1:-1, 5:7].mean() > 2 * extra[..., 1:-1, 1:3].mean() > 0
+    grained.train()
+    torch.manual_seed(1)
+    a = grained(soft, guide)
+    torch.manual_seed(1)
+    plain.train()
+    assert torch.equal(a, plain(soft, guide))                  # training: the network alone
+    from terrasketch.models.band_generator import box_mean
+    x = torch.rand(2, 1, 37, 50)
+    for k in (1, 3, 9):                                        # the box cut at the edges, as avg_pool2d's
+        want = torch.nn.functional.avg_pool2d(x, k, 1, k // 2, count_include_pad=False)
+        assert torch.allclose(box_mean(x, k), want, atol=1e-6)
+    from terrasketch.models._config import ConfigError
+    for bad in (dict(detail=-0.1), dict(detail_slope=0.0)):
+        with pytest.raises(ConfigError, match="must be"):
+            BandGeneratorConfig(**bad)
+
+
 def test_roughness_l1_ignores_where_bumps_sit_but_not_how_strong_they_are():
     import torch
 

@@ -334,6 +334,16 @@ def test_edits_give_the_whole_terrain_with_the_strokes_ground_switched(shipped_p
     _edits_give_the_whole_terrain(pipe)
 
 
+def test_edits_give_the_whole_terrain_with_the_detail_switched(shipped_pipeline, tmp_path):
+    """The same with the generator's inference texture (``detail``) switched from the shipped
+    setting: it reads the terrain's slope a few pixels around, which the edit's crop must
+    hold, and a noise channel of its own, cut from the whole map's field."""
+    other = 0.0 if shipped_pipeline.runtime.generator.config.detail else 0.1
+    pipe = _shipped_with(tmp_path, detail=other)
+    assert pipe.runtime.generator.config.detail == other
+    _edits_give_the_whole_terrain(pipe)
+
+
 def _edits_give_the_whole_terrain(shipped_pipeline):
     from terrasketch.app.context import Samples
     from terrasketch.sketch.drawing import resize_map

@@ -792,7 +792,7 @@ class EditCache:
             return rt.vae.decode_map(rt.vae.encode(f)[0])
 
         def gen(soft, guide, noise=None):
-            return rt.generator.residual(soft, guide, self._zero_v(soft), noise)
+            return rt.generator(soft, guide, self._zero_v(soft), None, noise)
 
         def reach(fn, channels: list[int]) -> int:
             n = 8 * self.align
@@ -802,7 +802,7 @@ class EditCache:
                     return got
                 n *= 2
         self.vae_reach = reach(vae, [rt.vae.config.in_channels])
-        self.gen_reach = reach(gen, [g.map_channels, 2] + ([g.noise_channels] if g.noise_channels else []))
+        self.gen_reach = reach(gen, [g.map_channels, 2] + ([g.texture_channels] if g.texture_channels else []))
 
     def _zero_v(self, soft):
         rt = self.rt
@@ -942,8 +942,8 @@ class EditCache:
             soft_c = soft[..., cr, cc]
             noise = None
             g = rt.generator.config
-            if g.noise_channels:
-                noise = texture_noise(1, g.noise_channels, *shape, device=soft.device, dtype=soft.dtype)[..., cr, cc]
+            if g.texture_channels:
+                noise = texture_noise(1, g.texture_channels, *shape, device=soft.device, dtype=soft.dtype)[..., cr, cc]
             h_c = rt.generator(soft_c, None if guide is None else guide[..., cr, cc], self._zero_v(soft_c),
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]

@@ -61,6 +61,10 @@ FRACTION_MARGIN = 0.02
 TEXTURE_SEED = 0
 #: the decoder's upsampling modes
 UPSAMPLING = ("nearest", "bilinear")
+#: the detail's slope factor stops at this (the steepest ground gets no more grain)
+DETAIL_CAP = 2.0
+#: the box (px) over which the detail's local slope is averaged
+DETAIL_BOX = 9
 
 
 @dataclass
@@ -105,6 +109,13 @@ class BandGeneratorConfig:
     ground_cap: float = GROUND_CAP
     #: per-pixel noise inputs, the grain of the texture (0: none, as in older folders)
     noise_channels: int = 0
+    #: texture added at inference only (the network is trained without it): a further channel
+    #: of the fixed noise added to the logit before the stroke lock, ``detail`` times
+    #: ``sqrt(local slope / detail_slope)`` (capped at :data:`DETAIL_CAP`), so that steep ground
+    #: gets the grain real terrain has there and flats little (0: none, as every folder before
+    #: the option; :meth:`BandGenerator.detail_logit`)
+    detail: float = 0.0
+    detail_slope: float = 0.01
     #: how decoder levels upsample before their 3x3 conv: "nearest" (every folder so far) or
     #: "bilinear" (tried in docs/results.md: it did not take the teeth off single strokes)
     upsample: str = "nearest"
@@ -121,6 +132,8 @@ class BandGeneratorConfig:
         require(self.lock_hold >= 0, f"lock_hold must be >= 0, not {self.lock_hold}")
         require(self.ground_reach >= 0, f"ground_reach must be >= 0, not {self.ground_reach}")
         require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
+        require(self.detail >= 0, f"detail must be >= 0, not {self.detail}")
+        require(self.detail_slope > 0, f"detail_slope must be > 0, not {self.detail_slope}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,
@@ -140,6 +153,11 @@ class BandGeneratorConfig:
     def in_channels(self) -> int:
         """Channels the first layer sees: the soft map, the guide, the variation latent, the noise."""
         return self.map_channels + int(self.use_contour) + self.z_channels + self.noise_channels
+
+    @property
+    def texture_channels(self) -> int:
+        """Channels of the fixed noise field at inference: the network's, then the detail's."""
+        return self.noise_channels + int(self.detail > 0)
 
     @property
     def widths(self) -> list[int]:
@@ -171,6 +189,21 @@ def texture_noise(n: int, channels: int, height: int, width: int, *, device=None
 def _fixed_field(channels: int, height: int, width: int, seed: int) -> torch.Tensor:
     """The fixed noise of a size, drawn once (a 2048 px map's takes ~30 ms to draw)."""
     return torch.randn(1, channels, height, width, generator=torch.Generator().manual_seed(seed))
+
+
+def box_mean(x: torch.Tensor, k: int) -> torch.Tensor:
+    """The mean of ``x`` over a ``k`` x ``k`` box around each pixel (``k`` odd), the box cut
+    at the edges (``avg_pool2d`` without padding counted): from running sums, in float64
+    (rounding 1e-7 of ``avg_pool2d``'s at 1024 px, in a fifth of its time)."""
+    r = k // 2
+    h, w = x.shape[-2:]
+    c = F.pad(x.double(), (r + 1, r, r + 1, r)).cumsum_(-2)
+    c = (c[..., k:, :] - c[..., :-k, :]).cumsum_(-1)
+    c = c[..., :, k:] - c[..., :, :-k]
+    rows, cols = torch.arange(h, device=x.device), torch.arange(w, device=x.device)
+    ny = (rows + r + 1).clamp(max=h) - (rows - r).clamp(min=0)
+    nx = (cols + r + 1).clamp(max=w) - (cols - r).clamp(min=0)
+    return (c / (ny[:, None] * nx[None, :])).to(x.dtype)
 
 
 LAPLACE = torch.tensor([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
@@ -265,11 +298,32 @@ class BandGenerator(nn.Module):
             base = torch.logit(guide[:, :1].clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
         else:
             base = torch.zeros_like(soft[:, :1])
-        r = self.residual(soft, guide, v, noise)
+        detail = c.detail > 0 and not self.training
+        if detail and noise is None:
+            noise = texture_noise(soft.shape[0], c.texture_channels, *soft.shape[-2:], device=soft.device,
+                                  dtype=soft.dtype)
+        r = self.residual(soft, guide, v, None if noise is None else noise[:, :c.noise_channels])
+        k = decoded_band(soft, c.bands) if band is None else band
+        if detail:
+            r = r + self.detail_logit(base + r, k, noise[:, c.noise_channels:c.noise_channels + 1])
         if c.stroke_lock and guide is not None and guide.shape[1] > 1:
             r = r * (1 - c.stroke_lock * guide[:, 1:2])
-        k = decoded_band(soft, c.bands) if band is None else band
         return (k + torch.sigmoid(base + r)) / c.bands
+
+    def detail_logit(self, logit: torch.Tensor, band: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
+        """The inference texture (``config.detail``), in logit units: ``noise`` times ``detail``
+        times ``sqrt(s / detail_slope)``, capped at :data:`DETAIL_CAP`, where ``s`` is the
+        terrain's slope (height 0..1 per pixel, central differences) averaged over a
+        :data:`DETAIL_BOX` px box. Measured on training maps, the roughness the network
+        leaves out grows about as the square root of its own local slope (docs/results.md);
+        added in the logit, the grain keeps every pixel in its band."""
+        c = self.config
+        h = (band + torch.sigmoid(logit)) / c.bands
+        hp = F.pad(h, (1, 1, 1, 1), mode="replicate")
+        gy = hp[..., 2:, 1:-1] - hp[..., :-2, 1:-1]
+        gx = hp[..., 1:-1, 2:] - hp[..., 1:-1, :-2]
+        slope = box_mean(torch.sqrt(gx * gx + gy * gy + 1e-12) / 2, DETAIL_BOX)
+        return c.detail * torch.sqrt(slope / c.detail_slope).clamp(max=DETAIL_CAP) * noise
 
 
 @dataclass
