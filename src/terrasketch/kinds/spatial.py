@@ -13,7 +13,9 @@ height inside the drawn bands. The paper's framework, rebuilt so the terrain obe
   pixel's band; a variation latent
   ``v`` (:class:`~terrasketch.models.band_generator.DemEncoder`, a conditional VAE) carries
   what the map leaves open. Loss: L1 (heavier near drawn strokes) + adversarial (PatchGAN)
-  + ``kl_weight`` x KL(v); the exported generator is an exponential moving average.
+  + ``kl_weight`` x KL(v); the exported generator is an exponential moving average. At
+  inference a model folder may add a grain on steep ground that the networks were not
+  trained with (``BandGeneratorConfig.detail``).
 * **The latent** ``z`` of a map is the stage-1 grid and ``v`` stacked on channels
   (``latent_channels + z_channels`` per 8 x 8 pixels). Its mean is ``(mu, 0)`` and its
   spread ``(sigma, 1)``: variants ``z = mu + T*sigma*eps`` vary the terrain within the
