@@ -1,6 +1,6 @@
 """Live edits without the browser: the app's edit cache on strokes like the browser bench's.
 
-    python bench/edits.py [--sizes 1024 2048] [--strokes 12] [--rounds 1]
+    python bench/edits.py [--sizes 1024 2048] [--strokes 12] [--rounds 1] [--model FOLDER]
 
 For each size: a real held-out 128 px patch (the app's shipped samples), enlarged to the
 canvas size as the page enlarges it (nearest), made once, then ``--strokes`` edits drawn the
@@ -46,8 +46,9 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="+", default=[1024, 2048])
     ap.add_argument("--strokes", type=int, default=12)
     ap.add_argument("--rounds", type=int, default=1, help="repeat the whole run (fresh cache, same strokes)")
+    ap.add_argument("--model", default=None, help="model folder (default: the shipped model)")
     a = ap.parse_args()
-    pipe = TerrainPipeline.from_pretrained()
+    pipe = TerrainPipeline.from_pretrained(a.model)
     patch = np.load(SAMPLES)["maps"][0]
     for size in a.sizes:
         k = size / patch.shape[0]

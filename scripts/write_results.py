@@ -97,7 +97,8 @@ def main():
     for _name, label, s in rows:
         if "variants" not in s:
             continue
-        print(f"\n### Variants: {label} (12 test maps, {s['variants'][0].get('variants', 4)} variants each)\n")
+        maps = s['variants'][0]['diversity_rmse01']['n']
+        print(f"\n### Variants: {label} ({maps} test maps, {s['variants'][0].get('variants', 4)} variants each)\n")
         print("| temperature | diversity (mean pairwise RMSE, 0..1 heights) | sketch F1 | band agreement |\n|---|---|---|---|")
         for v in s["variants"]:
             band = fmt(v["band_agreement"], 3) if "band_agreement" in v else ""

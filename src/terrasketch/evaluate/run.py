@@ -74,9 +74,10 @@ def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list
 
 
 def variant_study(pipe, dataset, split: str = "test", temperatures=(0.5, 1.0, 1.5),
-                  n: int = 6, maps: int = 12, seed: int = 0) -> list[dict]:
+                  n: int = 6, maps: int = 48, seed: int = 0) -> list[dict]:
     """Per temperature: diversity (mean pairwise RMSE of the ``n`` variants of a map, 0..1
-    heights) and each variant's sketch F1 and band agreement, over ``maps`` test maps."""
+    heights) and each variant's sketch F1 and band agreement, over ``maps`` maps of the split
+    drawn at random (48; with 12, as before, the intervals spanned the targets)."""
     store = DatasetStore(dataset)
     recs = store.records(split)
     pick = np.random.default_rng(seed).choice(len(recs), size=min(maps, len(recs)), replace=False)
