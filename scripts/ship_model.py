@@ -117,7 +117,7 @@ def main() -> None:
         shutil.rmtree(dest / last_part)
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
-    # the guide's and the texture's settings changed at ship time: {key: (option value, trained, option)}
+    # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
              "carve_depth": (a.carve_depth, CARVE_DEPTH, "--carve-depth"),

@@ -427,13 +427,14 @@ def test_texture_noise_is_fixed_at_inference_and_fresh_in_training():
 
 def test_the_inference_detail_keeps_bands_and_strokes_and_grains_steep_ground_most():
     """``detail``: at inference a further channel of the fixed noise, in the logit, scaled by
-    the square root of the local slope. Off (0) the terrain is the network's own; on, every
-    pixel stays in its band, a locked stroke keeps its height, steep ground gets more grain
-    than flat ground, the network's own noise channel is the same field as before, and
-    training never sees it."""
+    the square root of the local slope (averaged by ``box_mean``). Every pixel stays in its
+    band, a locked stroke keeps its height, steep ground gets more grain than flat ground, the
+    network's own noise channel is the same field as before, and training never sees it."""
+    from terrasketch.models._config import ConfigError
     from terrasketch.models.band_generator import (
         BandGenerator,
         BandGeneratorConfig,
+        box_mean,
         local_roughness,
         texture_noise,
     )
@@ -463,12 +464,10 @@ def test_the_inference_detail_keeps_bands_and_strokes_and_grains_steep_ground_mo
     torch.manual_seed(1)
     plain.train()
     assert torch.equal(a, plain(soft, guide))                  # training: the network alone
-    from terrasketch.models.band_generator import box_mean
     x = torch.rand(2, 1, 37, 50)
     for k in (1, 3, 9):                                        # the box cut at the edges, as avg_pool2d's
         want = torch.nn.functional.avg_pool2d(x, k, 1, k // 2, count_include_pad=False)
         assert torch.allclose(box_mean(x, k), want, atol=1e-6)
-    from terrasketch.models._config import ConfigError
     for bad in (dict(detail=-0.1), dict(detail_slope=0.0)):
         with pytest.raises(ConfigError, match="must be"):
             BandGeneratorConfig(**bad)
