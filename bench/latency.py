@@ -3,9 +3,12 @@
     python bench/latency.py [--repeats 50]
 
 Rows: the shipped model (``TerrainPipeline.generate`` on a real map from the test fixture:
-the map read as the model reads it, encode, decode, terrain, back to 0..1), the same on a
-1024 x 1024 map (one pass for the default model), and the paper-256 architecture (full
-width, 256 px; untrained weights, same compute) for comparison.
+the map read as the model reads it, encode, decode, terrain, back to 0..1), where those
+milliseconds go (the default kind's steps, each timed alone: the map prepared, stage 1's
+encoder and decoder, the generator's guide, the generator, the result's normalisation; the
+rest is the glue between them, and what a step timed alone keeps in cache), the same on a
+1024 x 1024 map (one pass for the default model), and the paper-256 architecture
+(full width, 256 px; untrained weights, same compute) for comparison.
 Run on an otherwise idle machine: the figure is only as quiet as the machine.
 """
 
@@ -47,6 +50,32 @@ def networks(vae, g, size: int):
     return fn
 
 
+def steps(pipe, topo, repeats: int) -> dict[str, float]:
+    """Median ms of each step of the default kind's ``generate`` at z = mu, each run alone on
+    the inputs the step before made (``SpatialRuntime.decode``'s order)."""
+    import torch.nn.functional as F
+
+    from terrasketch.kinds.spatial import band_argmax, fractions, split_map
+    rt = pipe.runtime
+    x = rt._padded([rt.prepare(topo)])
+    z = rt.encode([rt.prepare(topo)])[0]
+    mu = z[:, :rt.map_channels]
+    v = F.pixel_unshuffle(z[:, rt.map_channels:], rt.pack)
+    with torch.inference_mode():
+        soft = rt.vae.decode_map(mu)
+        idx = band_argmax(soft, rt.bands)
+        guide = fractions(soft, rt.bands, rt.guide, idx)
+        band = idx[:, None].to(soft.dtype)
+    h, recon = rt.decode(z)
+    with torch.inference_mode():
+        return {"map prepared": median_ms(lambda: rt._padded([rt.prepare(topo)]), repeats),
+                "stage 1 encoder": median_ms(lambda: rt.vae.encode(rt.vae.features(*split_map(x, rt.bands))), repeats),
+                "stage 1 decoder": median_ms(lambda: rt.vae.decode_map(mu), repeats),
+                "guide": median_ms(lambda: fractions(soft, rt.bands, rt.guide, idx), repeats),
+                "generator": median_ms(lambda: rt.generator(soft, guide, v, band), repeats),
+                "normalised": median_ms(lambda: pipe._result(h[0], topo.shape[:2], recon[0]), repeats)}
+
+
 def big_map(topo, n: int):
     """A real map tiled up to n x n (mirrored, so it stays continuous)."""
     import numpy as np
@@ -64,8 +93,12 @@ def main() -> None:
     pipe = TerrainPipeline.from_pretrained()
     dem = resize_dem(centre_square(read_dem(FIXTURE)), pipe.size, pipe.size)
     topo = extract_map(dem)
-    print(f"shipped model ({pipe.kind}), {pipe.size} px, generate(map): "
-          f"{median_ms(lambda: pipe.generate(topo), a.repeats):.1f} ms")
+    total = median_ms(lambda: pipe.generate(topo), a.repeats)
+    print(f"shipped model ({pipe.kind}), {pipe.size} px, generate(map): {total:.1f} ms")
+    if pipe.kind == "spatial":
+        parts = steps(pipe, topo, a.repeats)
+        print("  of which: " + ", ".join(f"{k} {v:.1f}" for k, v in parts.items())
+              + f"; the rest (glue, and what a step timed alone keeps in cache) {total - sum(parts.values()):.1f} ms")
     large = big_map(topo, 1024)
     print(f"shipped model, 1024 x 1024 map, generate(map): "
           f"{median_ms(lambda: pipe.generate(large), max(3, a.repeats // 10)):.0f} ms")
