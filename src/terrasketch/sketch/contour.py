@@ -91,15 +91,20 @@ def distance_to(mask: np.ndarray) -> np.ndarray:
 FAR_ENDS = ("map", "region")
 
 
-def _to_far_end(d: np.ndarray, region: np.ndarray, far_end: str) -> np.ndarray:
-    """For each pixel of ``region``, the distance still to go to the largest ``d`` of the
-    whole region (``"map"``) or of its connected component (``"region"``): the far end."""
+def _set_far_end(out: np.ndarray, d: np.ndarray, region: np.ndarray, far_end: str) -> None:
+    """Set ``out`` at each pixel of ``region`` to the distance still to go to the largest
+    ``d`` of the whole region (``"map"``) or of its connected component (``"region"``): the
+    far end. Computed at the region's pixels only (a band is a part of the map)."""
+    at = np.flatnonzero(region)
+    vals = d.ravel()[at]
     if far_end == "map":
-        return np.maximum(d[region].max() - d, 0.0)
+        out.ravel()[at] = np.maximum(vals.max() - vals, 0.0)
+        return
     labels, n = ndimage.label(region)
-    top = np.zeros(n + 1, np.float64)              # each component's largest d (0: outside)
-    np.maximum.at(top, labels[region], d[region])
-    return np.maximum(top[labels] - d, 0.0)
+    lab = labels.ravel()[at]
+    top = np.zeros(n + 1, np.float64)              # each component's largest d
+    np.maximum.at(top, lab, vals)
+    out.ravel()[at] = np.maximum(top[lab] - vals, 0.0)
 
 
 def _across(above: np.ndarray) -> np.ndarray:
@@ -225,8 +230,8 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
         np.copyto(lo, d, where=b == c)
         np.copyto(hi, d, where=b == below)
     bottom, top = b == present[0], b == present[-1]
-    np.copyto(lo, _to_far_end(hi, bottom, far_end), where=bottom)   # no lower band: down to the far end
-    np.copyto(hi, _to_far_end(lo, top, far_end), where=top)         # no higher band: up to the far end
+    _set_far_end(lo, hi, bottom, far_end)    # no lower band: down to the far end
+    _set_far_end(hi, lo, top, far_end)       # no higher band: up to the far end
     tot = lo + hi
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
