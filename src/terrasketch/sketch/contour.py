@@ -225,13 +225,13 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
         boundaries = _boundaries(b, present, None, None)
     lo = np.zeros(b.shape, np.float64)
     hi = np.zeros(b.shape, np.float64)
-    for below, c in zip(present[:-1], present[1:]):
-        d = boundaries[int(c)]
-        np.copyto(lo, d, where=b == c)
-        np.copyto(hi, d, where=b == below)
-    bottom, top = b == present[0], b == present[-1]
-    _set_far_end(lo, hi, bottom, far_end)    # no lower band: down to the far end
-    _set_far_end(hi, lo, top, far_end)       # no higher band: up to the far end
+    inside = [b == c for c in present]       # each present band's pixels
+    for i, c in enumerate(present[1:].tolist()):
+        d = boundaries[c]
+        np.copyto(lo, d, where=inside[i + 1])
+        np.copyto(hi, d, where=inside[i])
+    _set_far_end(lo, hi, inside[0], far_end)    # no lower band: down to the far end
+    _set_far_end(hi, lo, inside[-1], far_end)   # no higher band: up to the far end
     tot = lo + hi
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
