@@ -31,7 +31,7 @@ from PIL import Image
 from terrasketch.data.store import DatasetStore
 from terrasketch.evaluate.handdrawn import single_stroke_map
 from terrasketch.evaluate.metrics import minmax01
-from terrasketch.models.band_generator import local_roughness
+from terrasketch.models.band_generator import local_roughness, local_slope
 from terrasketch.pipeline import TerrainPipeline, shipped_model_dir
 from terrasketch.render import grid, hillshade, save_png
 from terrasketch.train.loop import resolve_dataset
@@ -50,10 +50,9 @@ def with_detail(folder: Path, out: Path, detail: float) -> Path:
 
 
 def cell_slope(h: torch.Tensor, cell: int = 8) -> torch.Tensor:
-    """Mean slope (height per pixel, central differences) over the cells of ``local_roughness``."""
-    gy = h[..., 2:, 1:-1] - h[..., :-2, 1:-1]
-    gx = h[..., 1:-1, 2:] - h[..., 1:-1, :-2]
-    return F.avg_pool2d(torch.sqrt(gx ** 2 + gy ** 2) / 2, cell, cell, ceil_mode=True)
+    """Mean slope (the texture's ``local_slope``) over the cells of ``local_roughness``
+    (interior pixels)."""
+    return F.avg_pool2d(local_slope(h)[..., 1:-1, 1:-1], cell, cell, ceil_mode=True)
 
 
 def zoom(h: np.ndarray, relief: float = 1400.0) -> np.ndarray:

@@ -206,6 +206,15 @@ def box_mean(x: torch.Tensor, k: int) -> torch.Tensor:
     return (c / (ny[:, None] * nx[None, :])).to(x.dtype)
 
 
+def local_slope(height: torch.Tensor) -> torch.Tensor:
+    """``B x 1 x H x W``: the slope of heights (per pixel, central differences, the edges
+    repeated), as the inference texture reads it (:meth:`BandGenerator.detail_logit`)."""
+    hp = F.pad(height, (1, 1, 1, 1), mode="replicate")
+    gy = hp[..., 2:, 1:-1] - hp[..., :-2, 1:-1]
+    gx = hp[..., 1:-1, 2:] - hp[..., 1:-1, :-2]
+    return torch.sqrt(gx * gx + gy * gy + 1e-12) / 2
+
+
 LAPLACE = torch.tensor([[0.0, 1.0, 0.0], [1.0, -4.0, 1.0], [0.0, 1.0, 0.0]])
 
 
@@ -318,12 +327,8 @@ class BandGenerator(nn.Module):
         leaves out grows about as the square root of its own local slope (docs/results.md);
         added in the logit, the grain keeps every pixel in its band."""
         c = self.config
-        h = (band + torch.sigmoid(logit)) / c.bands
-        hp = F.pad(h, (1, 1, 1, 1), mode="replicate")
-        gy = hp[..., 2:, 1:-1] - hp[..., :-2, 1:-1]
-        gx = hp[..., 1:-1, 2:] - hp[..., 1:-1, :-2]
-        slope = box_mean(torch.sqrt(gx * gx + gy * gy + 1e-12) / 2, DETAIL_BOX)
-        return c.detail * torch.sqrt(slope / c.detail_slope).clamp(max=DETAIL_CAP) * noise
+        s = box_mean(local_slope((band + torch.sigmoid(logit)) / c.bands), DETAIL_BOX)
+        return c.detail * torch.sqrt(s / c.detail_slope).clamp(max=DETAIL_CAP) * noise
 
 
 @dataclass
