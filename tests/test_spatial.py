@@ -177,3 +177,49 @@ def test_reconstruction_is_a_valid_map(tiny_spatial, val_map):
     assert rec.shape == val_map.shape and rec.dtype == np.uint8
     assert set(np.unique(rec[..., BAND])) <= set(band_levels(4).tolist())
     assert (decode_bands(rec[..., BAND]) >= 0).all()
+
+
+def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor):
+    """One cvae_gan_step of fresh tiny nets (seeded) with the adversarial term off and
+    learning rates 0, so the gradients it leaves are comparable: the nets' .grad after it."""
+    from terrasketch.kinds.spatial import cvae_gan_step, fractions, GuideRule, split_map
+    from terrasketch.models.pix2pix import PatchConfig, PatchDiscriminator
+    torch.manual_seed(0)
+    vae, g = _vae().eval(), _gen(noise_channels=0)
+    e = DemEncoder(DemEncoderConfig(image_size=64, z_channels=2, factor=8, width=4))
+    d = PatchDiscriminator(PatchConfig(image_size=64, in_channels=g.config.map_channels, width=0.125))
+    with torch.no_grad():
+        soft = vae.decode_map(vae.encode(vae.features(*split_map(maps, 4)))[0])
+    frac = fractions(soft, 4, GuideRule(carve=2.0))
+    sgd = lambda *nets: torch.optim.SGD([p for n in nets for p in n.parameters()], lr=0.0)
+    losses = cvae_gan_step(g, e, d, sgd(g, e), sgd(d), soft, frac, target, torch.ones_like(target),
+                           l1_weight=100.0, adv_weight=0.0, kl_weight=0.002, latent_weight=latent_weight)
+    return losses, [p.grad.clone() for p in g.parameters()], [p.grad.clone() for p in e.parameters()]
+
+
+def test_the_prior_branch_trains_the_generator_and_not_the_encoder(tiny_dataset):
+    # BicycleGAN's cLR-GAN branch: v ~ N(0, I) in, the encoder's mu must find it again; only
+    # the generator may learn from that (the encoder reading it from fakes would cheat)
+    from terrasketch.data.augment import SketchDataset
+    ds = SketchDataset(tiny_dataset, "train", None)
+    maps, target = (torch.stack(t) for t in zip(*[ds[i][:2] for i in range(4)]))
+    off, g_off, e_off = _prior_step(0.0, maps, target)
+    on, g_on, e_on = _prior_step(1.0, maps, target)
+    assert "g_latent" not in off and on["g_latent"] > 0 and np.isfinite(on["g_adv_prior"])
+    assert all(torch.equal(a, b) for a, b in zip(e_off, e_on))            # the encoder: untouched by it
+    assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))        # the generator: taught by it
+
+
+def test_a_run_with_the_prior_branch_logs_it(tiny_dataset, tmp_path):
+    import csv
+
+    from terrasketch.train import load_config, run
+    cfg = load_config("tiny-spatial")
+    cfg.dataset = str(tiny_dataset)
+    cfg.vae.epochs, cfg.gan.epochs, cfg.gan.latent_weight = 1, 1, 0.5
+    run(cfg, tmp_path / "run", progress=False)
+    rows = list(csv.DictReader(open(tmp_path / "run" / "gan_log.csv")))
+    assert float(rows[0]["g_latent"]) > 0
+    cfg.gan.z_channels = 0   # no variation latent: no prior to sample, a clear error
+    from terrasketch.kinds import get_kind
+    assert any("latent_weight" in p for p in get_kind("spatial").check(cfg))

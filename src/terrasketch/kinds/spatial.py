@@ -144,6 +144,12 @@ class SpatialGANStage(StageConfig):
     stroke_weight: float = 3.0
     #: how firmly the burnt-in strokes hold against the learned residual (0..1)
     stroke_lock: float = 1.0
+    #: BicycleGAN's cLR-GAN branch (0: off, as every run before the option): each step also
+    #: generates from v ~ N(0, I), the prior the variants sample; the discriminator judges
+    #: those terrains too, and the DEM encoder must find v again in them (L1 of its mu to v,
+    #: this weight; the generator alone learns from it). Variants are then trained, not only
+    #: the terrains of encoded real DEMs (``cvae_gan_step``)
+    latent_weight: float = 0.0
     ema: float = 0.999
     augment: bool = True
 
@@ -288,6 +294,9 @@ class SpatialKind(Kind):
             problems.append(f"gan.grad_scale ({cfg.gan.grad_scale}) must be >= 1 and divide image_size")
         if cfg.image_size % MULTIPLE:
             problems.append(f"image_size must be a multiple of {MULTIPLE}")
+        if cfg.gan.latent_weight < 0 or (cfg.gan.latent_weight and not cfg.gan.z_channels):
+            problems.append(f"gan.latent_weight ({cfg.gan.latent_weight}) must be >= 0, and 0 without a "
+                            "variation latent (gan.z_channels 0)")
         r = cfg.gan.z_factor // cfg.vae.factor
         if cfg.gan.z_factor % cfg.vae.factor or cfg.gan.z_channels % (r * r) or cfg.gan.z_factor > MULTIPLE:
             problems.append(f"gan.z_factor ({cfg.gan.z_factor}) must be vae.factor ({cfg.vae.factor}) times "
@@ -437,7 +446,8 @@ class SpatialKind(Kind):
                                        weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight),
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
-                                       rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0)
+                                       rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0,
+                                       latent_weight=c.latent_weight)
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
@@ -527,7 +537,8 @@ def gradient_l1(fake: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
 
 def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
                   adv_weight: float, kl_weight: float, grad_weight: float = 0.0,
-                  rough_weight: float = 0.0, grad_scale: int = 1, use_latent: bool = True) -> dict[str, float]:
+                  rough_weight: float = 0.0, grad_scale: int = 1, use_latent: bool = True,
+                  latent_weight: float = 0.0) -> dict[str, float]:
     """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
 
     G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
@@ -535,8 +546,14 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     + kl_weight * KL(q || N(0, I)) + grad_weight * gradient_l1(pool(G), pool(dem))
     + rough_weight * roughness_l1(G, dem)`` (KL summed over the latent, averaged over the batch;
     ``pool``: means over ``grad_scale`` px squares).
-    D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D is restored
-    whatever happens.
+
+    ``latent_weight`` > 0 adds BicycleGAN's cLR-GAN branch: G also makes ``G_r = G(map, v_r)``
+    from ``v_r ~ N(0, I)``, which D judges as fake beside ``G`` (the two halves of its fake
+    term), and G's loss gains ``adv_weight * BCE(D(map, G_r), real) + latent_weight *
+    mean|E_mu(map, G_r) - v_r|``, E frozen in that term (the generator must put v_r where
+    the encoder reads it; the encoder must not learn to read it from fakes).
+    D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D (and of E)
+    is restored whatever happens.
     """
     if use_latent:
         mu, logvar = e(soft, target)
@@ -545,10 +562,16 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     else:
         v, kl = None, torch.zeros((), device=soft.device)
     fake = g(soft, frac, v)
+    prior = use_latent and latent_weight > 0
+    if prior:
+        v_r = torch.randn_like(mu)
+        fake_r = g(soft, frac, v_r)
 
     opt_d.zero_grad(set_to_none=True)
     d_real = adversarial_loss(d(soft, target * 2 - 1), real=True)
     d_fake = adversarial_loss(d(soft, fake.detach() * 2 - 1), real=False)
+    if prior:
+        d_fake = 0.5 * (d_fake + adversarial_loss(d(soft, fake_r.detach() * 2 - 1), real=False))
     d_loss = 0.5 * (d_real + d_fake)
     d_loss.backward()
     opt_d.step()
@@ -565,12 +588,24 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         g_rough = roughness_l1(fake, target) if rough_weight else torch.zeros((), device=fake.device)
         g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
                   + rough_weight * g_rough)
+        if prior:
+            e_flags = [p.requires_grad for p in e.parameters()]
+            for p in e.parameters():
+                p.requires_grad_(False)
+            try:
+                g_latent = (e(soft, fake_r)[0] - v_r).abs().mean()
+            finally:
+                for p, flag in zip(e.parameters(), e_flags):
+                    p.requires_grad_(flag)
+            g_adv_r = adversarial_loss(d(soft, fake_r * 2 - 1), real=True)
+            g_loss = g_loss + adv_weight * g_adv_r + latent_weight * g_latent
         g_loss.backward()
         opt_g.step()
     finally:
         for p, flag in zip(d.parameters(), flags):
             p.requires_grad_(flag)
-    return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
+    extra = {"g_adv_prior": g_adv_r.item(), "g_latent": float(g_latent.detach())} if prior else {}
+    return {**extra, "d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
             "g_grad": float(g_grad.detach()), "g_rough": float(g_rough.detach()),
             # the generated terrain's roughness over the truth's (1: as rough as real terrain)
