@@ -182,7 +182,7 @@ def test_reconstruction_is_a_valid_map(tiny_spatial, val_map):
 def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor):
     """One cvae_gan_step of fresh tiny nets (seeded) with the adversarial term off and
     learning rates 0, so the gradients it leaves are comparable: the nets' .grad after it."""
-    from terrasketch.kinds.spatial import cvae_gan_step, fractions, GuideRule, split_map
+    from terrasketch.kinds.spatial import GuideRule, cvae_gan_step, fractions, split_map
     from terrasketch.models.pix2pix import PatchConfig, PatchDiscriminator
     torch.manual_seed(0)
     vae, g = _vae().eval(), _gen(noise_channels=0)
@@ -191,7 +191,9 @@ def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor):
     with torch.no_grad():
         soft = vae.decode_map(vae.encode(vae.features(*split_map(maps, 4)))[0])
     frac = fractions(soft, 4, GuideRule(carve=2.0))
-    sgd = lambda *nets: torch.optim.SGD([p for n in nets for p in n.parameters()], lr=0.0)
+
+    def sgd(*nets):
+        return torch.optim.SGD([p for n in nets for p in n.parameters()], lr=0.0)
     losses = cvae_gan_step(g, e, d, sgd(g, e), sgd(d), soft, frac, target, torch.ones_like(target),
                            l1_weight=100.0, adv_weight=0.0, kl_weight=0.002, latent_weight=latent_weight)
     return losses, [p.grad.clone() for p in g.parameters()], [p.grad.clone() for p in e.parameters()]
