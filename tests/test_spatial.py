@@ -225,3 +225,22 @@ def test_a_run_with_the_prior_branch_logs_it(tiny_dataset, tmp_path):
     cfg.gan.z_channels = 0   # no variation latent: no prior to sample, a clear error
     from terrasketch.kinds import get_kind
     assert any("latent_weight" in p for p in get_kind("spatial").check(cfg))
+
+
+def test_the_in_band_term_sees_how_a_band_is_filled_not_where():
+    from terrasketch.kinds.spatial import inband_w1
+    torch.manual_seed(0)
+    band = _bands(2)
+    target = ((band + torch.rand(band.shape)) / 4)[:, None]
+    shuffled = target.clone()
+    for i in range(2):                          # the same values inside each band, elsewhere
+        for k in range(4):
+            m = band[i] == k
+            vals = shuffled[i, 0][m]
+            shuffled[i, 0][m] = vals[torch.randperm(len(vals))]
+    assert float(inband_w1(shuffled, target, band)) < 1e-6
+    middle = ((band + 0.5 + 0.2 * (torch.rand(band.shape) - 0.5)) / 4)[:, None].requires_grad_(True)
+    loss = inband_w1(middle, target, band)      # piled in the middle of each band: about 1/4 - 1/40 away
+    assert 0.15 < float(loss.detach()) < 0.3
+    loss.backward()
+    assert middle.grad.abs().sum() > 0

@@ -150,6 +150,11 @@ class SpatialGANStage(StageConfig):
     #: this weight; the generator alone learns from it). Variants are then trained, not only
     #: the terrains of encoded real DEMs (``cvae_gan_step``)
     latent_weight: float = 0.0
+    #: the in-band distribution term (0: off, as every run before the option): per patch and
+    #: decoded band, the 1-D Wasserstein distance between the generator's positions inside the
+    #: band and the truth's (``inband_w1``), against the terraces an L1-trained generator
+    #: makes by piling uncertain pixels into the middle of their band
+    inband_weight: float = 0.0
     ema: float = 0.999
     augment: bool = True
 
@@ -297,6 +302,8 @@ class SpatialKind(Kind):
         if cfg.gan.latent_weight < 0 or (cfg.gan.latent_weight and not cfg.gan.z_channels):
             problems.append(f"gan.latent_weight ({cfg.gan.latent_weight}) must be >= 0, and 0 without a "
                             "variation latent (gan.z_channels 0)")
+        if cfg.gan.inband_weight < 0:
+            problems.append(f"gan.inband_weight ({cfg.gan.inband_weight}) must be >= 0")
         r = cfg.gan.z_factor // cfg.vae.factor
         if cfg.gan.z_factor % cfg.vae.factor or cfg.gan.z_channels % (r * r) or cfg.gan.z_factor > MULTIPLE:
             problems.append(f"gan.z_factor ({cfg.gan.z_factor}) must be vae.factor ({cfg.vae.factor}) times "
@@ -447,7 +454,7 @@ class SpatialKind(Kind):
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
                                        rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0,
-                                       latent_weight=c.latent_weight)
+                                       latent_weight=c.latent_weight, inband_weight=c.inband_weight)
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
@@ -535,10 +542,28 @@ def gradient_l1(fake: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
     return (err[..., :, 1:] - err[..., :, :-1]).abs().mean() + (err[..., 1:, :] - err[..., :-1, :]).abs().mean()
 
 
+def inband_w1(fake: torch.Tensor, target: torch.Tensor, band: torch.Tensor, bands: int = 4,
+              min_pixels: int = 16) -> torch.Tensor:
+    """Mean over patches and the bands they hold of the 1-D Wasserstein-1 distance between
+    the positions inside the band (``bands * h - k``, clamped to 0..1) of ``fake`` and of
+    ``target`` (``B x 1 x H x W`` band-space heights) at the pixels of decoded band ``k``
+    (``band``, ``B x H x W``): the mean gap of their sorted values. Where each pixel sits does
+    not count, only how the band is filled; bands of fewer than ``min_pixels`` are skipped."""
+    f = (fake[:, 0] * bands - band).clamp(0, 1)
+    t = (target[:, 0] * bands - band).clamp(0, 1)
+    terms = []
+    for i in range(f.shape[0]):
+        for k in range(bands):
+            m = band[i] == k
+            if int(m.sum()) >= min_pixels:
+                terms.append((torch.sort(f[i][m])[0] - torch.sort(t[i][m])[0]).abs().mean())
+    return torch.stack(terms).mean() if terms else fake.sum() * 0
+
+
 def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
                   adv_weight: float, kl_weight: float, grad_weight: float = 0.0,
                   rough_weight: float = 0.0, grad_scale: int = 1, use_latent: bool = True,
-                  latent_weight: float = 0.0) -> dict[str, float]:
+                  latent_weight: float = 0.0, inband_weight: float = 0.0) -> dict[str, float]:
     """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
 
     G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
@@ -552,6 +577,7 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     term), and G's loss gains ``adv_weight * BCE(D(map, G_r), real) + latent_weight *
     mean|E_mu(map, G_r) - v_r|``, E frozen in that term (the generator must put v_r where
     the encoder reads it; the encoder must not learn to read it from fakes).
+    ``inband_weight`` > 0 adds ``inband_weight * inband_w1(G, dem, decoded bands)``.
     D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D (and of E)
     is restored whatever happens.
     """
@@ -588,6 +614,9 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         g_rough = roughness_l1(fake, target) if rough_weight else torch.zeros((), device=fake.device)
         g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
                   + rough_weight * g_rough)
+        g_inband = (inband_w1(fake, target, band_argmax(soft, 4)) if inband_weight
+                    else torch.zeros((), device=fake.device))
+        g_loss = g_loss + inband_weight * g_inband
         if prior:
             e_flags = [p.requires_grad for p in e.parameters()]
             for p in e.parameters():
@@ -608,6 +637,7 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     return {**extra, "d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
             "g_grad": float(g_grad.detach()), "g_rough": float(g_rough.detach()),
+            **({"g_inband": float(g_inband.detach())} if inband_weight else {}),
             # the generated terrain's roughness over the truth's (1: as rough as real terrain)
             "g_rough_ratio": float(local_roughness(fake.detach()).mean() / local_roughness(target).mean()),
             "g_loss": float(g_loss.detach())}
