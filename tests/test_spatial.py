@@ -240,7 +240,7 @@ def test_the_in_band_term_sees_how_a_band_is_filled_not_where():
             shuffled[i, 0][m] = vals[torch.randperm(len(vals))]
     assert float(inband_w1(shuffled, target, band)) < 1e-6
     middle = ((band + 0.5 + 0.2 * (torch.rand(band.shape) - 0.5)) / 4)[:, None].requires_grad_(True)
-    loss = inband_w1(middle, target, band)      # piled in the middle of each band: about 1/4 - 1/40 away
+    loss = inband_w1(middle, target, band)      # the middle fifth of each band: W1 0.2 against a uniform fill
     assert 0.15 < float(loss.detach()) < 0.3
     loss.backward()
     assert middle.grad.abs().sum() > 0
