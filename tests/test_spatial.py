@@ -212,16 +212,16 @@ def test_the_prior_branch_trains_the_generator_and_not_the_encoder(tiny_dataset)
     assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))        # the generator: taught by it
 
 
-def test_a_run_with_the_prior_branch_logs_it(tiny_dataset, tmp_path):
+def test_a_run_with_the_prior_branch_and_the_in_band_term_logs_them(tiny_dataset, tmp_path):
     import csv
 
     from terrasketch.train import load_config, run
     cfg = load_config("tiny-spatial")
     cfg.dataset = str(tiny_dataset)
-    cfg.vae.epochs, cfg.gan.epochs, cfg.gan.latent_weight = 1, 1, 0.5
+    cfg.vae.epochs, cfg.gan.epochs, cfg.gan.latent_weight, cfg.gan.inband_weight = 1, 1, 0.5, 10.0
     run(cfg, tmp_path / "run", progress=False)
     rows = list(csv.DictReader(open(tmp_path / "run" / "gan_log.csv")))
-    assert float(rows[0]["g_latent"]) > 0
+    assert float(rows[0]["g_latent"]) > 0 and float(rows[0]["g_inband"]) > 0   # both terms wired into training
     cfg.gan.z_channels = 0   # no variation latent: no prior to sample, a clear error
     from terrasketch.kinds import get_kind
     assert any("latent_weight" in p for p in get_kind("spatial").check(cfg))

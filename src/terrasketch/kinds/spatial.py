@@ -48,6 +48,7 @@ from terrasketch.models.band_generator import (
     roughness_l1,
     texture_noise,
 )
+from terrasketch.models.gan_step import frozen
 from terrasketch.models.io import unwrap
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
@@ -602,37 +603,24 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     d_loss.backward()
     opt_d.step()
 
-    flags = [p.requires_grad for p in d.parameters()]
-    for p in d.parameters():
-        p.requires_grad_(False)
-    try:
+    with frozen(d):
         opt_g.zero_grad(set_to_none=True)
         g_adv = adversarial_loss(d(soft, fake * 2 - 1), real=True)
         g_l1 = ((fake - target).abs() * pixel_weight).mean()
         g_grad = (gradient_l1(F.avg_pool2d(fake, grad_scale), F.avg_pool2d(target, grad_scale))
                   if grad_weight else torch.zeros((), device=fake.device))
         g_rough = roughness_l1(fake, target) if rough_weight else torch.zeros((), device=fake.device)
-        g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
-                  + rough_weight * g_rough)
         g_inband = (inband_w1(fake, target, band_argmax(soft, 4)) if inband_weight
                     else torch.zeros((), device=fake.device))
-        g_loss = g_loss + inband_weight * g_inband
+        g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
+                  + rough_weight * g_rough + inband_weight * g_inband)
         if prior:
-            e_flags = [p.requires_grad for p in e.parameters()]
-            for p in e.parameters():
-                p.requires_grad_(False)
-            try:
+            with frozen(e):
                 g_latent = (e(soft, fake_r)[0] - v_r).abs().mean()
-            finally:
-                for p, flag in zip(e.parameters(), e_flags):
-                    p.requires_grad_(flag)
             g_adv_r = adversarial_loss(d(soft, fake_r * 2 - 1), real=True)
             g_loss = g_loss + adv_weight * g_adv_r + latent_weight * g_latent
         g_loss.backward()
         opt_g.step()
-    finally:
-        for p, flag in zip(d.parameters(), flags):
-            p.requires_grad_(flag)
     extra = {"g_adv_prior": g_adv_r.item(), "g_latent": float(g_latent.detach())} if prior else {}
     return {**extra, "d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),

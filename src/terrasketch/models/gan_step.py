@@ -15,10 +15,29 @@ training: the generator's dropout and both networks' BatchNorm depend on it).
 
 from __future__ import annotations
 
+import contextlib
+from typing import Iterator
+
 import torch
 from torch import nn
 
 from terrasketch.models.losses import adversarial_loss, l1_loss
+
+
+@contextlib.contextmanager
+def frozen(*modules: nn.Module) -> Iterator[None]:
+    """``modules``' parameters with ``requires_grad`` off inside the block, restored to what
+    they were on the way out, whatever happens: gradient still flows *through* them to what
+    feeds them, and none accumulates *in* them."""
+    params = [p for m in modules for p in m.parameters()]
+    flags = [p.requires_grad for p in params]
+    for p in params:
+        p.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for p, flag in zip(params, flags):
+            p.requires_grad_(flag)
 
 
 def gan_step(generator: nn.Module, discriminator: nn.Module,
@@ -50,10 +69,7 @@ def gan_step(generator: nn.Module, discriminator: nn.Module,
     opt_d.step()
 
     # (b) Generator, with D frozen: gradient flows through D into G, none accumulates in D.
-    flags = [p.requires_grad for p in discriminator.parameters()]
-    for p in discriminator.parameters():
-        p.requires_grad_(False)
-    try:
+    with frozen(discriminator):
         opt_g.zero_grad(set_to_none=True)
         if adv_weight != 0:
             g_adv = adversarial_loss(discriminator(cond, fake), real=True)
@@ -64,9 +80,6 @@ def gan_step(generator: nn.Module, discriminator: nn.Module,
         g_loss = l1_weight * g_l1 + (adv_weight * g_adv if adv_weight != 0 else 0.0)
         g_loss.backward()
         opt_g.step()
-    finally:
-        for p, flag in zip(discriminator.parameters(), flags):
-            p.requires_grad_(flag)
 
     return {"d_real": d_real.item(), "d_fake": d_fake.item(), "d_loss": d_loss.item(),
             "g_adv": g_adv.item(), "g_l1": g_l1.item(), "g_loss": float(g_loss.item())}
