@@ -596,8 +596,13 @@ def test_long_work_shows_progress_and_cancels(page):
     assert 1 <= page.evaluate(thumbs) == made < 12 and page.is_hidden("#progress")
     # a cancelled animation (Esc) is dropped from the server's queue, or stopped between
     # frames if it had begun; nothing downloads
+    # (the blend that filling both slots starts is let finish first: its status line would
+    # replace the one checked here)
+    n = generation(page)
     page.click("#a-from-canvas")
     page.click("#b-from-canvas")
+    wait_generation(page, n + 1, timeout=60000)
+    cancelled = page.evaluate("window.terrasketch.cancelled")
     downloads = []
     page.on("download", lambda d: downloads.append(d))
     gone = lambda: _stats(page)["cancelled"] + _stats(page)["dropped"]   # noqa: E731
@@ -605,7 +610,8 @@ def test_long_work_shows_progress_and_cancels(page):
     page.click("#anim-gif")
     page.wait_for_selector("#cancel", state="visible", timeout=10000)
     page.keyboard.press("Escape")
-    page.wait_for_function("document.getElementById('statusline').textContent.includes('cancelled')")
+    page.wait_for_function(f"window.terrasketch.cancelled === {cancelled + 1}")
+    assert "cancelled" in page.text_content("#statusline")
     deadline = time.time() + 30
     while gone() == before:
         assert time.time() < deadline, "the server went on rendering the cancelled animation"

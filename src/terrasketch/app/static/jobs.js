@@ -28,7 +28,7 @@ export async function longJob(kind, label, estimateMs, work) {
   try {
     return await work(ctl.signal, (f) => { reported = true; bar.value = f; });
   } catch (e) {
-    if (e.name === "AbortError") { status(`${label}: cancelled`); return null; }
+    if (e.name === "AbortError") { state.cancelled++; status(`${label}: cancelled`); return null; }
     throw e;
   } finally {
     clearInterval(timer);
