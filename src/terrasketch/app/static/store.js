@@ -14,7 +14,7 @@ export const state = {
   steps: { encode: [], wait: [], model: [], decode: [], paint: [] },
   boxAnswers: 0,          // terrains that came back as the box that changed, pasted into the last
   superseded: 0,          // requests aborted because a newer edit replaced them
-  cancelled: 0,           // long jobs (variants, animations, exports) cancelled by Cancel or Esc
+  cancelled: 0,           // long jobs (variants, animations, exports) aborted: Cancel, Esc, or a new one replacing one
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
 };
