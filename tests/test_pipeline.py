@@ -86,6 +86,18 @@ def test_resized_maps_keep_thin_unbroken_strokes(shipped_pipeline, val_maps):
     assert checked > 0, "the test map has no strokes to check"
 
 
+def test_a_map_with_strokes_painted_over_its_bands_gets_the_terrain_of_its_encoding(shipped_pipeline):
+    from terrasketch.app.context import Samples
+    p, diffs, raw = shipped_pipeline, [], []
+    for m in Samples().maps[:12]:
+        painted = m.copy()
+        painted[(m[..., RIDGE] > 0) | (m[..., VALLEY] > 0), 1] = 0   # pure red / blue paint
+        h = p.generate(m).height
+        diffs.append(np.abs(p.generate(painted).height - h).mean())
+        raw.append(np.abs(p.heights([p.runtime.prepare(painted)])[0] - h).mean())   # read as painted
+    assert np.median(diffs) < 0.003 and np.median(raw) > 2 * np.median(diffs)
+
+
 def test_bad_maps_are_refused(shipped_pipeline, tmp_path):
     with pytest.raises(TerrasketchError, match="HxWx3 uint8"):
         shipped_pipeline.generate(np.zeros((64, 64), np.float32))

@@ -40,6 +40,45 @@ def test_decode_tolerates_antialiased_drawing():
     assert decode_bands(g).tolist() == [[0, 0, 1, 2, 3, -1]]
 
 
+def _painted(m: np.ndarray, antialiased: bool = False) -> np.ndarray:
+    """A map with its strokes painted over the green, as image editors and the paper's own
+    tool paint: pure red / blue (green 0 under a stroke), optionally with soft edges."""
+    r, v = m[..., RIDGE] > 0, m[..., VALLEY] > 0
+    if not antialiased:
+        out = m.copy()
+        out[r | v, BAND] = 0
+        return out
+    cr, cv = (np.clip(1.6 * ndimage.gaussian_filter(s.astype(np.float32), 0.7), 0, 1) for s in (r, v))
+    g = m[..., BAND] * (1 - np.maximum(cr, cv))
+    return np.round(np.stack([255 * cr, g, 255 * cv], -1)).astype(np.uint8)
+
+
+@pytest.mark.parametrize("antialiased", [False, True])
+def test_strokes_painted_over_the_bands_keep_the_band_they_were_drawn_on(antialiased):
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.drawing import load_map
+    for m in Samples().maps[:8]:
+        assert load_map(m) is m or np.array_equal(load_map(m), m)   # the encoding: untouched
+        painted = _painted(m, antialiased)
+        touched = (painted[..., RIDGE] > 16) | (painted[..., VALLEY] > 16)
+        got, want = decode_bands(load_map(painted)[..., BAND]), decode_bands(m[..., BAND])
+        assert np.array_equal(got[~touched], want[~touched])
+        assert (got[touched] >= 0).all() and (got[touched] == want[touched]).mean() >= 0.8
+        assert np.array_equal(load_map(painted)[..., [RIDGE, VALLEY]], painted[..., [RIDGE, VALLEY]])
+        before = decode_bands(painted[..., BAND])   # as painted, most of a stroke is in no band or the wrong one
+        assert (before[touched] == want[touched]).mean() < 0.5
+
+
+def test_a_stroke_painted_on_black_stays_on_black():
+    from terrasketch.sketch.drawing import load_map
+    m = np.zeros((64, 64, 3), np.uint8)
+    m[:, 32:, BAND] = 191
+    m[10:50, 10:13, RIDGE] = 255    # on the unpainted half
+    m[10:50, 45:48, VALLEY] = 255   # over the painted band
+    out = load_map(m)
+    assert (out[10:50, 10:13, BAND] == 0).all() and (out[10:50, 45:48, BAND] == 191).all()
+
+
 def _valley(n=128, inverted=False):
     """A V-shaped valley along column c, its floor sloping down towards row n-1."""
     yy, xx = np.mgrid[:n, :n].astype(np.float32)

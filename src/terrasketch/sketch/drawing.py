@@ -1,5 +1,9 @@
 """Maps as people hand them in: loading (path, PIL image or array) and resizing to the model.
 
+Loading gives strokes painted *over* the bands (pure red or blue, green 0 beneath them, as
+image editors and the paper's drawing tool paint) the band they were drawn on
+(:func:`bands_under_strokes`); maps in the encoding keep the band's green under a stroke.
+
 Resizing keeps the map's meaning rather than its pixels:
 
 * bands: the G channel is resampled (area average when shrinking), then snapped back to the
@@ -99,7 +103,38 @@ def load_map(source) -> np.ndarray:
         raise TerrasketchError(f"a map must be 8..{MAX_SIDE} px a side, got {arr.shape[1]}x{arr.shape[0]}")
     arr = np.ascontiguousarray(arr[..., :3])
     _refuse_non_maps(arr, name)
-    return arr
+    return bands_under_strokes(arr)
+
+
+#: a stroke pixel this dark in green was painted over its band: pure red or blue, the way
+#: image editors and the paper's own drawing tool paint (no band level is this dark: 16
+#: bands start at 15; the map encoding keeps the band's green under a stroke)
+PAINTED_GREEN = 7
+#: in a map with painted strokes, a pixel whose red or blue is above this is touched by a
+#: stroke (an antialiased edge at 6 % coverage still is), so its green is not its band's
+TOUCHED = 16
+
+
+def bands_under_strokes(arr: np.ndarray) -> np.ndarray:
+    """A map whose strokes were painted over the bands (green 0 under them, as in pure red /
+    blue paint, antialiased edges dimming the green) in the map encoding: every pixel a stroke
+    touches takes the green of the nearest pixel no stroke touches, so a stroke keeps the
+    band it was drawn on (one drawn on black stays on black). Maps in the encoding, whose
+    strokes keep their band's green, come back as they are (the same array)."""
+    g = arr[..., BAND]
+    dark = g <= PAINTED_GREEN
+    if not dark.any():
+        return arr
+    r, b = arr[..., RIDGE], arr[..., VALLEY]
+    if not (dark & ((r >= 128) | (b >= 128))).any():
+        return arr
+    touched = (r > TOUCHED) | (b > TOUCHED)
+    if touched.all():
+        return arr
+    _, (iy, ix) = ndimage.distance_transform_edt(touched, return_indices=True)
+    out = arr.copy()
+    out[..., BAND][touched] = g[iy[touched], ix[touched]]
+    return out
 
 
 #: a map's ridges (R) and valleys (B) cover a few per cent of it and rarely the same pixel
