@@ -177,6 +177,22 @@ def test_pair_round_trip(small_dataset, tmp_path):
     assert np.array_equal(s2, sketch) and np.allclose(d2, dem)
 
 
+def test_pairs_with_strokes_painted_over_the_bands_read_back_in_the_encoding(small_dataset, tmp_path):
+    from terrasketch.sketch import BAND, RIDGE, VALLEY, decode_bands
+    out, _ = small_dataset
+    store = DatasetStore(out)
+    mp, elev = store.pair(store.records("test")[0])
+    strokes = (mp[..., RIDGE] > 0) | (mp[..., VALLEY] > 0)
+    assert strokes.any()
+    painted = mp.copy()
+    painted[strokes, BAND] = 0    # pure red / blue over the green
+    write_pair(tmp_path / "p.png", painted, elev)
+    sketch, _ = read_pair(tmp_path / "p.png")
+    got, want = decode_bands(sketch[..., BAND]), decode_bands(mp[..., BAND])
+    assert (got >= 0).all() and np.array_equal(got[~strokes], want[~strokes])
+    assert (got[strokes] == want[strokes]).mean() >= 0.8
+
+
 def test_import_keeps_augmented_copies_together(tmp_path):
     rng = np.random.default_rng(0)
     src = tmp_path / "pairs"

@@ -14,10 +14,12 @@ from PIL import Image
 
 from terrasketch.errors import TerrasketchError
 from terrasketch.render import save_png
+from terrasketch.sketch.drawing import bands_under_strokes
 
 
 def read_pair(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
-    """(map HxWx3 uint8, DEM HxW float32 in 0..1) from an aligned-pair PNG."""
+    """(map HxWx3 uint8, DEM HxW float32 in 0..1) from an aligned-pair PNG; strokes painted
+    over the bands get back the band beneath them, as in :func:`~terrasketch.sketch.drawing.load_map`."""
     path = Path(path)
     try:
         with Image.open(path) as im:
@@ -33,7 +35,7 @@ def read_pair(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
     if w != 2 * h:
         raise TerrasketchError(f"{path} is {w}x{h}; an aligned pair is twice as wide as high "
                                "(sketch left, DEM right)")
-    sketch, dem = arr[:, :h].copy(), arr[:, h:]
+    sketch, dem = bands_under_strokes(arr[:, :h].copy()), arr[:, h:]
     return sketch, (dem.astype(np.float32).mean(axis=-1) / 255.0).astype(np.float32)
 
 
