@@ -84,6 +84,8 @@ def main():
         m = s["metrics"]
         print(f"| {label} | " + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in EXTRA) + " |")
 
+    by_source(rows)
+
     print("\n### Stage 1: the maps the VAEs decode (z = mu), against the input maps\n")
     print("| row | pixels in their band | band 1 (lowest) | band 2 | band 3 | band 4 (top) | ridge F1 (2 px) "
           "| valley F1 (2 px) |")
@@ -161,6 +163,29 @@ def same_budget_claim():
     return None
 
 
+BY_SOURCE = [("rmse_255", "RMSE 0..255", 2), ("sketch_f1", "sketch F1", 3), ("slope_err_deg", "slope err deg", 2),
+             ("roughness", "roughness", 4)]
+
+
+def by_source(rows) -> None:
+    """The main figures of the rows scored per source DEM (``summary.json``'s ``by_source``),
+    with the real terrain's roughness of each source beside them."""
+    scored = [(label, s["by_source"]) for _, label, s in rows if s.get("by_source")]
+    if not scored:
+        return
+    sources = sorted({src for _, b in scored for src in b})
+    print("\n### By source DEM (the same test patches, split by the DEM they come from)\n")
+    print("| row | source (patches) | " + " | ".join(h for _, h, _ in BY_SOURCE) + " | real terrain's roughness |")
+    print("|---|---|" + "---|" * (len(BY_SOURCE) + 1))
+    for label, b in scored:
+        for src in sources:
+            if src in b:
+                m = b[src]
+                print(f"| {label} | {src} ({m['rmse_255']['n']}) | "
+                      + " | ".join(fmt(m[k], d) if k in m else "" for k, _, d in BY_SOURCE)
+                      + f" | {fmt(m['real_roughness'], 4)} |")
+
+
 def targets(rows, hd) -> None:
     """The issue's targets, each checked against the measured figures of the first row."""
     name, label, s = rows[0]
@@ -216,6 +241,10 @@ def targets(rows, hd) -> None:
     real = m["real_roughness"]["mean"]
     check("roughness", f"{m['roughness']['mean']:.4f}", abs(m["roughness"]["mean"] / real - 1) <= 0.25,
           f"{0.75 * real:.4f} .. {1.25 * real:.4f} (real +- 25 %)")
+    for src, b in sorted(s.get("by_source", {}).items()):   # the same target, each source's patches alone
+        real = b["real_roughness"]["mean"]
+        check(f"roughness, {src} patches only ({b['roughness']['n']})", f"{b['roughness']['mean']:.4f}",
+              abs(b["roughness"]["mean"] / real - 1) <= 0.25, f"{0.75 * real:.4f} .. {1.25 * real:.4f} (real +- 25 %)")
     if h:
         worst_f1 = min(h["cases"].items(), key=lambda kv: kv[1]["sketch_f1"]["mean"])
         worst_ob = min(h["cases"].items(), key=lambda kv: kv[1]["obedience"]["mean"])
