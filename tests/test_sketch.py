@@ -79,6 +79,15 @@ def test_a_stroke_painted_on_black_stays_on_black():
     assert (out[10:50, 10:13, BAND] == 0).all() and (out[10:50, 45:48, BAND] == 191).all()
 
 
+def test_a_drawing_on_a_white_canvas_is_refused_saying_what_to_paint():
+    from terrasketch.errors import TerrasketchError
+    from terrasketch.sketch.drawing import load_map
+    m = np.full((64, 64, 3), 255, np.uint8)
+    m[16:48, 16:48] = (0, 127, 0)
+    with pytest.raises(TerrasketchError, match=r"75% of its pixels are white.*paint unpainted ground black"):
+        load_map(m)
+
+
 def _valley(n=128, inverted=False):
     """A V-shaped valley along column c, its floor sloping down towards row n-1."""
     yy, xx = np.mgrid[:n, :n].astype(np.float32)

@@ -159,6 +159,11 @@ def _refuse_non_maps(arr: np.ndarray, name: str) -> None:
     both = float(np.mean((r > 100) & (b > 100)))
     off = float(np.mean(_HALF_ON[r] | _HALF_ON[b]))
     if both > MAX_RED_AND_BLUE or off > MAX_OFF_PALETTE:
+        white = float(np.mean((r > 200) & (px[..., 1] > 200) & (b > 200)))
+        if white > MAX_RED_AND_BLUE:   # a drawing on a white canvas: say what to paint instead
+            raise TerrasketchError(f"{name}does not look like a topographic map ({white:.0%} of its pixels are "
+                                   "white): a map is elevation bands in green, ridges in red and valleys in "
+                                   "blue on black; paint unpainted ground black (it is read as the lowest band)")
         why = (f"{both:.0%} of its pixels are both red and blue" if both > MAX_RED_AND_BLUE
                else f"{off:.0%} of its pixels are half red or half blue")
         raise TerrasketchError(f"{name}does not look like a topographic map ({why}; a photo?): a map is "
