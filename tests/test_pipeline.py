@@ -8,7 +8,7 @@ from PIL import Image
 
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
-from terrasketch.sketch import RIDGE, VALLEY
+from terrasketch.sketch import BAND, RIDGE, VALLEY
 from terrasketch.sketch.drawing import load_map, resize_map
 
 from ._cli import run
@@ -91,7 +91,7 @@ def test_a_map_with_strokes_painted_over_its_bands_gets_the_terrain_of_its_encod
     p, diffs, raw = shipped_pipeline, [], []
     for m in Samples().maps[:12]:
         painted = m.copy()
-        painted[(m[..., RIDGE] > 0) | (m[..., VALLEY] > 0), 1] = 0   # pure red / blue paint
+        painted[(m[..., RIDGE] > 0) | (m[..., VALLEY] > 0), BAND] = 0   # pure red / blue paint
         h = p.generate(m).height
         diffs.append(np.abs(p.generate(painted).height - h).mean())
         raw.append(np.abs(p.heights([p.runtime.prepare(painted)])[0] - h).mean())   # read as painted

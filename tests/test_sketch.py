@@ -56,15 +56,16 @@ def _painted(m: np.ndarray, antialiased: bool = False) -> np.ndarray:
 @pytest.mark.parametrize("antialiased", [False, True])
 def test_strokes_painted_over_the_bands_keep_the_band_they_were_drawn_on(antialiased):
     from terrasketch.app.context import Samples
-    from terrasketch.sketch.drawing import load_map
+    from terrasketch.sketch.drawing import TOUCHED, load_map
     for m in Samples().maps[:8]:
-        assert load_map(m) is m or np.array_equal(load_map(m), m)   # the encoding: untouched
+        assert np.array_equal(load_map(m), m)   # the encoding: untouched
         painted = _painted(m, antialiased)
-        touched = (painted[..., RIDGE] > 16) | (painted[..., VALLEY] > 16)
-        got, want = decode_bands(load_map(painted)[..., BAND]), decode_bands(m[..., BAND])
+        loaded = load_map(painted)
+        touched = (painted[..., RIDGE] > TOUCHED) | (painted[..., VALLEY] > TOUCHED)
+        got, want = decode_bands(loaded[..., BAND]), decode_bands(m[..., BAND])
         assert np.array_equal(got[~touched], want[~touched])
         assert (got[touched] >= 0).all() and (got[touched] == want[touched]).mean() >= 0.8
-        assert np.array_equal(load_map(painted)[..., [RIDGE, VALLEY]], painted[..., [RIDGE, VALLEY]])
+        assert np.array_equal(loaded[..., [RIDGE, VALLEY]], painted[..., [RIDGE, VALLEY]])
         before = decode_bands(painted[..., BAND])   # as painted, most of a stroke is in no band or the wrong one
         assert (before[touched] == want[touched]).mean() < 0.5
 
@@ -74,7 +75,7 @@ def test_a_stroke_painted_on_black_stays_on_black():
     m = np.zeros((64, 64, 3), np.uint8)
     m[:, 32:, BAND] = 191
     m[10:50, 10:13, RIDGE] = 255    # on the unpainted half
-    m[10:50, 45:48, VALLEY] = 255   # over the painted band
+    m[10:50, 45:48] = (0, 0, 255)   # painted over the band: pure blue, green 0
     out = load_map(m)
     assert (out[10:50, 10:13, BAND] == 0).all() and (out[10:50, 45:48, BAND] == 191).all()
 
