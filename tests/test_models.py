@@ -614,3 +614,69 @@ def test_fused_activations_and_unmade_concatenations_keep_outputs():
             ConcatConv(conv)([a, 1, b])
     with pytest.raises(TypeError, match="starts with a zero-padded conv"):
         ConcatConv(nn.LeakyReLU())
+
+
+@pytest.mark.parametrize("upsample, levels, detail, lock", [("nearest", 4, 0.1, 1.0), ("bilinear", 3, 0.0, 0.0)])
+def test_a_generator_redone_layer_by_layer_where_its_inputs_changed_equals_the_whole_pass(upsample, levels, detail,
+                                                                                           lock):
+    """The edit path of stage 2 (``models.regions``): every layer redone on a crop around
+    what changed in its own inputs gives the whole pass's terrain, for edits in the middle,
+    at the edges and corners, of one pixel or a strip, with the networks plain or rewritten
+    for inference, nearest or bilinear upsampling, and the texture and stroke lock on or off;
+    and a small edit in the middle of a large map redoes the heights only around it."""
+    from terrasketch.models.band_generator import BandGenerator, BandGeneratorConfig
+    from terrasketch.models.fuse import fold_batchnorm, fuse_activations, split_concat, subpixel_upsampling
+    from terrasketch.models.regions import GeneratorActivations
+    torch.manual_seed(0)
+    g = BandGenerator(BandGeneratorConfig(width=4, levels=levels, upsample=upsample, noise_channels=1,
+                                          detail=detail, stroke_lock=lock))
+    torch.nn.init.normal_(g.out.weight, std=0.3)
+    for m in g.modules():   # BatchNorm statistics that are not the identity
+        if isinstance(m, nn.BatchNorm2d):
+            m.running_mean.uniform_(-0.2, 0.2)
+            m.running_var.uniform_(0.5, 2.0)
+    g.eval()
+    fast = copy.deepcopy(g)
+    for rewrite in (fold_batchnorm, subpixel_upsampling, fuse_activations, split_concat):
+        rewrite(fast)
+    fast.to(memory_format=torch.channels_last)
+    n = 160
+
+    def inputs():
+        return (torch.softmax(3 * torch.randn(1, 6, n, n), 1), torch.rand(1, 2, n, n),
+                torch.randint(0, 4, (1, 1, n, n)).float())
+
+    for net in (g, fast):
+        layers = GeneratorActivations(net)
+        soft, guide, band = inputs()
+        acts = layers.full(soft, guide, band)
+        with torch.inference_mode():
+            assert torch.equal(acts["h"], net(soft, guide, None, band))
+        for box in ((70, 71, 80, 81), (0, 3, 0, 160), (150, 160, 157, 160), (0, 1, 159, 160), (33, 77, 90, 97)):
+            new = inputs()
+            r0, r1, c0, c1 = box
+            soft, guide, band = (torch.where(_inside(n, box), a, b) for a, b in zip(new, (soft, guide, band)))
+            redone = layers.update(acts, soft, guide, band, box)
+            with torch.inference_mode():
+                want = net(soft, guide, None, band)
+            assert (acts["h"] - want).abs().max() < 1e-5, box
+            h0, h1, w0, w1 = redone["h"]
+            assert h0 <= r0 and h1 >= r1 and w0 <= c0 and w1 >= c1
+    # on a larger map a one-pixel edit in the middle redoes the heights only around it
+    n = 512
+    soft, guide, band = inputs()
+    acts = layers.full(soft, guide, band)
+    soft2 = soft.clone()
+    soft2[..., 256, 256] = soft2[..., 256, 256].flip(1)
+    redone = layers.update(acts, soft2, guide, band, (256, 257, 256, 257))
+    h0, h1, w0, w1 = redone["h"]
+    assert h1 - h0 < n // 2 and w1 - w0 < n // 2 and h0 <= 256 < h1 and w0 <= 256 < w1
+    with torch.inference_mode():
+        assert (acts["h"] - fast(soft2, guide, None, band)).abs().max() < 1e-5
+
+
+def _inside(n: int, box) -> torch.Tensor:
+    """A 1 x 1 x n x n mask of ``box`` (r0, r1, c0, c1)."""
+    m = torch.zeros(1, 1, n, n, dtype=torch.bool)
+    m[..., box[0]:box[1], box[2]:box[3]] = True
+    return m

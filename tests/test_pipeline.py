@@ -326,6 +326,33 @@ def test_regenerating_only_what_an_edit_reaches_gives_the_whole_terrain(shipped_
     _edits_give_the_whole_terrain(shipped_pipeline)
 
 
+def test_only_the_newest_terrain_keeps_its_layers_and_an_older_one_is_edited_from_one_crop(shipped_pipeline):
+    """The edit cache keeps the generator's layers for the newest terrain only (they take
+    ~137 MB at 1024 px); a map edited from an older terrain (one of another canvas size, back
+    after a size change) runs stage 2 on one crop instead. Both paths give the whole
+    regeneration's terrain, and each other's."""
+    from terrasketch.app.context import Samples
+    from terrasketch.kinds.spatial import EditCache
+    from terrasketch.sketch.drawing import resize_map
+    maps = Samples().maps
+    a, b = resize_map(maps[3], 256), resize_map(maps[7], 384)
+    cache = shipped_pipeline.edit_cache()
+    shipped_pipeline.generate(a, edits=cache)
+    assert cache.made[0].acts is not None
+    shipped_pipeline.generate(b, edits=cache)
+    assert cache.made[0].acts is not None and cache.made[1].acts is None
+    e = a.copy()
+    e[100:104, 40:160, 0] = 255                       # a ridge on the older map
+    got = shipped_pipeline.generate(e, edits=cache)   # from a's terrain, by one crop
+    assert cache.regions == 1
+    want = shipped_pipeline.generate(e)
+    assert np.abs(got.height - want.height).max() < 1e-5
+    plain = EditCache(shipped_pipeline.runtime, layerwise=False)
+    shipped_pipeline.generate(a, edits=plain)
+    again = shipped_pipeline.generate(e, edits=plain)
+    assert plain.regions == 1 and np.abs(again.height - got.height).max() < 1e-5
+
+
 def test_edits_give_the_whole_terrain_with_the_other_far_end_too(shipped_pipeline, tmp_path):
     """The same with the guide's top and bottom bands reaching their edge by the rule the
     shipped generator does not use (``far_end``): under "map" an edit can move every pixel

@@ -50,6 +50,7 @@ from terrasketch.models.band_generator import (
 )
 from terrasketch.models.gan_step import frozen
 from terrasketch.models.io import unwrap
+from terrasketch.models.regions import GeneratorActivations
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
     CARVE_DEPTH,
@@ -808,6 +809,7 @@ class _Made:
     bounds: dict | None = None      # its distance transforms (contour.band_boundaries)
     dist: tuple | None = None       # the decoded strokes' (GuideRule.distances: the carving's, the lock's)
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
+    acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
 
     @property
     def nbytes(self) -> int:
@@ -827,15 +829,23 @@ class EditCache:
     An edit changes the stage-1 soft map only within the VAE's reach of the changed pixels,
     so stage 1 runs on a crop around them (twice the reach: the crop's own edges are a reach
     away from what is kept). The guide (contour interpolation) is global, so it is made for
-    the whole map, and stage 2 then runs on a crop around whatever changed in the soft map or
-    the guide, with the texture noise cut from the whole map's field. Crops are aligned to the
-    networks' strides, so every kept value is what a full regeneration computes (to float
-    rounding). Edits larger than ``max_share`` of the map are regenerated whole. At most
-    ``size`` terrains are kept, and fewer when they would take over ``max_bytes``."""
+    the whole map. Stage 2 is then redone where the soft map or the guide changed: for the
+    newest terrain, which keeps every generator layer's output, layer by layer, each on a
+    crop around what changed in its own inputs (:mod:`terrasketch.models.regions`); for an
+    older one, the whole generator on one crop twice its reach around the change, with the
+    texture noise cut from the whole map's field. Crops are aligned to the networks'
+    strides, so every kept value is what a full regeneration computes (to float rounding).
+    Edits larger than ``max_share`` of the map are regenerated whole. At most ``size``
+    terrains are kept, and fewer when they would take over ``max_bytes`` (the newest one's
+    layers not counted: one map's worth, 137 MB at 1024 px). ``layerwise=False``: every
+    edit takes the one-crop path (for comparing them)."""
 
     def __init__(self, runtime: "SpatialRuntime", size: int = 4, max_share: float = 0.4,
-                 max_bytes: int = 256 * 2 ** 20):
+                 max_bytes: int = 256 * 2 ** 20, layerwise: bool = True):
         self.rt, self.size, self.max_share, self.max_bytes = runtime, size, max_share, max_bytes
+        #: the newest terrain keeps its generator's layers, and its edits redo each layer
+        #: where it changed (:mod:`terrasketch.models.regions`); else stage 2 runs on one crop
+        self.layers = GeneratorActivations(runtime.generator) if layerwise else None
         self.made: list[_Made] = []
         self.regions = 0          # edits made by regenerating a region
         self.whole = 0            # maps made whole
@@ -946,9 +956,15 @@ class EditCache:
         soft = rt.vae.decode_map(mu)
         idx = band_argmax(soft, rt.bands)
         guide, base, bounds, dist, _ = self._guide(soft, idx)
-        h = rt.generator(soft, guide, self._zero_v(soft), idx[:, None].to(soft.dtype))
+        band = idx[:, None].to(soft.dtype)
+        acts = None
+        if self.layers is not None:
+            acts = self.layers.full(soft, guide, band)
+            h = acts["h"]
+        else:
+            h = rt.generator(soft, guide, self._zero_v(soft), band)
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist, self._recon(soft, idx))
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist, self._recon(soft, idx), acts)
 
     def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
         """The decoded map of a soft map (and its argmax bands), ``H x W x 3`` uint8."""
@@ -992,7 +1008,9 @@ class EditCache:
             changed |= moved_guide
         box2 = self._box(changed)
         h = prev.h
-        if box2 is not None:   # stage 2 on a crop around what changed in its inputs
+        if box2 is not None and prev.acts is not None:   # stage 2 redone layer by layer where it changed
+            self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2)
+        elif box2 is not None:   # stage 2 on a crop around what changed in its inputs
             cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
             soft_c = soft[..., cr, cc]
             noise = None
@@ -1003,7 +1021,7 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, prev.idx, base, bounds, dist, prev.recon)
+        return _Made(x, mu, soft, guide, h, prev.idx, base, bounds, dist, prev.recon, prev.acts)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
@@ -1032,6 +1050,8 @@ class EditCache:
                 self.made.remove(best)
             out = self._whole(x)
         self.made = [out, *self.made][:self.size]
+        for older in self.made[1:]:
+            older.acts = None    # the layers are kept for the newest terrain only (137 MB at 1024 px)
         while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
             self.made.pop()   # a 2048 px map's parts take ~210 MB: few of them are kept
         v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)

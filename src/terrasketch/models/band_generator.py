@@ -267,6 +267,25 @@ class BandGenerator(nn.Module):
         nn.init.zeros_(self.out.weight)   # start as contour interpolation (r = 0)
         nn.init.zeros_(self.out.bias)
 
+    def inputs(self, soft: torch.Tensor, fraction: torch.Tensor | None, v: torch.Tensor | None,
+               noise: torch.Tensor | None = None) -> list:
+        """The parts the first layer sees (:func:`~terrasketch.models.fuse.conv_of_concat`): the
+        soft map, the guide's fraction, ``v`` upsampled (or, at ``v = 0``, the number of its
+        zero channels, which need no conv) and the texture noise (``noise``, else the fixed
+        field in eval mode and fresh noise in training)."""
+        c = self.config
+        parts = [soft]
+        if c.use_contour:
+            parts.append(fraction[:, :1])
+        if c.z_channels:
+            parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False)
+                         if self.training or (v is not None and v.any()) else c.z_channels)
+        if c.noise_channels:
+            parts.append(noise if noise is not None else
+                         texture_noise(soft.shape[0], c.noise_channels, *soft.shape[-2:], device=soft.device,
+                                       dtype=soft.dtype, seed=None if self.training else TEXTURE_SEED))
+        return parts
+
     def residual(self, soft: torch.Tensor, fraction: torch.Tensor | None,
                  v: torch.Tensor | None, noise: torch.Tensor | None = None) -> torch.Tensor:
         """The network's logit ``r`` (``B x 1 x H x W``); ``fraction`` is the guide's first
@@ -276,17 +295,7 @@ class BandGenerator(nn.Module):
         if soft.ndim != 4 or soft.shape[1] != c.map_channels or soft.shape[-1] % m or soft.shape[-2] % m:
             raise ValueError(f"BandGenerator expects a B x {c.map_channels} x H x W soft map with H "
                              f"and W multiples of {m}, got {tuple(soft.shape)}")
-        parts = [soft]
-        if c.use_contour:
-            parts.append(fraction[:, :1])
-        if c.z_channels:   # v = 0 (z = mu) as that many zero channels, which need no conv
-            parts.append(F.interpolate(v, size=soft.shape[-2:], mode="bilinear", align_corners=False)
-                         if self.training or v.any() else c.z_channels)
-        if c.noise_channels:
-            parts.append(noise if noise is not None else
-                         texture_noise(soft.shape[0], c.noise_channels, *soft.shape[-2:], device=soft.device,
-                                       dtype=soft.dtype, seed=None if self.training else TEXTURE_SEED))
-        h = conv_of_concat(self.inc, parts)
+        h = conv_of_concat(self.inc, self.inputs(soft, fraction, v, noise))
         skips = [h]
         for down in self.downs:
             h = down(h)
@@ -303,21 +312,30 @@ class BandGenerator(nn.Module):
         strokes' weight ``w`` (``B x 2 x H x W``; ``w`` may be left out); ``band`` overrides
         the decoded band (``B x 1 x H x W``). ``noise``: the texture noise, as in :meth:`residual`."""
         c = self.config
-        if c.use_contour:
-            base = torch.logit(guide[:, :1].clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
-        else:
-            base = torch.zeros_like(soft[:, :1])
         detail = c.detail > 0 and not self.training
         if detail and noise is None:
             noise = texture_noise(soft.shape[0], c.texture_channels, *soft.shape[-2:], device=soft.device,
                                   dtype=soft.dtype)
         r = self.residual(soft, guide, v, None if noise is None else noise[:, :c.noise_channels])
         k = decoded_band(soft, c.bands) if band is None else band
-        if detail:
-            r = r + self.detail_logit(base + r, k, noise[:, c.noise_channels:c.noise_channels + 1])
+        return self.heights(r, k, guide, noise)
+
+    def heights(self, r: torch.Tensor, band: torch.Tensor, guide: torch.Tensor | None,
+                noise: torch.Tensor | None) -> torch.Tensor:
+        """The heights of a residual ``r`` (:meth:`residual`) in the bands ``band``: the guide's
+        starting surface moved by ``r``, with the inference texture (``detail``, read from
+        ``noise``'s channels after the network's) and the stroke lock. Local: a pixel reads
+        its inputs within a few pixels (the texture's slope box)."""
+        c = self.config
+        if c.use_contour:
+            base = torch.logit(guide[:, :1].clamp(FRACTION_MARGIN, 1 - FRACTION_MARGIN))
+        else:
+            base = torch.zeros_like(r)
+        if c.detail > 0 and not self.training:
+            r = r + self.detail_logit(base + r, band, noise[:, c.noise_channels:c.noise_channels + 1])
         if c.stroke_lock and guide is not None and guide.shape[1] > 1:
             r = r * (1 - c.stroke_lock * guide[:, 1:2])
-        return (k + torch.sigmoid(base + r)) / c.bands
+        return (band + torch.sigmoid(base + r)) / c.bands
 
     def detail_logit(self, logit: torch.Tensor, band: torch.Tensor, noise: torch.Tensor) -> torch.Tensor:
         """The inference texture (``config.detail``), in logit units: ``noise`` times ``detail``
