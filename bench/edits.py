@@ -43,6 +43,10 @@ def with_stroke(m: np.ndarray, tool: str, line, width: int) -> np.ndarray:
     return np.stack([np.asarray(a) for a in layers], -1)
 
 
+def _median(xs: list[float]) -> str:
+    return f"{np.median(xs):.1f} ms" if xs else "none drawn"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="+", default=[1024, 2048])
@@ -84,8 +88,8 @@ def main() -> None:
         for p in paths:
             every = times[p]["band"] + times[p]["stroke"]
             print(f"{size:5d} px, {p}: per edit median {np.median(every):7.1f} ms   p90 {np.percentile(every, 90):7.1f} ms"
-                  f"   (n={len(every)}; band strokes {np.median(times[p]['band']):.1f} ms, ridges and valleys "
-                  f"{np.median(times[p]['stroke']):.1f} ms)")
+                  f"   (n={len(every)}; band strokes {_median(times[p]['band'])}, ridges and valleys "
+                  f"{_median(times[p]['stroke'])})")
         print(f"{size:5d} px: {regions} edits by region, {whole} whole"
               + (f"; the two paths' largest height difference {gap:.1e}" if a.compare else ""))
 
