@@ -1053,6 +1053,6 @@ class EditCache:
         for older in self.made[1:]:
             older.acts = None    # the layers are kept for the newest terrain only (137 MB at 1024 px)
         while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
-            self.made.pop()   # a 2048 px map's parts take ~210 MB: few of them are kept
+            self.made.pop()   # a 2048 px map's parts take ~425 MB: none beside it is kept
         v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)
         return out.h[:, 0].clone(), out.recon[None].copy(), torch.cat([out.mu, v], 1)
