@@ -87,13 +87,6 @@ class GeneratorActivations:
     #: the network's inputs: the soft map, the guide, the decoded band, the texture noise
     INPUTS = ("soft", "guide", "band", "noise")
 
-    def _noise(self, soft: torch.Tensor) -> torch.Tensor | None:
-        """The fixed texture noise of the whole map (crops are cut from it)."""
-        c = self.g.config
-        if not c.texture_channels:
-            return None
-        return texture_noise(1, c.texture_channels, *soft.shape[-2:], device=soft.device, dtype=soft.dtype)
-
     def __init__(self, generator: BandGenerator):
         g = self.g = generator
         c = g.config
@@ -111,6 +104,13 @@ class GeneratorActivations:
         layers += [Layer(f"u{i}", (f"u{i + 1}", f"a{i + 1}"), -2, -up, up) for i in range(n - 2, -1, -1)]
         layers += [Layer("r", ("u0", "a0"), 1, -1, 1), Layer("h", ("r", "band", "guide", "noise"), 1, -box, box)]
         self.layers = layers
+
+    def _noise(self, soft: torch.Tensor) -> torch.Tensor | None:
+        """The fixed texture noise of the whole map (crops are cut from it)."""
+        c = self.g.config
+        if not c.texture_channels:
+            return None
+        return texture_noise(1, c.texture_channels, *soft.shape[-2:], device=soft.device, dtype=soft.dtype)
 
     def _run(self, layer: Layer, xs: list[torch.Tensor]) -> torch.Tensor:
         g, c = self.g, self.g.config
@@ -144,11 +144,10 @@ class GeneratorActivations:
         """Bring ``acts`` (:meth:`full` of earlier inputs) up to date, in place, with inputs that
         differ from those only within ``box``. Returns each layer's redone box."""
         inputs = dict(zip(self.INPUTS, (soft, guide, band, self._noise(soft))))
-        boxes: dict[str, Box | None] = dict.fromkeys(self.INPUTS, box)
+        boxes: dict[str, Box | None] = {"soft": box, "guide": box, "band": box, "noise": None}   # the noise is fixed
         for layer in self.layers:
             src = [acts[k] if k in acts else inputs[k] for k in layer.inputs]
-            ref = next(t for t in src if t is not None)
-            h, w = ref.shape[-2:]
+            rows, cols = next(t for t in src if t is not None).shape[-2:]
             out = acts[layer.name]
             changed = None
             for k in layer.inputs:
@@ -158,8 +157,8 @@ class GeneratorActivations:
                 continue
             r0, r1 = layer.outputs(changed[0], changed[1], out.shape[-2])
             c0, c1 = layer.outputs(changed[2], changed[3], out.shape[-1])
-            i0, i1 = layer.crop(r0, r1, h)
-            j0, j1 = layer.crop(c0, c1, w)
+            i0, i1 = layer.crop(r0, r1, rows)
+            j0, j1 = layer.crop(c0, c1, cols)
             y = self._run(layer, [None if t is None else t[..., i0:i1, j0:j1] for t in src])
             oy, ox = layer.start(i0), layer.start(j0)
             out[..., r0:r1, c0:c1] = y[..., r0 - oy:r1 - oy, c0 - ox:c1 - ox]
