@@ -620,17 +620,18 @@ def test_fused_activations_and_unmade_concatenations_keep_outputs():
 def test_a_generator_redone_layer_by_layer_where_its_inputs_changed_equals_the_whole_pass(upsample, levels, detail,
                                                                                            lock):
     """The edit path of stage 2 (``models.regions``): every layer redone on a crop around
-    what changed in its own inputs gives the whole pass's terrain, for edits in the middle,
-    at the edges and corners, of one pixel or a strip, with the networks plain or rewritten
-    for inference, nearest or bilinear upsampling, and the texture and stroke lock on or off;
-    and a small edit in the middle of a large map redoes the heights only around it."""
+    what changed in its own inputs gives the whole pass's terrain, and every kept layer the
+    whole pass's output, for edits in the middle, at the edges and corners, of one pixel or a
+    strip, with the networks plain or rewritten for inference, nearest or bilinear upsampling,
+    and the texture and stroke lock on or off; and a small edit in the middle of a large map
+    redoes the heights only around it."""
     from terrasketch.models.band_generator import BandGenerator, BandGeneratorConfig
     from terrasketch.models.fuse import fold_batchnorm, fuse_activations, split_concat, subpixel_upsampling
     from terrasketch.models.regions import GeneratorActivations
     torch.manual_seed(0)
     g = BandGenerator(BandGeneratorConfig(width=4, levels=levels, upsample=upsample, noise_channels=1,
                                           detail=detail, stroke_lock=lock))
-    torch.nn.init.normal_(g.out.weight, std=0.3)
+    torch.nn.init.normal_(g.out.weight, std=0.02)
     for m in g.modules():   # BatchNorm statistics that are not the identity
         if isinstance(m, nn.BatchNorm2d):
             m.running_mean.uniform_(-0.2, 0.2)
@@ -643,8 +644,11 @@ def test_a_generator_redone_layer_by_layer_where_its_inputs_changed_equals_the_w
     n = 160
 
     def inputs():
-        return (torch.softmax(3 * torch.randn(1, 6, n, n), 1), torch.rand(1, 2, n, n),
-                torch.randint(0, 4, (1, 1, n, n)).float())
+        # a gentle guide and two bands, so that the texture's slope is under its cap and
+        # every pixel's height reads its neighbours' (a random guide saturates it)
+        guide = torch.nn.functional.avg_pool2d(torch.rand(1, 2, n + 8, n + 8), 9, 1)
+        band = (torch.arange(n) >= n // 2).float().expand(1, 1, n, n)
+        return torch.softmax(3 * torch.randn(1, 6, n, n), 1), 0.3 + 0.4 * guide, band
 
     for net in (g, fast):
         layers = GeneratorActivations(net)
@@ -660,10 +664,14 @@ def test_a_generator_redone_layer_by_layer_where_its_inputs_changed_equals_the_w
             with torch.inference_mode():
                 want = net(soft, guide, None, band)
             assert (acts["h"] - want).abs().max() < 1e-5, box
+            fresh = layers.full(soft, guide, band)   # and every layer kept is the whole pass's
+            for name, kept in acts.items():
+                assert torch.allclose(kept, fresh[name], rtol=1e-5, atol=1e-5), (name, box)
             h0, h1, w0, w1 = redone["h"]
             assert h0 <= r0 and h1 >= r1 and w0 <= c0 and w1 >= c1
     # on a larger map a one-pixel edit in the middle redoes the heights only around it
     n = 512
+    layers = GeneratorActivations(fast)
     soft, guide, band = inputs()
     acts = layers.full(soft, guide, band)
     soft2 = soft.clone()
@@ -673,6 +681,9 @@ def test_a_generator_redone_layer_by_layer_where_its_inputs_changed_equals_the_w
     assert h1 - h0 < n // 2 and w1 - w0 < n // 2 and h0 <= 256 < h1 and w0 <= 256 < w1
     with torch.inference_mode():
         assert (acts["h"] - fast(soft2, guide, None, band)).abs().max() < 1e-5
+    fresh = layers.full(soft2, guide, band)
+    for name, kept in acts.items():
+        assert torch.allclose(kept, fresh[name], rtol=1e-5, atol=1e-5), name
 
 
 def _inside(n: int, box) -> torch.Tensor:
