@@ -129,6 +129,39 @@ def test_an_answer_against_a_base_carries_only_what_changed(client, shipped_pipe
     assert client.post("/api/generate", json={"map": data_url(m), "base": "not hex!"}).status_code == 422
 
 
+def test_a_binary_answer_is_the_json_answer_as_raw_floats(client, real_maps):
+    """Asked with ``Accept: application/octet-stream`` (the page's form), /api/generate answers
+    the same terrain as raw float32 with the other fields in a header: whole, and as a box
+    against a base; a sample of it too; errors stay JSON."""
+    raw = {"Accept": "application/octet-stream"}
+
+    def binary(body):
+        r = client.post("/api/generate", json=body, headers=raw)
+        assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
+        head = json.loads(r.headers["x-terrasketch-heights"])
+        return head, np.frombuffer(r.content, "<f4")
+    m = np.asarray(Image.fromarray(real_maps[2]).resize((512, 512), Image.NEAREST))
+    head, h = binary({"map": data_url(m)})
+    as_json = client.post("/api/generate", json={"map": data_url(m)}).json()
+    assert (head["width"], head["height"], head["box"]) == (512, 512, None) and len(head["token"]) == 16
+    np.testing.assert_array_equal(h.reshape(512, 512), heights(as_json))
+    edited = m.copy()
+    edited[300:306, 200:330, 0] = 255                      # a ridge
+    edited[300:306, 200:330, 2] = 0
+    head2, part = binary({"map": data_url(edited), "base": head["token"]})
+    t, b, left, right = head2["box"]
+    held = h.reshape(512, 512).copy()
+    held[t:b, left:right] = part.reshape(b - t, right - left)
+    np.testing.assert_allclose(held, heights(client.post("/api/generate", json={"map": data_url(edited)}).json()),
+                               atol=1e-6, rtol=0)
+    head3, s = binary({"map": data_url(m), "seed": 3, "temperature": 0.8})
+    np.testing.assert_array_equal(
+        s.reshape(512, 512),
+        heights(client.post("/api/generate", json={"map": data_url(m), "seed": 3, "temperature": 0.8}).json()))
+    bad = client.post("/api/generate", json={"map": "data:image/png;base64,AAAA"}, headers=raw)
+    assert bad.status_code in (400, 415, 422) and detail(bad)
+
+
 def test_variants_adopt_exactly(client, real_maps):
     m = data_url(real_maps[1])
     answer = client.post("/api/variants", json={"map": m, "n": 4, "seed": 10, "temperature": 1.0}).json()

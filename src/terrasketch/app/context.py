@@ -129,9 +129,11 @@ class Shown:
         self._made: OrderedDict[str, np.ndarray] = OrderedDict()
         self._lock = threading.Lock()
 
-    def answer(self, result: TerrainResult, base: str | None = None, **extra) -> "JSONBytes":
+    def answer(self, result: TerrainResult, base: str | None = None, binary: bool = False,
+               **extra) -> Response:
         """The API's ``GenerateAnswer`` of ``result``: a new token, and the box that differs
-        from ``base`` when that is known and the box is small enough."""
+        from ``base`` when that is known and the box is small enough. ``binary``: as
+        :func:`binary_heights` (the page's form), else JSON."""
         h = np.ascontiguousarray(result.height, dtype="<f4")
         with self._lock:
             old = self._made.get(base) if base else None
@@ -149,10 +151,32 @@ class Shown:
             while len(self._made) > self.keep or (len(self._made) > 1 and
                                                   sum(a.nbytes for a in self._made.values()) > self.max_bytes):
                 self._made.popitem(last=False)
-        if box is None:
-            return JSONBytes(_heights_bytes(h, h.shape, **extra, token=token, box=None))
-        return JSONBytes(_heights_bytes(h[box[0]:box[1], box[2]:box[3]], h.shape, **extra, token=token,
-                                        box=list(box)))
+        rows = h if box is None else h[box[0]:box[1], box[2]:box[3]]
+        extra = {**extra, "token": token, "box": None if box is None else list(box)}
+        if binary:
+            return binary_heights(rows, h.shape, **extra)
+        return JSONBytes(_heights_bytes(rows, h.shape, **extra))
+
+
+#: the media type of a binary heights answer, and the header that carries its other fields
+BINARY = "application/octet-stream"
+BINARY_HEADER = "X-Terrasketch-Heights"
+
+
+def wants_binary(request: Request) -> bool:
+    """Whether a request asks for heights as raw bytes (``Accept: application/octet-stream``)."""
+    return BINARY in request.headers.get("accept", "")
+
+
+def binary_heights(rows: np.ndarray, shape, **extra) -> Response:
+    """A heights answer as raw bytes: the body is little-endian float32 ``rows`` (the whole
+    terrain of ``shape``, or the box ``extra`` names), row by row from the top; the other
+    fields (``width``, ``height``, ``extra``) are a JSON object in the ``X-Terrasketch-Heights``
+    header. What the page asks for: no base64 to encode here, nor to parse and decode in the
+    browser (a 1024 px terrain is 5.6 MB of JSON text)."""
+    head = json.dumps({"width": int(shape[1]), "height": int(shape[0]), **extra})
+    body = np.ascontiguousarray(rows, dtype="<f4").tobytes()
+    return Response(body, media_type=BINARY, headers={BINARY_HEADER: head})
 
 
 class JSONBytes(Response):

@@ -11,7 +11,7 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 from starlette.concurrency import run_in_threadpool
 
-from terrasketch.app.context import AppContext, context, variants_answer
+from terrasketch.app.context import BINARY, BINARY_HEADER, AppContext, context, variants_answer, wants_binary
 from terrasketch.app.gate import ClientGone
 from terrasketch.app.schemas import (
     AnimationRequest,
@@ -32,20 +32,24 @@ DOWNLOADS = {"geotiff": (".tif", "image/tiff"), "png16": (".png", "image/png"),
 FILES = {"content": {m: {} for _, m in DOWNLOADS.values()}, "description": "the file"}
 
 
-@router.post("/api/generate", response_model=GenerateAnswer)
+@router.post("/api/generate", response_model=GenerateAnswer,
+             responses={200: {"content": {BINARY: {}}, "description": (
+                 f"JSON; or, asked with `Accept: {BINARY}`, the heights as raw little-endian float32 "
+                 f"and every other field as JSON in the `{BINARY_HEADER}` header")}})
 async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depends(context)):
     """Heights (0..1) of a map, a seeded sample of it, or an A/B blend. Concurrent requests
     for maps of one size share a model call. With ``base``, the answer may carry only the
     box that differs from that terrain."""
+    binary = wants_binary(request)
     if t.map_b is None and t.g is None:
         a = await run_in_threadpool(ctx.the_map, t.map)
         result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature), a.shape)
-        return await run_in_threadpool(ctx.shown.answer, result, t.base, ms=round(ms, 2))
+        return await run_in_threadpool(ctx.shown.answer, result, t.base, binary, ms=round(ms, 2))
 
     def work():
         t0 = time.perf_counter()
         result = ctx.terrain(t)
-        return ctx.shown.answer(result, t.base, ms=round((time.perf_counter() - t0) * 1e3, 2))
+        return ctx.shown.answer(result, t.base, binary, ms=round((time.perf_counter() - t0) * 1e3, 2))
     return await ctx.gate.run(request, work)
 
 

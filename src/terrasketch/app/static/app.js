@@ -1,8 +1,8 @@
 // The terrasketch page: wires the drawing canvas, the API and the two terrain views.
 import { MapCanvas } from "./draw.js";
-import { decodeHeights, drawHillshade, pasteHeights } from "./shade.js";
+import { drawHillshade, pasteHeights } from "./shade.js";
 import { TerrainView } from "./view3d.js";
-import { call, report, status } from "./api.js";
+import { call, report, status, terrain } from "./api.js";
 import { cancelJob, estimateMs, jobRunning, longJob } from "./jobs.js";
 import { state } from "./store.js";
 
@@ -92,10 +92,10 @@ async function fetchTerrain() {
     // the terrain shown now is the base: the server may then send only the box that changed
     const held = state.terrain;
     if (held && held.token) body.base = held.token;
-    const r = await call("/api/generate", body, { signal: ctl.signal });
+    const r = await terrain(body, { signal: ctl.signal });
     if (ctl.signal.aborted) return;
     const t2 = performance.now();
-    let heights = decodeHeights(r.data);
+    let heights = r.heights;
     if (r.box) { heights = pasteHeights(held.heights, r.width, heights, r.box); state.boxAnswers++; }
     const t3 = performance.now();
     show(heights, r.width, r.height, r.token, r.box);
@@ -223,7 +223,7 @@ async function showVariants() {
   const u = units(), t0 = performance.now();
   const made = await longJob("variants", `making ${n} variants`, n * estimateMs(canvas.size ** 2), async (signal, progress) => {
     for (let k = 0; k < n; k++) {
-      const r = await call("/api/generate", { map, seed: seed + k, temperature }, { signal });
+      const r = await terrain({ map, seed: seed + k, temperature }, { signal });
       addThumb(box, r, seed + k, u);
       progress((k + 1) / n);
     }
@@ -233,7 +233,7 @@ async function showVariants() {
 }
 function addThumb(box, v, seed, u) {
   const c = document.createElement("canvas");
-  drawHillshade(c, decodeHeights(v.data), v.width, v.height,
+  drawHillshade(c, v.heights, v.width, v.height,
     { relief: u.max_elevation - u.min_elevation, pixel: u.pixel_size, exaggeration: parseFloat($("exaggeration").value) });
   c.title = `seed ${seed}: click to adopt`;
   c.dataset.seed = seed;

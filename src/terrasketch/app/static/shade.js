@@ -68,12 +68,3 @@ export function pasteHeights(heights, w, part, box) {
   for (let j = box[0]; j < box[1]; j++) out.set(part.subarray((j - box[0]) * bw, (j - box[0] + 1) * bw), j * w + box[2]);
   return out;
 }
-
-// The API's base64 little-endian float32 heights as a Float32Array (the browser's own base64
-// decoder where it has one: 2048 px heights are 22 MB of text).
-export function decodeHeights(b64) {
-  if (Uint8Array.fromBase64) return new Float32Array(Uint8Array.fromBase64(b64).buffer);
-  const bin = atob(b64), bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  return new Float32Array(bytes.buffer);
-}
