@@ -10,8 +10,9 @@ Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then m
   with the mouse; the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
   takes to paint and redraw the canvas (the pen's lag); the round trip split into the map's
-  encoding, the wait for the server (and of it, the server's model call), decoding the
-  heights and drawing them (2D and 3D).
+  encoding (the box of it the stroke changed, where that is under half the canvas), the
+  wait for the server (and of it, the server's model call), decoding the heights (raw
+  float32 now: nothing left to decode but a box's paste) and drawing them (2D and 3D).
 
 Prints medians and 90th percentiles. Targets (issue 11): pointerup -> terrain <= 60 ms at
 128 px, <= 400 ms at 1024 px, <= 1.5 s at 2048 px; a pointer move <= 4 ms at 2048 px.
@@ -77,7 +78,7 @@ def main() -> None:
                 box = page.locator("#map").bounding_box()
                 rng = np.random.default_rng(0)
                 strokes = a.strokes if size <= 256 else max(6, a.strokes // 4)
-                boxes = page.evaluate("window.terrasketch.boxAnswers || 0")
+                boxes, maps = page.evaluate("[window.terrasketch.boxAnswers || 0, window.terrasketch.boxMaps || 0]")
                 for k in range(strokes):
                     page.keyboard.press(["1", "2", "3", "4", "r", "v"][k % 6])
                     n = page.evaluate("window.terrasketch.generation")
@@ -98,8 +99,10 @@ def main() -> None:
                     band = [t for t, tool in zip(e2t, tools) if tool in "1234"]
                     lines = [t for t, tool in zip(e2t, tools) if tool in "rv"]
                     boxed = page.evaluate("window.terrasketch.boxAnswers || 0") - boxes
+                    sent = page.evaluate("window.terrasketch.boxMaps || 0") - maps
                     print(f"               band strokes {np.median(band):.1f} ms, ridges and valleys "
-                          f"{np.median(lines):.1f} ms (medians); {boxed} of {strokes} answers a box")
+                          f"{np.median(lines):.1f} ms (medians); {sent} of {strokes} maps sent as a box, "
+                          f"{boxed} answers a box")
                 print(f"               request round trip:         {stats(rt)}")
                 steps = page.evaluate("window.terrasketch.steps")
                 print(f"               pointer move (paint+redraw): {stats(moves)}")

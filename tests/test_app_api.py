@@ -162,6 +162,48 @@ def test_a_binary_answer_is_the_json_answer_as_raw_floats(client, real_maps):
     assert bad.status_code in (400, 415, 422) and detail(bad)
 
 
+def test_a_map_can_be_sent_as_the_box_an_edit_changed(client, real_maps):
+    """With ``map_box``, ``map`` is only that box of the map, pasted into the map of the
+    terrain ``base`` names: the terrain is the whole edited map's, edit after edit, samples
+    too. Without a base, against a forgotten one, outside the map or of the wrong size, it
+    is refused in one line (409 for a forgotten base: the page then sends the whole map)."""
+    m = np.asarray(Image.fromarray(real_maps[6]).resize((384, 384), Image.NEAREST))
+    first = client.post("/api/generate", json={"map": data_url(m)}).json()
+    token, held = first["token"], heights(first)
+    edited = m.copy()
+    for rows, cols, ch in ((slice(200, 204), slice(60, 190), 0), (slice(40, 120), slice(250, 330), 1),
+                           (slice(300, 303), slice(100, 300), 2)):
+        edited = edited.copy()
+        edited[rows, cols, ch] = 255 if ch != 1 else 191
+        t, b, left, right = rows.start - 3, rows.stop + 3, cols.start, cols.stop    # a box is 8 px or more
+        body = {"map": data_url(np.ascontiguousarray(edited[t:b, left:right])), "map_box": [t, b, left, right],
+                "base": token}
+        r = client.post("/api/generate", json=body)
+        assert r.status_code == 200, r.text
+        a = r.json()
+        held = held.copy()
+        if a["box"] is None:
+            held = heights(a)
+        else:
+            bt, bb, bl, br = a["box"]
+            held[bt:bb, bl:br] = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(bb - bt, br - bl)
+        want = heights(client.post("/api/generate", json={"map": data_url(edited)}).json())
+        np.testing.assert_allclose(held, want, atol=1e-6, rtol=0)
+        token = a["token"]                      # the next edit patches this one's map
+    sampled = {"map": data_url(np.ascontiguousarray(edited[0:16, 0:16])), "map_box": [0, 16, 0, 16], "base": token,
+               "seed": 4}
+    np.testing.assert_array_equal(heights(client.post("/api/generate", json=sampled).json()),
+                                  heights(client.post("/api/generate", json={"map": data_url(edited), "seed": 4}).json()))
+    part = data_url(np.ascontiguousarray(edited[0:16, 0:16]))
+    for body, status, words in (({"map": part, "map_box": [0, 16, 0, 16]}, 422, "needs base"),
+                                ({"map": part, "map_box": [0, 16, 0, 16], "base": "0123abcd"}, 409, "whole map"),
+                                ({"map": part, "map_box": [380, 396, 0, 16], "base": token}, 422, "not inside"),
+                                ({"map": part, "map_box": [0, 20, 0, 16], "base": token}, 422, "16x16 px"),
+                                ({"map": part, "map_box": [0, 16, 0], "base": token}, 422, "map_box")):
+        r = client.post("/api/generate", json=body)
+        assert r.status_code == status and words in detail(r), (body["map_box"], detail(r))
+
+
 def test_variants_adopt_exactly(client, real_maps):
     m = data_url(real_maps[1])
     answer = client.post("/api/variants", json={"map": m, "n": 4, "seed": 10, "temperature": 1.0}).json()

@@ -277,23 +277,37 @@ def test_a_large_canvas_is_one_seamless_terrain(page):
 
 
 def test_a_stroke_brings_back_only_what_it_changed_and_the_page_shows_the_whole_terrain(page):
-    """On a large canvas a ridge's answer is the box it changed; the page pastes it into the
-    terrain it holds and redraws the hillshade there only. The page's terrain is then the
-    server's whole answer for the map to 1e-6, and its hillshade a full redraw's."""
+    """On a large canvas a ridge's map goes to the server as the box the stroke changed, and
+    its answer is the box of heights it changed; the page pastes it into the terrain it
+    holds and redraws the hillshade there only. The page's terrain is then the server's whole
+    answer for the map to 1e-6, and its hillshade a full redraw's; so after an undo, whose
+    map also goes as a box."""
     page.select_option("#canvas-size", "512")
     page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 512", timeout=30000)
     page.wait_for_function("!document.getElementById('statusline').textContent.includes('…')", timeout=30000)
-    boxes = page.evaluate("window.terrasketch.boxAnswers")
+    boxes, maps = page.evaluate("[window.terrasketch.boxAnswers, window.terrasketch.boxMaps]")
+
+    def whole_terrain():
+        whole = page.evaluate("""fetch('/api/generate', {method: 'POST', headers: {'Content-Type': 'application/json'},
+                                  body: JSON.stringify({map: window.terrasketch.mapDataURL()})}).then((r) => r.json())""")
+        assert whole["box"] is None
+        return np.frombuffer(base64.b64decode(whole["data"]), "<f4").reshape(512, 512)
     page.keyboard.press("r")
     n = generation(page)
     draw(page, [(200, 260), (330, 300)], size=512)
     wait_generation(page, n + 1, timeout=30000)
-    assert page.evaluate("window.terrasketch.boxAnswers") == boxes + 1
-    whole = page.evaluate("""fetch('/api/generate', {method: 'POST', headers: {'Content-Type': 'application/json'},
-                              body: JSON.stringify({map: window.terrasketch.mapDataURL()})}).then((r) => r.json())""")
-    assert whole["box"] is None
-    want = np.frombuffer(base64.b64decode(whole["data"]), "<f4").reshape(512, 512)
-    np.testing.assert_allclose(terrain(page), want, atol=1e-6, rtol=0)
+    assert page.evaluate("[window.terrasketch.boxAnswers, window.terrasketch.boxMaps]") == [boxes + 1, maps + 1]
+    np.testing.assert_allclose(terrain(page), whole_terrain(), atol=1e-6, rtol=0)
+    before_undo = terrain(page)
+    page.click("#undo")
+    wait_generation(page, n + 2, timeout=30000)
+    assert page.evaluate("window.terrasketch.boxMaps") == maps + 2
+    undone = terrain(page)
+    np.testing.assert_allclose(undone, whole_terrain(), atol=1e-6, rtol=0)
+    assert np.abs(undone - before_undo).max() > 1e-3          # the ridge is gone again
+    page.click("#redo")
+    wait_generation(page, n + 3, timeout=30000)
+    np.testing.assert_allclose(terrain(page), before_undo, atol=1e-6, rtol=0)
     shade = _png(page.evaluate("document.getElementById('shade').toDataURL()"))
     page.evaluate("document.getElementById('exaggeration').dispatchEvent(new Event('input'))")   # a full redraw
     np.testing.assert_array_equal(shade, _png(page.evaluate("document.getElementById('shade').toDataURL()")))

@@ -21,7 +21,7 @@ from PIL import Image
 
 from terrasketch.app.gate import ModelGate
 from terrasketch.app.schemas import Terrain
-from terrasketch.app.uploads import UploadError, data_url_bytes, map_array, open_png
+from terrasketch.app.uploads import UploadError, data_url_bytes, map_and_pixels, map_array, open_png, patched_map
 from terrasketch.arrays import box_of
 from terrasketch.limits import MAX_CANVAS
 from terrasketch.pipeline import TerrainPipeline, TerrainResult
@@ -56,9 +56,24 @@ class AppContext:
         """A map sent as a PNG data URL, checked, as an array."""
         return map_array(open_png(data_url_bytes(text, what), what), what)
 
+    def request_map(self, t: Terrain) -> tuple[np.ndarray, np.ndarray]:
+        """(the pixels, the map) a terrain request's ``map`` names: the map sent, or with
+        ``map_box`` that box pasted into the map of the terrain ``base`` names."""
+        box = getattr(t, "map_box", None)
+        im = open_png(data_url_bytes(t.map, "map"), "map")
+        if box is None:
+            return map_and_pixels(im)
+        if t.base is None:
+            raise UploadError("map_box needs base: the token of the terrain whose map the box patches", 422)
+        base = self.shown.pixels(t.base)
+        if base is None:
+            raise UploadError("the map of the base terrain is forgotten (the server keeps its last few): "
+                              "send the whole map", 409)
+        return patched_map(base, im, box)
+
     def terrain(self, t: Terrain) -> TerrainResult:
         """The terrain a specification names: a map (z = mu or a seeded sample), or a blend."""
-        a = self.the_map(t.map)
+        a = self.request_map(t)[1]
         if t.map_b is not None or t.g is not None:
             if t.map_b is None or t.g is None:
                 raise UploadError("interpolation needs both map_b and g", 422)
@@ -115,7 +130,8 @@ class Shown:
     terrain inside) is what is kept under the new token, so a client's terrain is never more
     than ``TOLERANCE`` from the true one, however many edits follow. At most ``keep``
     terrains, and fewer when they would take over ``max_bytes``; an unknown or evicted base
-    gets a whole answer."""
+    gets a whole answer. Each terrain keeps the pixels of the map it was made from, so that a
+    client's next map can be the box it edited (``map_box``), pasted into them."""
 
     #: heights (0..1) closer than this to the base count as unchanged: an edit regenerates
     #: crops, whose kept pixels come back a float32 rounding (~1e-7) off in places, and the
@@ -126,17 +142,26 @@ class Shown:
 
     def __init__(self, keep: int = 8, max_bytes: int = 128 * 2 ** 20):
         self.keep, self.max_bytes = keep, max_bytes
-        self._made: OrderedDict[str, np.ndarray] = OrderedDict()
+        self._made: OrderedDict[str, tuple[np.ndarray, np.ndarray | None]] = OrderedDict()   # heights, map pixels
         self._lock = threading.Lock()
 
+    def pixels(self, token: str) -> np.ndarray | None:
+        """The pixels of the map that made the terrain ``token`` names (None: forgotten, or
+        not made from one map)."""
+        with self._lock:
+            made = self._made.get(token)
+        return None if made is None else made[1]
+
     def answer(self, result: TerrainResult, base: str | None = None, binary: bool = False,
-               **extra) -> Response:
+               pixels: np.ndarray | None = None, **extra) -> Response:
         """The API's ``GenerateAnswer`` of ``result``: a new token, and the box that differs
         from ``base`` when that is known and the box is small enough. ``binary``: as
-        :func:`binary_heights` (the page's form), else JSON."""
+        :func:`binary_heights` (the page's form), else JSON. ``pixels``: the map's
+        (:meth:`AppContext.request_map`), kept with the terrain for a later ``map_box``."""
         h = np.ascontiguousarray(result.height, dtype="<f4")
         with self._lock:
             old = self._made.get(base) if base else None
+            old = None if old is None else old[0]
         box, held = None, h
         if old is not None and old.shape == h.shape:
             box = box_of(np.abs(old - h) > self.TOLERANCE) or (0, 0, 0, 0)
@@ -147,9 +172,9 @@ class Shown:
                 box = None
         token = secrets.token_hex(8)
         with self._lock:
-            self._made[token] = held
-            while len(self._made) > self.keep or (len(self._made) > 1 and
-                                                  sum(a.nbytes for a in self._made.values()) > self.max_bytes):
+            self._made[token] = held, pixels
+            while len(self._made) > self.keep or (len(self._made) > 1 and sum(
+                    a.nbytes + (0 if p is None else p.nbytes) for a, p in self._made.values()) > self.max_bytes):
                 self._made.popitem(last=False)
         rows = h if box is None else h[box[0]:box[1], box[2]:box[3]]
         extra = {**extra, "token": token, "box": None if box is None else list(box)}

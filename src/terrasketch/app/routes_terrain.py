@@ -42,9 +42,9 @@ async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depen
     box that differs from that terrain."""
     binary = wants_binary(request)
     if t.map_b is None and t.g is None:
-        a = await run_in_threadpool(ctx.the_map, t.map)
+        pixels, a = await run_in_threadpool(ctx.request_map, t)
         result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature), a.shape)
-        return await run_in_threadpool(ctx.shown.answer, result, t.base, binary, ms=round(ms, 2))
+        return await run_in_threadpool(ctx.shown.answer, result, t.base, binary, pixels, ms=round(ms, 2))
 
     def work():
         t0 = time.perf_counter()

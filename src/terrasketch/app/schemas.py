@@ -27,6 +27,11 @@ class GenerateRequest(Terrain):
     base: str | None = Field(None, pattern=r"^[0-9a-f]{1,64}$",
                              description="the token of a terrain the client holds (an earlier answer's): "
                                          "the answer may then carry only the box of heights that differ from it")
+    map_box: list[int] | None = Field(None, min_length=4, max_length=4,
+                                      description="[top, bottom, left, right): map holds only these rows and columns "
+                                                  "(at least 8 of each), to paste into the map that made base's "
+                                                  "terrain; an edit then sends what it changed only. 409 when the "
+                                                  "server has forgotten that map: send the whole map")
 
 
 class Units(BaseModel):

@@ -15,7 +15,7 @@ from PIL import Image
 
 from terrasketch.errors import TerrasketchError
 from terrasketch.limits import MAX_MAP_SIDE as MAX_SIDE
-from terrasketch.sketch.drawing import load_map
+from terrasketch.sketch.drawing import checked_map, load_map, map_pixels
 
 #: Largest upload accepted, bytes.
 MAX_BYTES = 10 * 1024 * 1024
@@ -83,6 +83,14 @@ def open_png(data: bytes, what: str = "map") -> Image.Image:
     return im
 
 
+def _as_upload_error(fn, arg, what: str):
+    """``fn(arg)``, its user errors as a 422 naming the upload ``what``."""
+    try:
+        return fn(arg)
+    except TerrasketchError as e:
+        raise UploadError(str(e).replace("the map ", f"the {what} ", 1), 422) from None
+
+
 def map_array(im: Image.Image, what: str = "map", canvas: bool = False) -> np.ndarray:
     """An uploaded map image as HxWx3 uint8, of any shape.  For the canvas (``canvas``),
     it must be square, or an aligned pair (sketch left, DEM right, twice as wide as high),
@@ -92,7 +100,27 @@ def map_array(im: Image.Image, what: str = "map", canvas: bool = False) -> np.nd
         im = im.crop((0, 0, h, h))   # the sketch half: the DEM half is no map, and is not checked as one
     elif canvas and w != h:
         raise UploadError(f"the {what} is {w}x{h} px; a map is square, or a pair twice as wide as high", 422)
-    try:
-        return load_map(im)
-    except TerrasketchError as e:
-        raise UploadError(str(e).replace("the map ", f"the {what} ", 1), 422) from None
+    return _as_upload_error(load_map, im, what)
+
+
+def map_and_pixels(im: Image.Image, what: str = "map") -> tuple[np.ndarray, np.ndarray]:
+    """(the pixels, the map) of an uploaded map image: :func:`map_array`, with the pixels it
+    was read from (what a later upload of a box of them is pasted into)."""
+    pixels = _as_upload_error(map_pixels, im, what)
+    return pixels, _as_upload_error(checked_map, pixels, what)
+
+
+def patched_map(base: np.ndarray, im: Image.Image, box, what: str = "map") -> tuple[np.ndarray, np.ndarray]:
+    """(the pixels, the map) of ``base`` (a map's pixels, :func:`map_pixels`) with the image
+    ``im`` pasted at ``box`` (top, bottom, left, right; ends exclusive), checked as a whole map
+    is: what the map the client holds is after an edit inside the box."""
+    t, b, left, right = (int(v) for v in box)
+    h, w = base.shape[:2]
+    if not (0 <= t < b <= h and 0 <= left < right <= w):
+        raise UploadError(f"the {what}_box {list(box)} is not inside the {w}x{h} map it patches", 422)
+    if im.size != (right - left, b - t):
+        raise UploadError(f"the {what} is {im.size[0]}x{im.size[1]} px; its box {list(box)} is "
+                          f"{right - left}x{b - t}", 422)
+    pixels = base.copy()
+    pixels[t:b, left:right] = _as_upload_error(map_pixels, im, what)
+    return pixels, _as_upload_error(checked_map, pixels, what)

@@ -73,6 +73,26 @@ def map_georef(path: str | os.PathLike):
 
 def load_map(source) -> np.ndarray:
     """An HxWx3 uint8 map from a path, a PIL image or an array (HxWx3 or HxWx4 uint8)."""
+    arr, name = _pixels(source)
+    return checked_map(arr, name)
+
+
+def map_pixels(source) -> np.ndarray:
+    """The HxWx3 uint8 pixels of a map image (a path, a PIL image or an array), checked for
+    mode and size only: what :func:`checked_map` then reads as a map (a region pasted into
+    a map is checked with the map)."""
+    return _pixels(source)[0]
+
+
+def checked_map(arr: np.ndarray, name: str = "the map ") -> np.ndarray:
+    """HxWx3 uint8 pixels (:func:`map_pixels`) as a map: refused when they look like no map (a
+    photo), strokes painted over the bands given their band back."""
+    _refuse_non_maps(arr, name)
+    return bands_under_strokes(arr)
+
+
+def _pixels(source) -> tuple[np.ndarray, str]:
+    """(:func:`map_pixels` of ``source``, how messages name it)."""
     if isinstance(source, (str, os.PathLike)):
         path = Path(source)
         if not path.exists():
@@ -95,15 +115,14 @@ def load_map(source) -> np.ndarray:
             raise TerrasketchError(
                 f"{_name(source)}has {len(source.getbands())} channel(s) (image mode {source.mode}); a "
                 "topographic map is an RGB image (G: elevation bands, R: ridges, B: valleys)")
-        source = np.asarray(source.convert("RGB"))
+        # RGB and RGBA are read as they are (the alpha is dropped below): a conversion is a copy
+        source = np.asarray(source if source.mode in ("RGB", "RGBA") else source.convert("RGB"))
     arr = np.asarray(source)
     if arr.ndim != 3 or arr.shape[2] not in (3, 4) or arr.dtype != np.uint8:
         raise TerrasketchError(f"a map must be an HxWx3 uint8 RGB image, got {arr.dtype} {arr.shape}")
     if min(arr.shape[:2]) < 8 or max(arr.shape[:2]) > MAX_SIDE:
         raise TerrasketchError(f"a map must be 8..{MAX_SIDE} px a side, got {arr.shape[1]}x{arr.shape[0]}")
-    arr = np.ascontiguousarray(arr[..., :3])
-    _refuse_non_maps(arr, name)
-    return bands_under_strokes(arr)
+    return np.ascontiguousarray(arr[..., :3]), name
 
 
 #: a stroke pixel this dark in green was painted over its band: pure red or blue, the way

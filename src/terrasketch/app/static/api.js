@@ -25,7 +25,9 @@ export async function call(path, body, { raw = false, file = null, signal = unde
   if (!res.ok) {
     let msg = `${res.status} ${res.statusText}`;
     try { msg = (await res.json()).detail || msg; } catch (_) { /* not JSON */ }
-    throw new Error(msg);
+    const err = new Error(msg);
+    err.status = res.status;
+    throw err;
   }
   return raw ? res : res.json();
 }

@@ -47,18 +47,25 @@ function setExaggeration(x) {
 let view = null;
 let timer = null, current = null;   // the debounce timer; the AbortController of the request in flight
 
-function spec() {   // what the current terrain is, as the API describes it
+// What the current terrain is, as the API describes it; with ``mapBox``, its map is that box
+// of the canvas only (``map_box``), to paste into the map of the terrain the page holds.
+function spec(mapBox = null) {
   if (state.mode === "blend") {
     return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value) };
   }
-  const t = { map: canvas.dataURL(), temperature: parseFloat($("temperature").value) };
+  const t = { map: canvas.dataURL(mapBox), temperature: parseFloat($("temperature").value) };
+  if (mapBox) t.map_box = mapBox;
   if ($("sample").checked) t.seed = parseInt($("seed").value || "0", 10);
   return t;
 }
+// A map box is sent while it is at most this share of the canvas (past it, the whole map
+// costs little more to encode and decode).
+const MAP_BOX_SHARE = 0.5;
 
-// A new terrain; ``token`` names it to the server, ``box`` is where it differs from the last.
-function show(heights, w, h, token = null, box = null) {
-  state.terrain = { heights, w, h, token };
+// A new terrain; ``token`` names it to the server, ``box`` is where it differs from the last,
+// ``layers`` are the canvas's layers it was made from (canvas.layers()).
+function show(heights, w, h, token = null, box = null, layers = null) {
+  state.terrain = { heights, w, h, token, layers };
   paint(box);
   state.generation++;
   if (state.editAt !== null) { state.editToTerrain.push(performance.now() - state.editAt); state.editAt = null; }
@@ -88,17 +95,29 @@ async function fetchTerrain() {
   // large canvases take a while: say so while waiting
   const slow = setTimeout(() => status(`generating ${canvas.size} px terrain…`), 250);
   try {
-    const t0 = performance.now(), body = spec(), t1 = performance.now();
-    // the terrain shown now is the base: the server may then send only the box that changed
-    const held = state.terrain;
+    const t0 = performance.now(), held = state.terrain;
+    // the terrain shown now is the base: the page sends only the box of the map that changed
+    // since that terrain's map, and the server may send only the box of heights that changed
+    const layers = state.mode === "blend" ? null : canvas.layers();
+    let box = held && held.token && layers ? canvas.changedBox(held.layers) : undefined;
+    if (box === null) box = [0, 8, 0, 8];    // nothing changed (a slider): any box of the same pixels
+    if (box && (box[1] - box[0]) * (box[3] - box[2]) > MAP_BOX_SHARE * canvas.size ** 2) box = undefined;
+    let body = spec(box), t1 = performance.now(), r;
     if (held && held.token) body.base = held.token;
-    const r = await terrain(body, { signal: ctl.signal });
+    try {
+      r = await terrain(body, { signal: ctl.signal });
+    } catch (e) {
+      if (!box || e.status !== 409) throw e;
+      body = { ...spec(), base: held.token };   // the server forgot the base's map: the whole map
+      r = await terrain(body, { signal: ctl.signal });
+    }
     if (ctl.signal.aborted) return;
+    if (box) state.boxMaps++;
     const t2 = performance.now();
     let heights = r.heights;
     if (r.box) { heights = pasteHeights(held.heights, r.width, heights, r.box); state.boxAnswers++; }
     const t3 = performance.now();
-    show(heights, r.width, r.height, r.token, r.box);
+    show(heights, r.width, r.height, r.token, r.box, layers);
     const t4 = performance.now(), ms = t4 - t0;
     state.timings.push(ms);
     const steps = state.steps;

@@ -123,19 +123,72 @@ export class MapCanvas {
     if (rect) this.ctx.putImageData(this.image, 0, 0, x0, y0, x1 - x0 + 1, y1 - y0 + 1);
     else this.ctx.putImageData(this.image, 0, 0);
   }
-  #encode() {
-    const d = this.encodedImage.data, n = this.size * this.size;
-    for (let i = 0; i < n; i++) {
-      d[4 * i] = this.ridges[i] ? 255 : 0;
-      d[4 * i + 1] = this.levels[this.bands[i]];
-      d[4 * i + 2] = this.valleys[i] ? 255 : 0;
-      d[4 * i + 3] = 255;
+  // The pixels of rows t..b-1, columns l..r-1 in the map encoding, into RGBA ``d``.
+  #encodeInto(d, t, b, l, r) {
+    const w = r - l;
+    for (let j = t; j < b; j++) {
+      for (let i = l, p = j * this.size + l, q = 4 * (j - t) * w; i < r; i++, p++, q += 4) {
+        d[q] = this.ridges[p] ? 255 : 0;
+        d[q + 1] = this.levels[this.bands[p]];
+        d[q + 2] = this.valleys[p] ? 255 : 0;
+        d[q + 3] = 255;
+      }
     }
+  }
+  #encode() {
+    this.#encodeInto(this.encodedImage.data, 0, this.size, 0, this.size);
     this.encodedCtx.putImageData(this.encodedImage, 0, 0);
     return this.encoded;
   }
-  dataURL() { return this.#encode().toDataURL("image/png"); }
+  // The map as a PNG data URL; with ``box`` ([top, bottom, left, right)), that part of it only.
+  dataURL(box = null) {
+    if (!box) return this.#encode().toDataURL("image/png");
+    const [t, b, l, r] = box, c = document.createElement("canvas");
+    c.width = r - l; c.height = b - t;
+    const cx = c.getContext("2d"), img = cx.createImageData(r - l, b - t);
+    this.#encodeInto(img.data, t, b, l, r);
+    cx.putImageData(img, 0, 0);
+    return c.toDataURL("image/png");
+  }
   toBlob(callback) { this.#encode().toBlob(callback, "image/png"); }
+
+  // The layers as they are now (copies), to find later what an edit changed (changedBox).
+  layers() {
+    return { size: this.size, bands: this.bands.slice(), ridges: this.ridges.slice(), valleys: this.valleys.slice() };
+  }
+  // [top, bottom, left, right) of the pixels that differ from ``layers`` (an earlier
+  // ``layers()``), its columns to a multiple of 4 (the layers are compared 4 pixels at a
+  // time), grown to at least ``min`` px each way inside the map; null when none differs,
+  // undefined when ``layers`` is of another size.
+  changedBox(layers, min = 8) {
+    const s = this.size;
+    if (!layers || layers.size !== s) return undefined;
+    const k = s % 4 === 0 ? 4 : 1, n = s / k;
+    const view = (a) => (k === 4 ? new Uint32Array(a.buffer, a.byteOffset, a.length / 4) : a);
+    const now = [this.bands, this.ridges, this.valleys].map(view), was = [layers.bands, layers.ridges, layers.valleys].map(view);
+    let t = -1, b = -1, l = n, r = -1;
+    for (let j = 0; j < s; j++) {
+      let first = -1, last = -1;
+      for (let c = 0; c < 3; c++) {
+        const x = now[c], y = was[c], row = j * n;
+        let f = 0;
+        while (f < n && x[row + f] === y[row + f]) f++;
+        if (f === n) continue;                     // this layer's row is unchanged
+        if (first < 0 || f < first) first = f;
+        let e = n - 1;
+        while (e > last && x[row + e] === y[row + e]) e--;
+        last = Math.max(last, e);
+      }
+      if (first >= 0) { if (t < 0) t = j; b = j; l = Math.min(l, first); r = Math.max(r, last); }
+    }
+    if (b < 0) return null;
+    const grow = (lo, hi) => {   // [lo, hi) widened to at least min px, inside the map
+      lo = Math.max(0, Math.min(lo - Math.ceil(Math.max(0, min - (hi - lo)) / 2), s - min));
+      return [lo, Math.min(s, Math.max(hi, lo + min))];
+    };
+    const [t0, b0] = grow(t, b + 1), [l0, r0] = grow(l * k, (r + 1) * k);
+    return [t0, b0, l0, r0];
+  }
 
   // Set the layers from an RGB(A) pixel array of this size (a decoded map image).
   setPixels(rgba) {

@@ -39,23 +39,24 @@ export function drawHillshade(canvas, heights, w, h, { relief = 1000, pixel = 30
   } else {
     canvas.width = w; canvas.height = h;
   }
-  const bw = c1 - c0, ctx = canvas.getContext("2d"), img = ctx.createImageData(bw, r1 - r0), d = img.data;
+  const bw = c1 - c0, ctx = canvas.getContext("2d"), img = ctx.createImageData(bw, r1 - r0);
+  const px = new Uint32Array(img.data.buffer);   // one store per pixel: RGBA bytes, little-endian
   const az = (sun * Math.PI) / 180, alt = Math.PI / 4;
   const lx = Math.sin(az) * Math.cos(alt), ly = -Math.cos(az) * Math.cos(alt), lz = Math.sin(alt);
-  const z = (relief * exaggeration) / pixel;  // height units per pixel step
-  for (let j = r0; j < r1; j++) {
+  const half = (relief * exaggeration) / pixel / 2;  // height units per pixel step, over the central difference's 2
+  for (let j = r0, q = 0; j < r1; j++) {
     const row = j * w, up = Math.max(0, j - 1) * w, down = Math.min(h - 1, j + 1) * w;
-    for (let i = c0; i < c1; i++) {
-      const p = row + i, q = 4 * ((j - r0) * bw + i - c0);
-      const xl = heights[row + Math.max(0, i - 1)], xr = heights[row + Math.min(w - 1, i + 1)];
-      const gx = ((xr - xl) / 2) * z, gy = ((heights[down + i] - heights[up + i]) / 2) * z;   // y grows southwards
-      const shade = Math.max(0, (-gx * lx - gy * ly + lz) / Math.sqrt(gx * gx + gy * gy + 1));
-      const k = 3 * Math.round(Math.min(1, Math.max(0, heights[p])) * LUT_STEPS);
-      const s = 0.35 + 0.75 * shade;   // d is clamped: bright slopes saturate at 255
-      d[q] = LUT[k] * s;
-      d[q + 1] = LUT[k + 1] * s;
-      d[q + 2] = LUT[k + 2] * s;
-      d[q + 3] = 255;
+    for (let i = c0; i < c1; i++, q++) {
+      const p = row + i;
+      const gx = (heights[i < w - 1 ? p + 1 : p] - heights[i > 0 ? p - 1 : p]) * half;
+      const gy = (heights[down + i] - heights[up + i]) * half;   // y grows southwards
+      const lit = -gx * lx - gy * ly + lz;
+      const s = lit > 0 ? 0.35 + (0.75 * lit) / Math.sqrt(gx * gx + gy * gy + 1) : 0.35;
+      let t = heights[p];
+      t = t < 0 ? 0 : t > 1 ? 1 : t;
+      const k = 3 * ((t * LUT_STEPS + 0.5) | 0);
+      const r = LUT[k] * s + 0.5, g = LUT[k + 1] * s + 0.5, b = LUT[k + 2] * s + 0.5;   // bright slopes saturate at 255
+      px[q] = 0xff000000 | ((b > 255 ? 255 : b) << 16) | ((g > 255 ? 255 : g) << 8) | (r > 255 ? 255 : r);
     }
   }
   ctx.putImageData(img, c0, r0);

@@ -3,7 +3,8 @@ export const state = {
   info: null,
   mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
   slots: { a: null, b: null },
-  terrain: null,          // {heights, w, h, token}: token names it to the server (null: unnamed)
+  terrain: null,          // {heights, w, h, token, layers}: token names it to the server (null: unnamed),
+                          // layers are the canvas's layers it was made from (null: not the canvas's)
   georef: null,           // {crs, transform} of a DEM upload's map: exports land where the DEM was
   generation: 0,          // terrains shown so far
   timings: [],            // round trips of /api/generate, ms (map encoded, sent, terrain drawn)
@@ -13,6 +14,7 @@ export const state = {
   // call), heights decoding, drawing
   steps: { encode: [], wait: [], model: [], decode: [], paint: [] },
   boxAnswers: 0,          // terrains that came back as the box that changed, pasted into the last
+  boxMaps: 0,             // maps sent as the box that changed since the terrain held (map_box)
   superseded: 0,          // requests aborted because a newer edit replaced them
   cancelled: 0,           // long jobs (variants, animations, exports) aborted: Cancel, Esc, or a new one replacing one
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
