@@ -43,6 +43,17 @@ def heights(r: dict) -> np.ndarray:
     return np.frombuffer(base64.b64decode(r["data"]), "<f4").reshape(r["height"], r["width"])
 
 
+def held_after(held: np.ndarray, a: dict) -> np.ndarray:
+    """The terrain a client holds after the answer ``a`` to a request with its ``held`` as base:
+    the whole answer, or its box pasted into a copy of ``held``."""
+    if a["box"] is None:
+        return heights(a)
+    t, b, left, right = a["box"]
+    out = held.copy()
+    out[t:b, left:right] = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(b - t, right - left)
+    return out
+
+
 def detail(resp) -> str:
     msg = resp.json()["detail"]
     assert isinstance(msg, str) and "\n" not in msg and "Traceback" not in msg
@@ -109,12 +120,7 @@ def test_an_answer_against_a_base_carries_only_what_changed(client, shipped_pipe
     for k in range(4):                                     # edits in a row: the page never drifts
         edited[100 + 40 * k:104 + 40 * k, 60:200, 2] = 255
         a = client.post("/api/generate", json={"map": data_url(edited), "base": token}).json()
-        held = held.copy()
-        if a["box"] is None:
-            held = heights(a)
-        else:
-            t, b, left, right = a["box"]
-            held[t:b, left:right] = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(b - t, right - left)
+        held = held_after(held, a)
         token, boxes = a["token"], boxes + (a["box"] is not None)
         np.testing.assert_allclose(held, shipped_pipeline.generate(edited, edits=None).height, atol=2e-5, rtol=0)
         np.testing.assert_allclose(held, heights(client.post("/api/generate", json={"map": data_url(edited)}).json()),
@@ -181,12 +187,7 @@ def test_a_map_can_be_sent_as_the_box_an_edit_changed(client, real_maps):
         r = client.post("/api/generate", json=body)
         assert r.status_code == 200, r.text
         a = r.json()
-        held = held.copy()
-        if a["box"] is None:
-            held = heights(a)
-        else:
-            bt, bb, bl, br = a["box"]
-            held[bt:bb, bl:br] = np.frombuffer(base64.b64decode(a["data"]), "<f4").reshape(bb - bt, br - bl)
+        held = held_after(held, a)
         want = heights(client.post("/api/generate", json={"map": data_url(edited)}).json())
         np.testing.assert_allclose(held, want, atol=1e-6, rtol=0)
         token = a["token"]                      # the next edit patches this one's map
