@@ -179,7 +179,7 @@ def test_reconstruction_is_a_valid_map(tiny_spatial, val_map):
     assert (decode_bands(rec[..., BAND]) >= 0).all()
 
 
-def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor):
+def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor, **weights):
     """One cvae_gan_step of fresh tiny nets (seeded) with the adversarial term off and
     learning rates 0, so the gradients it leaves are comparable: the nets' .grad after it."""
     from terrasketch.kinds.spatial import GuideRule, cvae_gan_step, fractions, split_map
@@ -195,7 +195,7 @@ def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor):
     def sgd(*nets):
         return torch.optim.SGD([p for n in nets for p in n.parameters()], lr=0.0)
     losses = cvae_gan_step(g, e, d, sgd(g, e), sgd(d), soft, frac, target, torch.ones_like(target),
-                           l1_weight=100.0, adv_weight=0.0, kl_weight=0.002, latent_weight=latent_weight)
+                           l1_weight=100.0, adv_weight=0.0, kl_weight=0.002, latent_weight=latent_weight, **weights)
     return losses, [p.grad.clone() for p in g.parameters()], [p.grad.clone() for p in e.parameters()]
 
 
@@ -212,6 +212,18 @@ def test_the_prior_branch_trains_the_generator_and_not_the_encoder(tiny_dataset)
     assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))        # the generator: taught by it
 
 
+def test_the_squared_error_term_adds_its_weight_times_the_mean_squared_miss(tiny_dataset):
+    from terrasketch.data.augment import SketchDataset
+    ds = SketchDataset(tiny_dataset, "train", None)
+    maps, target = (torch.stack(t) for t in zip(*[ds[i][:2] for i in range(4)]))
+    off, g_off, _ = _prior_step(0.0, maps, target)
+    on, g_on, _ = _prior_step(0.0, maps, target, l2_weight=50.0)
+    assert "g_l2" not in off and 0 < on["g_l2"] < on["g_l1"]   # heights 0..1: a squared miss is the smaller
+    assert on["g_l1"] == off["g_l1"]                              # the same nets, the same terrain
+    assert on["g_loss"] - off["g_loss"] == pytest.approx(50.0 * on["g_l2"], rel=1e-4)
+    assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))   # and the generator learns from it
+
+
 def test_a_run_with_the_prior_branch_and_the_in_band_term_logs_them(tiny_dataset, tmp_path):
     import csv
 
@@ -219,12 +231,16 @@ def test_a_run_with_the_prior_branch_and_the_in_band_term_logs_them(tiny_dataset
     cfg = load_config("tiny-spatial")
     cfg.dataset = str(tiny_dataset)
     cfg.vae.epochs, cfg.gan.epochs, cfg.gan.latent_weight, cfg.gan.inband_weight = 1, 1, 0.5, 10.0
+    cfg.gan.l2_weight = 20.0
     run(cfg, tmp_path / "run", progress=False)
     rows = list(csv.DictReader(open(tmp_path / "run" / "gan_log.csv")))
-    assert float(rows[0]["g_latent"]) > 0 and float(rows[0]["g_inband"]) > 0   # both terms wired into training
+    # the three terms wired into training
+    assert float(rows[0]["g_latent"]) > 0 and float(rows[0]["g_inband"]) > 0 and float(rows[0]["g_l2"]) > 0
     cfg.gan.z_channels = 0   # no variation latent: no prior to sample, a clear error
     from terrasketch.kinds import get_kind
     assert any("latent_weight" in p for p in get_kind("spatial").check(cfg))
+    cfg.gan.l2_weight = -1.0
+    assert any("l2_weight" in p for p in get_kind("spatial").check(cfg))
 
 
 def test_the_in_band_term_sees_how_a_band_is_filled_not_where():

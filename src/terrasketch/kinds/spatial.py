@@ -127,6 +127,10 @@ class SpatialGANStage(StageConfig):
     batch_size: int = 16
     epochs: int = 40
     l1_weight: float = 100.0
+    #: squared error beside the L1 (0: off, as every run before the option), weighted per pixel
+    #: as the L1 is: L1 alone pulls each pixel to the median of what its map allows, the
+    #: squared term to the mean, which is what the RMSE scores, and it weighs large misses more
+    l2_weight: float = 0.0
     adv_weight: float = 1.0
     kl_weight: float = 0.002
     #: L1 of the height's x and y differences against the truth's (local slope; hatching the
@@ -306,6 +310,8 @@ class SpatialKind(Kind):
                             "variation latent (gan.z_channels 0)")
         if cfg.gan.inband_weight < 0:
             problems.append(f"gan.inband_weight ({cfg.gan.inband_weight}) must be >= 0")
+        if cfg.gan.l2_weight < 0:
+            problems.append(f"gan.l2_weight ({cfg.gan.l2_weight}) must be >= 0")
         r = cfg.gan.z_factor // cfg.vae.factor
         if cfg.gan.z_factor % cfg.vae.factor or cfg.gan.z_channels % (r * r) or cfg.gan.z_factor > MULTIPLE:
             problems.append(f"gan.z_factor ({cfg.gan.z_factor}) must be vae.factor ({cfg.vae.factor}) times "
@@ -456,7 +462,8 @@ class SpatialKind(Kind):
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
                                        rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0,
-                                       latent_weight=c.latent_weight, inband_weight=c.inband_weight)
+                                       latent_weight=c.latent_weight, inband_weight=c.inband_weight,
+                                       l2_weight=c.l2_weight)
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
@@ -565,7 +572,8 @@ def inband_w1(fake: torch.Tensor, target: torch.Tensor, band: torch.Tensor, band
 def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1_weight: float,
                   adv_weight: float, kl_weight: float, grad_weight: float = 0.0,
                   rough_weight: float = 0.0, grad_scale: int = 1, use_latent: bool = True,
-                  latent_weight: float = 0.0, inband_weight: float = 0.0) -> dict[str, float]:
+                  latent_weight: float = 0.0, inband_weight: float = 0.0,
+                  l2_weight: float = 0.0) -> dict[str, float]:
     """One D update, then one G (+ its DEM encoder) update with D frozen; named losses.
 
     G sees ``v ~ q(v | map, dem)`` from the encoder (reparameterised); its loss is
@@ -579,7 +587,8 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
     term), and G's loss gains ``adv_weight * BCE(D(map, G_r), real) + latent_weight *
     mean|E_mu(map, G_r) - v_r|``, E frozen in that term (the generator must put v_r where
     the encoder reads it; the encoder must not learn to read it from fakes).
-    ``inband_weight`` > 0 adds ``inband_weight * inband_w1(G, dem, decoded bands)``.
+    ``inband_weight`` > 0 adds ``inband_weight * inband_w1(G, dem, decoded bands)``, and
+    ``l2_weight`` > 0 adds ``l2_weight * mean(pixel_weight * (G - dem)^2)``.
     D judges heights mapped to -1..1 beside the soft map. ``requires_grad`` of D (and of E)
     is restored whatever happens.
     """
@@ -613,8 +622,10 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
         g_rough = roughness_l1(fake, target) if rough_weight else torch.zeros((), device=fake.device)
         g_inband = (inband_w1(fake, target, band_argmax(soft, 4)) if inband_weight
                     else torch.zeros((), device=fake.device))
+        g_l2 = (((fake - target) ** 2 * pixel_weight).mean() if l2_weight
+                else torch.zeros((), device=fake.device))
         g_loss = (l1_weight * g_l1 + adv_weight * g_adv + kl_weight * kl + grad_weight * g_grad
-                  + rough_weight * g_rough + inband_weight * g_inband)
+                  + rough_weight * g_rough + inband_weight * g_inband + l2_weight * g_l2)
         if prior:
             with frozen(e):
                 g_latent = (e(soft, fake_r)[0] - v_r).abs().mean()
@@ -627,6 +638,7 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
             "g_adv": g_adv.item(), "g_l1": float((fake - target).abs().mean().detach()), "g_kl": float(kl.detach()),
             "g_grad": float(g_grad.detach()), "g_rough": float(g_rough.detach()),
             **({"g_inband": float(g_inband.detach())} if inband_weight else {}),
+            **({"g_l2": float(g_l2.detach())} if l2_weight else {}),
             # the generated terrain's roughness over the truth's (1: as rough as real terrain)
             "g_rough_ratio": float(local_roughness(fake.detach()).mean() / local_roughness(target).mean()),
             "g_loss": float(g_loss.detach())}
