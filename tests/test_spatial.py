@@ -224,7 +224,7 @@ def test_the_squared_error_term_adds_its_weight_times_the_mean_squared_miss(tiny
     assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))   # and the generator learns from it
 
 
-def test_a_run_with_the_prior_branch_and_the_in_band_term_logs_them(tiny_dataset, tmp_path):
+def test_a_run_with_the_optional_generator_terms_logs_them(tiny_dataset, tmp_path):
     import csv
 
     from terrasketch.train import load_config, run
