@@ -179,7 +179,7 @@ def test_reconstruction_is_a_valid_map(tiny_spatial, val_map):
     assert (decode_bands(rec[..., BAND]) >= 0).all()
 
 
-def _prior_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor, **weights):
+def _tiny_step(latent_weight: float, maps: torch.Tensor, target: torch.Tensor, **weights):
     """One cvae_gan_step of fresh tiny nets (seeded) with the adversarial term off and
     learning rates 0, so the gradients it leaves are comparable: the nets' .grad after it."""
     from terrasketch.kinds.spatial import GuideRule, cvae_gan_step, fractions, split_map
@@ -205,8 +205,8 @@ def test_the_prior_branch_trains_the_generator_and_not_the_encoder(tiny_dataset)
     from terrasketch.data.augment import SketchDataset
     ds = SketchDataset(tiny_dataset, "train", None)
     maps, target = (torch.stack(t) for t in zip(*[ds[i][:2] for i in range(4)]))
-    off, g_off, e_off = _prior_step(0.0, maps, target)
-    on, g_on, e_on = _prior_step(1.0, maps, target)
+    off, g_off, e_off = _tiny_step(0.0, maps, target)
+    on, g_on, e_on = _tiny_step(1.0, maps, target)
     assert "g_latent" not in off and on["g_latent"] > 0 and np.isfinite(on["g_adv_prior"])
     assert all(torch.equal(a, b) for a, b in zip(e_off, e_on))            # the encoder: untouched by it
     assert any(not torch.equal(a, b) for a, b in zip(g_off, g_on))        # the generator: taught by it
@@ -216,8 +216,8 @@ def test_the_squared_error_term_adds_its_weight_times_the_mean_squared_miss(tiny
     from terrasketch.data.augment import SketchDataset
     ds = SketchDataset(tiny_dataset, "train", None)
     maps, target = (torch.stack(t) for t in zip(*[ds[i][:2] for i in range(4)]))
-    off, g_off, _ = _prior_step(0.0, maps, target)
-    on, g_on, _ = _prior_step(0.0, maps, target, l2_weight=50.0)
+    off, g_off, _ = _tiny_step(0.0, maps, target)
+    on, g_on, _ = _tiny_step(0.0, maps, target, l2_weight=50.0)
     assert "g_l2" not in off and 0 < on["g_l2"] < on["g_l1"]   # heights 0..1: a squared miss is the smaller
     assert on["g_l1"] == off["g_l1"]                              # the same nets, the same terrain
     assert on["g_loss"] - off["g_loss"] == pytest.approx(50.0 * on["g_l2"], rel=1e-4)
