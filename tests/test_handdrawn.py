@@ -255,6 +255,66 @@ def test_band_boundaries_are_redone_around_an_edit_to_the_whole_transform():
     assert _across_update(flipped >= 2, (flipped >= 2) != (b >= 2), _across(b >= 2)) is None
 
 
+
+def test_the_contour_of_a_large_map_is_made_on_every_other_pixel_and_stays_in_its_bands():
+    """Maps longer than COARSE_SIDE get the contour fraction from a grid of every other pixel,
+    interpolated back and clipped into each pixel's own band. Pixel for pixel below it
+    (the fraction itself, and the nearest other band's distance). On a real map enlarged
+    from 128 px, as the app enlarges it, the coarse grid's fraction is within 0.01 of the
+    exact one on average and its band-edge distance within 2 px; the interpolation is
+    np.interp's, the ends held flat."""
+    from PIL import Image
+
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.contour import COARSE_SIDE, ContourBase, _upsample, coarse_step
+    assert coarse_step((COARSE_SIDE, 100)) == 1 and coarse_step((100, COARSE_SIDE + 1)) == 2
+    b = decode_bands(Samples().maps[3][..., BAND])
+    exact = ContourBase(b, 4)
+    assert exact.step == 1
+    np.testing.assert_array_equal(exact.fraction(b), contour_fraction(b, 4))
+    np.testing.assert_array_equal(exact.edge, band_edge_distance(band_boundaries(b)))
+    big = np.asarray(Image.fromarray(b.astype(np.uint8)).resize((512, 512), Image.NEAREST)).astype(np.int8)
+    fine, coarse = ContourBase(big, 4), ContourBase(big, 4, step=2)
+    f = coarse.fraction(big)
+    assert f.dtype == np.float32 and f.shape == big.shape and f.min() >= 0 and f.max() <= 1
+    assert np.abs(f - fine.fraction(big)).mean() < 0.01
+    assert np.abs(coarse.edge - fine.edge).max() < 2.0
+    rng = np.random.default_rng(0)
+    for n0, n1 in ((64, 64), (67, 61), (1, 5)):
+        a = rng.random((-(-n0 // 2), -(-n1 // 2))).astype(np.float32)
+
+        def interp(x, n, axis):
+            u = np.clip((np.arange(n) - 1) / 2, 0, x.shape[axis] - 1)
+            return np.apply_along_axis(lambda v: np.interp(u, np.arange(x.shape[axis]), v), axis, x)
+        got = _upsample(a, 2, (n0, n1))
+        assert got.dtype == np.float32 and got.flags.c_contiguous
+        np.testing.assert_allclose(got, interp(interp(a.astype(np.float64), n0, 0), n1, 1), atol=1e-6)
+
+
+def test_a_contour_made_again_after_an_edit_reuses_what_did_not_move_and_equals_one_made_afresh():
+    """``ContourBase(new, reuse=old)``: bands repainted where the coarse grid does not see it
+    (only the clip into the bands changes: the rest is the old one's), and where it does
+    (its boundaries redone around the change); both equal a contour made afresh, bit for bit."""
+    from PIL import Image
+
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.contour import ContourBase
+    b = decode_bands(Samples().maps[5][..., BAND])
+    b = np.asarray(Image.fromarray(b.astype(np.uint8)).resize((640, 640), Image.NEAREST)).astype(np.int8)
+    old = ContourBase(b, 4, step=2)
+    unseen = b.copy()
+    unseen[100, 100:140:2] = (unseen[100, 100:140:2] + 1) % 4     # even rows and columns only
+    seen = b.copy()
+    seen[200:260, 300:360] = 3
+    for new in (unseen, seen):
+        again, afresh = ContourBase(new, 4, step=2, reuse=old), ContourBase(new, 4, step=2)
+        np.testing.assert_array_equal(again.fraction(new), afresh.fraction(new))
+        np.testing.assert_array_equal(again.edge, afresh.edge)
+        for c, d in afresh.bounds.items():
+            np.testing.assert_array_equal(again.bounds[c], d)
+    assert ContourBase(unseen, 4, step=2, reuse=old).surface is old.surface
+    assert not np.array_equal(ContourBase(unseen, 4, step=2).fraction(unseen), old.fraction(b))
+
 def test_contour_fraction_of_a_ramp_is_linear():
     b = np.repeat((np.arange(40)[None, :] // 10).astype(np.int8), 5, 0)   # four 10 px bands
     h = contour_surface(b, 4)[2]
@@ -308,8 +368,8 @@ def test_the_ground_takes_over_from_the_bands_only_away_from_their_edges(real):
     r, v = topo[..., RIDGE] > 0, topo[..., VALLEY] > 0
     bounds, dist = band_boundaries(b), stroke_distances(r, v)
     t = contour_fraction(b, 4, bounds)
-    g = ground_fraction(t, bounds, dist, 6.0)
     edge = band_edge_distance(bounds)
+    g = ground_fraction(t, edge, dist, 6.0)
     # the distance to the nearest other band, against its definition (a pixel's own band out)
     want = np.full(b.shape, np.inf)
     for k in np.unique(b):
@@ -325,7 +385,7 @@ def test_the_ground_takes_over_from_the_bands_only_away_from_their_edges(real):
     one = np.ones_like(b)
     ob = band_boundaries(one)
     assert band_edge_distance(ob) is None
-    assert np.array_equal(ground_fraction(contour_fraction(one, 4, ob), ob, dist, 6.0), s)
+    assert np.array_equal(ground_fraction(contour_fraction(one, 4, ob), band_edge_distance(ob), dist, 6.0), s)
 
 
 def test_smoothed_stroke_distances_take_the_staircase_out_of_a_slanted_stroke():

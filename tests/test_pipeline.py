@@ -383,6 +383,19 @@ def test_edits_give_the_whole_terrain_with_the_detail_switched(shipped_pipeline,
     _edits_give_the_whole_terrain(pipe)
 
 
+
+def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
+    """The same with the guide's contour interpolation made on every other pixel, as it is for
+    maps over ``COARSE_SIDE`` px (here from 160 px, so that the test's 256 and 384 px maps take
+    that path): the cache keeps the coarse grid's transforms and redoes them where an edit
+    moves the bands the grid sees, and the clip into the bands wherever they move."""
+    import dataclasses
+
+    from terrasketch import TerrainPipeline
+    pipe = TerrainPipeline.from_pretrained()
+    pipe.runtime.guide = dataclasses.replace(pipe.runtime.guide, coarse_side=160)
+    _edits_give_the_whole_terrain(pipe)
+
 def _edits_give_the_whole_terrain(shipped_pipeline):
     from terrasketch.app.context import Samples
     from terrasketch.sketch.drawing import resize_map

@@ -54,11 +54,12 @@ from terrasketch.models.regions import GeneratorActivations
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
     CARVE_DEPTH,
+    COARSE_SIDE,
     GROUND_CAP,
-    band_boundaries,
+    ContourBase,
     carve_reach,
     carve_strokes,
-    contour_fraction,
+    coarse_step,
     ground_fraction,
     smooth_reach,
     smoothed_distance,
@@ -189,7 +190,8 @@ class GuideRule:
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth`` (the ridges
     to ``ridge_depth`` when it is set), their distances smoothed by ``smooth``; the lock
     weight made of the strokes' distances smoothed by ``lock_smooth``, 1 up to ``lock_hold``
-    px from a stroke (``contour.carve_strokes``)."""
+    px from a stroke (``contour.carve_strokes``). Maps longer than ``coarse_side`` px get the
+    contour interpolation from a coarser grid (``contour.ContourBase``); not a trained value."""
     carve: float
     smooth: float = 0.0
     far_end: str = "region"
@@ -199,6 +201,7 @@ class GuideRule:
     lock_hold: float = 0.0
     depth: float = CARVE_DEPTH
     ridge_depth: float | None = None
+    coarse_side: int = COARSE_SIDE
 
     @classmethod
     def of(cls, config) -> "GuideRule":
@@ -239,26 +242,32 @@ class GuideRule:
             reach = max(reach, self.ground_cap + 1.0)
         return math.ceil(reach) + 3 * smooth_reach(max(self.smooth, self.lock_smooth))
 
-    def grounded(self, base: np.ndarray, boundaries: dict, distances: dict) -> np.ndarray:
-        """The contour fraction ``base`` with the strokes' ground blended in (or ``base``)."""
+    def grounded(self, base: np.ndarray, edge: np.ndarray | None, distances: dict) -> np.ndarray:
+        """The contour fraction ``base`` with the strokes' ground blended in (or ``base``);
+        ``edge``: each pixel's distance to the nearest other band (``ContourBase.edge``)."""
         if not self.ground_reach:
             return base
-        return ground_fraction(base, boundaries, distances, self.ground_reach, self.ground_cap)
+        return ground_fraction(base, edge, distances, self.ground_reach, self.ground_cap)
+
+    def contour(self, bands: np.ndarray, k: int, reuse: ContourBase | None = None) -> ContourBase:
+        """The contour interpolation of a band map by this rule (``reuse``: one made before,
+        of bands that differ from these in places: what did not move is kept)."""
+        return ContourBase(bands, k, self.far_end, coarse_step(bands.shape, self.coarse_side), reuse)
 
     def surface(self, bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
-                boundaries: dict | None = None, distances: tuple | None = None):
+                contour: ContourBase | None = None, distances: tuple | None = None):
         """The guide of one decoded map (``2 x H x W`` float32: the fraction, the lock weight),
-        the contour fraction under it, and the band boundaries' and strokes' distance
+        the contour fraction under it, and the contour interpolation and strokes' distance
         transforms it was made of (given ones are used as they are; the strokes' as
         :meth:`distances` gives them)."""
-        if boundaries is None:
-            boundaries = band_boundaries(bands)
+        if contour is None:
+            contour = self.contour(bands, k)
         if distances is None:
             distances = self.distances(ridges, valleys)
         dist, lock = distances
-        base = contour_fraction(bands, k, boundaries, self.far_end)
-        t = self.grounded(base, boundaries, dist)
-        return self.carved(t, ridges, valleys, dist, lock), base, boundaries, distances
+        base = contour.fraction(bands)
+        t = self.grounded(base, contour.edge, dist)
+        return self.carved(t, ridges, valleys, dist, lock), base, contour, distances
 
     def carved(self, fraction: np.ndarray, ridges: np.ndarray, valleys: np.ndarray,
                distances: dict | None = None, lock: dict | None = None) -> np.ndarray:
@@ -818,14 +827,14 @@ class _Made:
     h: torch.Tensor
     idx: np.ndarray                 # the decoded bands
     base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
-    bounds: dict | None = None      # its distance transforms (contour.band_boundaries)
+    bounds: ContourBase | None = None  # what it was made of (its distance transforms)
     dist: tuple | None = None       # the decoded strokes' (GuideRule.distances: the carving's, the lock's)
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
     acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
 
     @property
     def nbytes(self) -> int:
-        arrays = [self.idx, self.base, self.recon, *(self.bounds or {}).values()]
+        arrays = [self.idx, self.base, self.recon, *(self.bounds.arrays if self.bounds is not None else ())]
         for kinds in self.dist or ():
             for mask, d, raw in (kinds or {}).values():
                 arrays += [mask, d, raw]
@@ -912,23 +921,23 @@ class EditCache:
 
     # -- making
     def _guide(self, soft: torch.Tensor, idx: torch.Tensor, prev: _Made | None = None,
-               old_idx: np.ndarray | None = None, stroke_box=None):
+               bands_moved: bool = False, stroke_box=None):
         """The generator's guide (as :func:`fractions`), its uncarved contour part, the distance
         transforms both are made of, and where the guide changed (an ``H x W`` bool tensor, or
         None: everywhere). The contour part is global, but it depends on the decoded bands
-        only: when they are those of ``prev`` (``old_idx`` None), it is reused and only the
+        only: when they are those of ``prev`` (``bands_moved`` False), it is reused and only the
         strokes' carving, which fades within a few sigma, is redone around ``stroke_box``,
         where the decoded strokes changed; ``prev``'s guide is then updated in place. When
-        they are not (``old_idx``: ``prev``'s bands), each distance transform whose mask (a
-        band boundary, a stroke kind) is unchanged is still reused, and one that moved is
-        redone around the move."""
+        they are not, each distance transform whose mask (a band boundary on the contour's
+        grid, a stroke kind) is unchanged is still reused, and one that moved is redone around
+        the move (``GuideRule.contour``)."""
         rt, rule = self.rt, self.rt.guide
         if not rt.generator.config.use_contour:
             return None, None, None, None, None
         bands = idx[0].cpu().numpy()
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
-        if prev is None or prev.base is None or old_idx is not None:
-            bounds = band_boundaries(bands, *((prev.bounds, old_idx) if prev is not None else ()))
+        if prev is None or prev.base is None or bands_moved:
+            bounds = rule.contour(bands, rt.bands, prev.bounds if prev is not None else None)
             # distances past rule.distance_cap are not needed: capped there, a stroke's edit
             # redoes them around the stroke only
             dist = rule.distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
@@ -949,7 +958,8 @@ class EditCache:
             dist = rule.distances(strokes[0], strokes[1], prev.dist, cap=rule.distance_cap)
             sub, lock = ({k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in kinds.items()}
                          if kinds is not None else None for kinds in dist)
-            t = rule.grounded(prev.base[kr, kc], {c: d[kr, kc] for c, d in prev.bounds.items()}, sub)
+            edge = prev.bounds.edge
+            t = rule.grounded(prev.base[kr, kc], None if edge is None else edge[kr, kc], sub)
             keep = rule.carved(t, strokes[0][kr, kc], strokes[1][kr, kc], sub, lock)
         else:
             # the carving fades out within the reach: a pixel that far from every change sees
@@ -1005,7 +1015,7 @@ class EditCache:
                           stroke_box[2] + kc.start, stroke_box[3] + kc.start)
         soft[..., kr, kc] = new_part
         new_idx = band_argmax(new_part, b)[0].cpu().numpy()
-        old_idx = None if np.array_equal(new_idx, prev.idx[kr, kc]) else prev.idx.copy()
+        bands_moved = not np.array_equal(new_idx, prev.idx[kr, kc])
         prev.idx[kr, kc] = new_idx
         idx = torch.from_numpy(prev.idx)[None].to(soft.device)
         prev.recon[kr, kc] = self._recon(new_part, idx[:, kr, kc])
@@ -1015,7 +1025,7 @@ class EditCache:
         lc = slice(-(-kc.start // f), kc.stop // f)
         mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
                                lc.start - cc.start // f:lc.stop - cc.start // f]
-        guide, base, bounds, dist, moved_guide = self._guide(soft, idx, prev, old_idx, stroke_box)
+        guide, base, bounds, dist, moved_guide = self._guide(soft, idx, prev, bands_moved, stroke_box)
         if guide is not None:
             changed |= moved_guide
         box2 = self._box(changed)

@@ -37,7 +37,8 @@ Unset pixels (band -1) take the nearest set pixel's band first.
 Distances are exact Euclidean distance transforms from the ``edt`` package (float32, several
 times faster than scipy's on large maps): one multi-label transform per band boundary, and
 one per stroke kind for the carving. After an edit, each is redone only where the edit can
-have moved it, to the same values.
+have moved it, to the same values. On maps over :data:`COARSE_SIDE` px the band boundaries'
+are made on every other pixel (:class:`ContourBase`), a quarter of the work.
 """
 
 from __future__ import annotations
@@ -236,6 +237,109 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
 
+
+#: A map longer than this (px) on a side has its contour fraction made on a grid of every
+#: other pixel (:class:`ContourBase`): the transforms grow with the map, and a band's edge
+#: placed to within a pixel of a 1024 px map is an eighth of a pixel of the 128 px patches the
+#: model learnt from. Smaller maps, those of training and of the evaluation among them, get
+#: it pixel for pixel. Coarser grids lose the small regions of ragged real bands (a 384 px
+#: SRTM map at every fourth pixel: distances to the nearest other band off by 27 px at the
+#: 99th percentile, against 2 px at every other pixel; ``docs/results.md``).
+COARSE_SIDE = 576
+
+
+def coarse_step(shape: tuple[int, ...], side: int = COARSE_SIDE) -> int:
+    """How many map pixels one pixel of the grid the contour fraction is made on spans: 2 for
+    a map longer than ``side`` px on a side, else 1."""
+    return 2 if max(shape[:2]) > side else 1
+
+
+def _subsample(b: np.ndarray, step: int) -> np.ndarray:
+    """Every ``step``-th pixel of ``b`` (from ``step // 2``: each one the pixel at its block's
+    middle), the map's last row and column repeated up to a whole block."""
+    h, w = b.shape
+    ph, pw = -h % step, -w % step
+    if ph or pw:
+        b = np.pad(b, ((0, ph), (0, pw)), mode="edge")
+    return np.ascontiguousarray(b[step // 2::step, step // 2::step])
+
+
+def _upsample(a: np.ndarray, step: int, shape: tuple[int, int]) -> np.ndarray:
+    """A coarse grid (:func:`_subsample`'s) interpolated back to ``shape``, bilinearly between
+    the pixels it was taken at (held flat past the first and last), float32."""
+    return _lerp(_lerp(np.asarray(a, np.float32), step, shape[0], 0), step, shape[1], 1)
+
+
+def _lerp(a: np.ndarray, step: int, n: int, axis: int) -> np.ndarray:
+    """:func:`_upsample` along one axis (0 or 1 of a 2-D array), to ``n``: pixel ``j`` sits at
+    ``(j - step // 2) / step`` on the coarse axis, so the pixels of one phase ``j % step``
+    share their weight and read two slices of it (``a`` padded by its edge values: held flat
+    at the ends). C-ordered, as what reads it expects."""
+    def cut(x, sl):
+        return x[sl] if axis == 0 else x[:, sl]
+    ap = np.concatenate([cut(a, slice(0, 1)), a, cut(a, slice(-1, None))], axis)
+    shape = list(a.shape)
+    shape[axis] = n
+    out = np.empty(shape, np.float32)
+    for p in range(min(step, n)):
+        count = len(range(p, n, step))        # at most the coarse axis's length: inside ap
+        off = (p - step // 2) / step          # -0.5 .. 0.5 of a coarse pixel
+        lo = 1 if off >= 0 else 0             # ap's index of the coarse pixel at or before q = 0
+        w = np.float32(off if off >= 0 else 1 + off)
+        lo_v, hi_v = cut(ap, slice(lo, lo + count)), cut(ap, slice(lo + 1, lo + 1 + count))
+        dst = cut(out, slice(p, None, step))
+        np.multiply(hi_v - lo_v, w, out=dst)
+        dst += lo_v
+    return out
+
+
+class ContourBase:
+    """What the contour fraction of a band map is made of, kept so that an edit redoes only
+    what it moved: the bands the transforms were made from (the map's own, or every
+    ``step``-th pixel's), their :func:`band_boundaries`, and each map pixel's distance to the
+    nearest other band (:func:`band_edge_distance`, in map pixels; None for one band).
+
+    At ``step`` 1 it holds the fraction itself. Coarser, it holds the coarse grid's band +
+    fraction, a surface continuous across the band edges, interpolated back to the map; a
+    pixel's fraction is that less its own band, clipped to 0..1 (:meth:`fraction`), so it
+    stays inside its band wherever the coarse grid put the band's edge."""
+
+    def __init__(self, bands: np.ndarray, k: int, far_end: str = "region", step: int = 1,
+                 reuse: "ContourBase | None" = None):
+        b = fill_unset(np.asarray(bands))
+        self.step, self.shape = step, b.shape
+        grid = np.array(b) if step == 1 else _subsample(b, step)   # a copy: the caller's bands may change
+        if (reuse is not None and reuse.step == step and reuse.shape == b.shape
+                and np.array_equal(grid, reuse.bands)):
+            self.bands, self.bounds, self._f, self.surface, self.edge = (
+                reuse.bands, reuse.bounds, reuse._f, reuse.surface, reuse.edge)
+            return
+        self.bands = grid
+        keep = reuse is not None and reuse.step == step and reuse.bands.shape == grid.shape
+        self.bounds = band_boundaries(grid, *((reuse.bounds, reuse.bands) if keep else ()))
+        f = contour_fraction(grid, k, self.bounds, far_end)
+        edge = band_edge_distance(self.bounds)
+        if step == 1:
+            self._f, self.surface, self.edge = f, None, edge
+        else:
+            self._f = None
+            self.surface = _upsample(grid + f, step, b.shape)
+            self.edge = None if edge is None else _upsample(edge * np.float32(step), step, b.shape)
+
+    def fraction(self, bands: np.ndarray) -> np.ndarray:
+        """Each pixel's position 0..1 inside its band in ``bands`` (the full map's bands this
+        was made from), float32."""
+        if self._f is not None:
+            return self._f
+        f = fill_unset(np.asarray(bands)).astype(np.float32)
+        np.subtract(self.surface, f, out=f)
+        return np.clip(f, 0, 1, out=f)
+
+    @property
+    def arrays(self) -> list[np.ndarray]:
+        """The arrays it holds (for a memory count)."""
+        return [a for a in (self.bands, self._f, self.surface, self.edge, *self.bounds.values()) if a is not None]
+
 #: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke. The
 #: classical ``contour_strokes`` surface and generators from before their ``carve_depth``
 #: option carve this deep; the default model's guide carves shallower (its generator config).
@@ -430,19 +534,19 @@ def band_edge_distance(boundaries: dict) -> np.ndarray | None:
     return out
 
 
-def ground_fraction(fraction: np.ndarray, boundaries: dict, distances: dict, reach: float,
+def ground_fraction(fraction: np.ndarray, edge: np.ndarray | None, distances: dict, reach: float,
                     cap: float = GROUND_CAP) -> np.ndarray:
     """The contour fraction blended towards the :func:`stroke_ground` where the bands say
     little: with weight ``min(1, d / reach)``, ``d`` the distance to the nearest other band
-    (weight 1 on a map of one band). Contour interpolation knows nothing of the strokes; far
+    (``edge``: :func:`band_edge_distance`, or :attr:`ContourBase.edge`; None, a map of one
+    band: weight 1). Contour interpolation knows nothing of the strokes; far
     from any band edge it is flat or a guess of the far end, and the strokes are then what
     says which way the ground falls: down to the valleys, up to the ridges (the way the
     drainage extractor reads a terrain's lines). float32."""
     s = stroke_ground(distances, fraction.shape, cap)
-    d = band_edge_distance(boundaries)
-    if d is None:
+    if edge is None:
         return s
-    lam = np.minimum(d / np.float32(reach), np.float32(1.0))
+    lam = np.minimum(edge / np.float32(reach), np.float32(1.0))
     return (fraction + lam * (s - fraction)).astype(np.float32)
 
 
