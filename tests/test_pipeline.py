@@ -303,7 +303,7 @@ def test_a_stroke_on_a_plain_field_redoes_the_guide_only_around_it(smooth, lock,
     rule = pipe.runtime.guide
     assert (rule.smooth, rule.lock_smooth, rule.lock_hold, rule.ground_reach, rule.depth, rule.ridge_depth) == (
         smooth, lock, hold, ground, depth, ridge_depth)
-    cache = pipe.edit_cache()
+    cache = pipe.edit_cache(min_pixels=0)   # small maps too: the edit path is what is tested
     n = 256
     band, ridge, none = np.full((n, n), 1, np.int8), np.zeros((n, n), bool), np.zeros((n, n), bool)
     k = np.arange(30, 200)
@@ -336,7 +336,7 @@ def test_only_the_newest_terrain_keeps_its_layers_and_an_older_one_is_edited_fro
     from terrasketch.sketch.drawing import resize_map
     maps = Samples().maps
     a, b = resize_map(maps[3], 256), resize_map(maps[7], 384)
-    cache = shipped_pipeline.edit_cache()
+    cache = shipped_pipeline.edit_cache(min_pixels=0)   # small maps too: the edit path is what is tested
     shipped_pipeline.generate(a, edits=cache)
     assert cache.made[0].acts is not None
     shipped_pipeline.generate(b, edits=cache)
@@ -347,7 +347,7 @@ def test_only_the_newest_terrain_keeps_its_layers_and_an_older_one_is_edited_fro
     assert cache.regions == 1
     want = shipped_pipeline.generate(e)
     assert np.abs(got.height - want.height).max() < 1e-5
-    plain = EditCache(shipped_pipeline.runtime, layerwise=False)
+    plain = EditCache(shipped_pipeline.runtime, layerwise=False, min_pixels=0)
     shipped_pipeline.generate(a, edits=plain)
     again = shipped_pipeline.generate(e, edits=plain)
     assert plain.regions == 1 and np.abs(again.height - got.height).max() < 1e-5
@@ -384,6 +384,22 @@ def test_edits_give_the_whole_terrain_with_the_detail_switched(shipped_pipeline,
 
 
 
+
+def test_small_maps_are_made_whole_and_not_kept_by_the_edit_cache(shipped_pipeline):
+    """Under the cache's ``min_pixels`` a whole pass is the quicker: such a map is made whole,
+    its terrain the plain path's bit for bit, and nothing is kept; a larger one is kept."""
+    from terrasketch.app.context import Samples
+    from terrasketch.sketch.drawing import resize_map
+    cache = shipped_pipeline.edit_cache()
+    small = Samples().maps[2]
+    got = shipped_pipeline.generate(small, edits=cache)
+    want = shipped_pipeline.generate(small)
+    assert np.array_equal(got.height, want.height) and np.array_equal(got.reconstruction, want.reconstruction)
+    assert np.array_equal(got.z, want.z)
+    assert cache.made == [] and cache.whole == 0
+    shipped_pipeline.generate(resize_map(small, 320), edits=cache)     # 352 px padded: kept
+    assert len(cache.made) == 1 and cache.whole == 1
+
 def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
     """The same with the guide's contour interpolation made on every other pixel, as it is for
     maps over ``COARSE_SIDE`` px (here from 160 px, so that the test's 256 and 384 px maps take
@@ -399,7 +415,7 @@ def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
 def _edits_give_the_whole_terrain(shipped_pipeline):
     from terrasketch.app.context import Samples
     from terrasketch.sketch.drawing import resize_map
-    cache = shipped_pipeline.edit_cache()
+    cache = shipped_pipeline.edit_cache(min_pixels=0)   # small maps too: the edit path is what is tested
     maps = Samples().maps
     for size, src in ((256, maps[5]), (384, maps[9])):
         m = resize_map(src, size)

@@ -273,14 +273,14 @@ class TerrainPipeline:
             progress(1, 1)
         return result
 
-    def edit_cache(self, size: int = 4):
+    def edit_cache(self, size: int = 4, **options):
         """A memory of the last ``size`` terrains made at z = mu, for ``generate(...,
         edits=cache)``: a map that differs from one of them is regenerated only where the
         difference reaches (the same terrain, to float rounding; see
-        :class:`~terrasketch.kinds.spatial.EditCache`). For a live editor. None for models
-        that are not one-pass."""
+        :class:`~terrasketch.kinds.spatial.EditCache`, whose ``options`` these are). For a
+        live editor. None for models that are not one-pass."""
         make = getattr(self.runtime, "edit_cache", None)
-        return make(size) if make is not None else None
+        return make(size, **options) if make is not None else None
 
     def _one_pass(self, maps, seeds, temperatures) -> list[TerrainResult]:
         """Maps of one shape in one model call, each at z = mu or its seed's sample."""

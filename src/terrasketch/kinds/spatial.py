@@ -746,10 +746,10 @@ class SpatialRuntime(Runtime):
                 if self.generator.config.use_contour else None)
         return frac, idx[:, None].to(soft.dtype), soft[:, self.bands:]
 
-    def edit_cache(self, size: int = 4) -> "EditCache":
+    def edit_cache(self, size: int = 4, **options) -> "EditCache":
         """A cache of the last terrains made at z = mu, for regenerating only what an edit
-        changed (:class:`EditCache`)."""
-        return EditCache(self, size)
+        changed (:class:`EditCache`, with these options)."""
+        return EditCache(self, size, **options)
 
     def finish(self, height, recon, blended: bool = False):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
@@ -858,12 +858,15 @@ class EditCache:
     strides, so every kept value is what a full regeneration computes (to float rounding).
     Edits larger than ``max_share`` of the map are regenerated whole. At most ``size``
     terrains are kept, and fewer when they would take over ``max_bytes`` (the newest one's
-    layers not counted: one map's worth, 137 MB at 1024 px). ``layerwise=False``: every
-    edit takes the one-crop path (for comparing them)."""
+    layers not counted: one map's worth, 137 MB at 1024 px). Maps under ``min_pixels`` (padded)
+    are made whole and not kept: there a whole pass is the quicker (bench/edits.py's
+    strokes, alternated: 6-8 ms quicker at 128 and 192 px, 3-6 at 256, 13 slower at 320).
+    ``layerwise=False``: every edit takes the one-crop path (for comparing them)."""
 
     def __init__(self, runtime: "SpatialRuntime", size: int = 4, max_share: float = 0.4,
-                 max_bytes: int = 256 * 2 ** 20, layerwise: bool = True):
+                 max_bytes: int = 256 * 2 ** 20, layerwise: bool = True, min_pixels: int = 300 * 300):
         self.rt, self.size, self.max_share, self.max_bytes = runtime, size, max_share, max_bytes
+        self.min_pixels = min_pixels
         #: the newest terrain keeps its generator's layers, and its edits redo each layer
         #: where it changed (:mod:`terrasketch.models.regions`); else stage 2 runs on one crop
         self.layers = GeneratorActivations(runtime.generator) if layerwise else None
@@ -1051,6 +1054,10 @@ class EditCache:
         (heights at the padded size, the reconstructed map), and mu. The heights and the
         map are copies: the cache edits its own in place."""
         x = self.rt._padded([prepared])
+        if x.shape[-2] * x.shape[-1] < self.min_pixels:
+            z = self.rt.encode([prepared])[0]
+            h, recon = self.rt.decode(z)
+            return h, recon, z
         best, box = None, None
         for made in self.made:
             if made.x.shape != x.shape:
