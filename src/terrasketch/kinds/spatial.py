@@ -860,7 +860,7 @@ class EditCache:
     terrains are kept, and fewer when they would take over ``max_bytes`` (the newest one's
     layers not counted: one map's worth, 137 MB at 1024 px). Maps under ``min_pixels`` (padded)
     are made whole and not kept: there a whole pass is the quicker (bench/edits.py's
-    strokes, alternated: 6-8 ms quicker at 128 and 192 px, 3-6 at 256, 13 slower at 320).
+    strokes, alternated: 6-8 ms quicker at 128 and 192 px, 1-6 at 256, 13 slower at 320).
     ``layerwise=False``: every edit takes the one-crop path (for comparing them)."""
 
     def __init__(self, runtime: "SpatialRuntime", size: int = 4, max_share: float = 0.4,
