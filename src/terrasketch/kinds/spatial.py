@@ -827,14 +827,14 @@ class _Made:
     h: torch.Tensor
     idx: np.ndarray                 # the decoded bands
     base: np.ndarray | None         # contour interpolation of them, before the strokes are carved
-    bounds: ContourBase | None = None  # what it was made of (its distance transforms)
+    contour: ContourBase | None = None  # what it was made of (its distance transforms)
     dist: tuple | None = None       # the decoded strokes' (GuideRule.distances: the carving's, the lock's)
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
     acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
 
     @property
     def nbytes(self) -> int:
-        arrays = [self.idx, self.base, self.recon, *(self.bounds.arrays if self.bounds is not None else ())]
+        arrays = [self.idx, self.base, self.recon, *(self.contour.arrays if self.contour is not None else ())]
         for kinds in self.dist or ():
             for mask, d, raw in (kinds or {}).values():
                 arrays += [mask, d, raw]
@@ -940,19 +940,19 @@ class EditCache:
         bands = idx[0].cpu().numpy()
         strokes = (soft[0, rt.bands:] > 0.5).cpu().numpy()
         if prev is None or prev.base is None or bands_moved:
-            bounds = rule.contour(bands, rt.bands, prev.bounds if prev is not None else None)
+            contour = rule.contour(bands, rt.bands, prev.contour if prev is not None else None)
             # distances past rule.distance_cap are not needed: capped there, a stroke's edit
             # redoes them around the stroke only
             dist = rule.distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
                                   cap=rule.distance_cap)
-            guide, base, _, _ = rule.surface(bands, strokes[0], strokes[1], rt.bands, bounds, dist)
+            guide, base, _, _ = rule.surface(bands, strokes[0], strokes[1], rt.bands, contour, dist)
             guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
             changed = None if prev is None else (guide != prev.guide).any(1)[0]
-            return guide, base, bounds, dist, changed
+            return guide, base, contour, dist, changed
         guide, dist = prev.guide, prev.dist
         changed = torch.zeros(bands.shape, dtype=torch.bool, device=soft.device)
         if stroke_box is None:
-            return guide, prev.base, prev.bounds, dist, changed
+            return guide, prev.base, prev.contour, dist, changed
         # a pixel farther than rule.stroke_reach from every change keeps its guide
         cr, cc, kr, kc = self._crop(stroke_box, rule.stroke_reach, bands.shape)
         if rule.ground_reach:
@@ -961,7 +961,7 @@ class EditCache:
             dist = rule.distances(strokes[0], strokes[1], prev.dist, cap=rule.distance_cap)
             sub, lock = ({k: (m[kr, kc], None if d is None else d[kr, kc], None) for k, (m, d, _) in kinds.items()}
                          if kinds is not None else None for kinds in dist)
-            edge = prev.bounds.edge
+            edge = prev.contour.edge
             t = rule.grounded(prev.base[kr, kc], None if edge is None else edge[kr, kc], sub)
             keep = rule.carved(t, strokes[0][kr, kc], strokes[1][kr, kc], sub, lock)
         else:
@@ -973,14 +973,14 @@ class EditCache:
         keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
         guide[0, :, kr, kc] = keep
-        return guide, prev.base, prev.bounds, dist, changed
+        return guide, prev.base, prev.contour, dist, changed
 
     def _whole(self, x: torch.Tensor) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = rt.vae.decode_map(mu)
         idx = band_argmax(soft, rt.bands)
-        guide, base, bounds, dist, _ = self._guide(soft, idx)
+        guide, base, contour, dist, _ = self._guide(soft, idx)
         band = idx[:, None].to(soft.dtype)
         acts = None
         if self.layers is not None:
@@ -989,7 +989,7 @@ class EditCache:
         else:
             h = rt.generator(soft, guide, self._zero_v(soft), band)
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, bounds, dist, self._recon(soft, idx), acts)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist, self._recon(soft, idx), acts)
 
     def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
         """The decoded map of a soft map (and its argmax bands), ``H x W x 3`` uint8."""
@@ -1028,7 +1028,7 @@ class EditCache:
         lc = slice(-(-kc.start // f), kc.stop // f)
         mu[..., lr, lc] = mu_c[..., lr.start - cr.start // f:lr.stop - cr.start // f,
                                lc.start - cc.start // f:lc.stop - cc.start // f]
-        guide, base, bounds, dist, moved_guide = self._guide(soft, idx, prev, bands_moved, stroke_box)
+        guide, base, contour, dist, moved_guide = self._guide(soft, idx, prev, bands_moved, stroke_box)
         if guide is not None:
             changed |= moved_guide
         box2 = self._box(changed)
@@ -1046,7 +1046,7 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, prev.idx, base, bounds, dist, prev.recon, prev.acts)
+        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:

@@ -237,7 +237,6 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
 
-
 #: A map longer than this (px) on a side has its contour fraction made on a grid of every
 #: other pixel (:class:`ContourBase`): the transforms grow with the map, and a band's edge
 #: placed to within a pixel of a 1024 px map is an eighth of a pixel of the 128 px patches the
@@ -309,14 +308,13 @@ class ContourBase:
         b = fill_unset(np.asarray(bands))
         self.step, self.shape = step, b.shape
         grid = np.array(b) if step == 1 else _subsample(b, step)   # a copy: the caller's bands may change
-        if (reuse is not None and reuse.step == step and reuse.shape == b.shape
-                and np.array_equal(grid, reuse.bands)):
+        like = reuse is not None and reuse.step == step and reuse.shape == b.shape
+        if like and np.array_equal(grid, reuse.bands):
             self.bands, self.bounds, self._f, self.surface, self.edge = (
                 reuse.bands, reuse.bounds, reuse._f, reuse.surface, reuse.edge)
             return
         self.bands = grid
-        keep = reuse is not None and reuse.step == step and reuse.bands.shape == grid.shape
-        self.bounds = band_boundaries(grid, *((reuse.bounds, reuse.bands) if keep else ()))
+        self.bounds = band_boundaries(grid, *((reuse.bounds, reuse.bands) if like else ()))
         f = contour_fraction(grid, k, self.bounds, far_end)
         edge = band_edge_distance(self.bounds)
         if step == 1:
@@ -339,6 +337,7 @@ class ContourBase:
     def arrays(self) -> list[np.ndarray]:
         """The arrays it holds (for a memory count)."""
         return [a for a in (self.bands, self._f, self.surface, self.edge, *self.bounds.values()) if a is not None]
+
 
 #: How far a stroke pulls the fraction: to DEPTH times itself (valleys) at the stroke. The
 #: classical ``contour_strokes`` surface and generators from before their ``carve_depth``
