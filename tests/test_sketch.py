@@ -156,3 +156,24 @@ def test_invalid_pixels_are_black(srtm_path):
     dem = centre_square(read_dem(srtm_path))
     m = extract_map(dem)
     assert (m[~dem.valid] == 0).all() and (m[dem.valid, BAND] > 0).all()
+
+
+@pytest.mark.parametrize("bands", [2, 4])
+def test_a_map_at_its_own_size_has_every_green_snapped_to_its_bands_level(bands):
+    """``resize_map`` (what the model reads a map through) snaps each green value to the level
+    of the band ``decode_bands`` gives it, 0 where that is unset, and draws the strokes 255 on
+    0; a float map's out-of-range greens belong to the nearest end."""
+    from terrasketch.sketch.drawing import resize_map
+    g = np.tile(np.arange(256, dtype=np.uint8), (6, 1))
+    topo = np.zeros((6, 256, 3), np.uint8)
+    topo[..., BAND] = g
+    topo[3, 10:200, RIDGE] = 255
+    out = resize_map(topo, (6, 256), bands, stroke_width=1)
+    idx = decode_bands(g, bands)
+    assert np.array_equal(out[..., BAND], np.where(idx >= 0, band_levels(bands)[np.maximum(idx, 0)], 0))
+    assert set(np.unique(out[..., RIDGE]).tolist()) == {0, 255} and (out[3, 12:198, RIDGE] == 255).all()
+    assert not out[..., VALLEY].any()
+    wide = topo.astype(np.float32)
+    wide[0, :3, BAND] = [-40.0, 300.0, 1e4]
+    snapped = resize_map(wide, (6, 256), bands, stroke_width=1)[0, :3, BAND]
+    assert snapped.tolist() == [0, band_levels(bands)[-1], band_levels(bands)[-1]]

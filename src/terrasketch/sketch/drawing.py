@@ -16,6 +16,7 @@ Resizing keeps the map's meaning rather than its pixels:
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import math
@@ -198,9 +199,10 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
     oh, ow = (size, size) if isinstance(size, int) else size
     out = np.zeros((oh, ow, 3), np.uint8)
     g = topo[..., BAND] if (oh, ow) == (h, w) else np.clip(np.round(resize_cells(topo[..., BAND], oh, ow)), 0, 255)
-    idx = decode_bands(g.astype(np.uint8), bands)
-    levels = band_levels(bands)
-    out[..., BAND] = np.where(idx >= 0, levels[np.maximum(idx, 0)], 0)
+    g = np.asarray(g)
+    if g.dtype != np.uint8:   # out-of-range values belong to the nearest end (decode_bands)
+        g = np.clip(g, 0, 255).astype(np.uint8)
+    out[..., BAND] = _snapped_levels(bands)[g]
     width = stroke_width or max(1, round(params.stroke_fraction * math.sqrt(oh * ow)))
     for ch in (RIDGE, VALLEY):
         stroke = topo[..., ch] >= 128
@@ -208,7 +210,17 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
             continue
         if (h, w) != (oh, ow):
             stroke = resize_cells(stroke, oh, ow) > 0.0
-        out[..., ch] = np.where(_thin(stroke, width), 255, 0)
+        np.multiply(_thin(stroke, width), np.uint8(255), out=out[..., ch])
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def _snapped_levels(bands: int) -> np.ndarray:
+    """Each green value 0..255 snapped to its band's level (``decode_bands``; 0 where unset),
+    as a table: one look-up per pixel."""
+    idx = decode_bands(np.arange(256, dtype=np.uint8), bands)
+    out = np.where(idx >= 0, band_levels(bands)[np.maximum(idx, 0)], 0).astype(np.uint8)
+    out.flags.writeable = False
     return out
 
 
