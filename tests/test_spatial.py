@@ -260,3 +260,27 @@ def test_the_in_band_term_sees_how_a_band_is_filled_not_where():
     assert 0.15 < float(loss.detach()) < 0.3
     loss.backward()
     assert middle.grad.abs().sum() > 0
+
+
+def test_band_space_to_unit_spans_0_to_1_and_keeps_every_pixel_in_its_band():
+    """Heights placed in bands to a terrain spanning exactly 0..1: the bands present fill the
+    range, inner bands are only shifted and scaled, the lowest and highest stretched to the
+    ends, the order of heights kept; a flat terrain is 0, one band is min-max normalised."""
+    from terrasketch.kinds.spatial import band_space_to_unit
+    rng = np.random.default_rng(4)
+    for k, lo_b, hi_b in ((4, 0, 3), (4, 1, 2), (6, 1, 4), (2, 0, 1)):
+        b = rng.integers(lo_b, hi_b + 1, (30, 30)).astype(np.int8)
+        b[0, 0], b[0, 1] = lo_b, hi_b
+        h = ((b + 0.1 + 0.8 * rng.random(b.shape)) / k).astype(np.float32)
+        out = band_space_to_unit(h, b, k)
+        n = hi_b - lo_b + 1
+        assert out.dtype == np.float32 and out.min() == 0.0 and out.max() == 1.0
+        pos = b - lo_b
+        assert ((out >= pos / n - 1e-6) & (out <= (pos + 1) / n + 1e-6)).all()      # in its band
+        inner = (b > lo_b) & (b < hi_b)
+        np.testing.assert_allclose(out[inner], ((h[inner] - lo_b / k) * k / n), atol=1e-6)
+        order = np.argsort(h.ravel(), kind="stable")
+        assert (np.diff(out.ravel()[order]) >= 0).all()                              # monotone
+    assert (band_space_to_unit(np.full((5, 5), 0.3, np.float32), np.ones((5, 5), np.int8), 4) == 0).all()
+    one = np.array([[0.30, 0.40], [0.45, 0.35]], np.float32)
+    np.testing.assert_allclose(band_space_to_unit(one, np.ones((2, 2), np.int8), 4), (one - 0.30) / 0.15, atol=1e-6)
