@@ -198,8 +198,7 @@ def resize_map(topo: np.ndarray, size: int | tuple[int, int], bands: int = DEFAU
     h, w = topo.shape[:2]
     oh, ow = (size, size) if isinstance(size, int) else size
     out = np.zeros((oh, ow, 3), np.uint8)
-    g = topo[..., BAND] if (oh, ow) == (h, w) else np.clip(np.round(resize_cells(topo[..., BAND], oh, ow)), 0, 255)
-    g = np.asarray(g)
+    g = np.asarray(topo[..., BAND] if (oh, ow) == (h, w) else np.round(resize_cells(topo[..., BAND], oh, ow)))
     if g.dtype != np.uint8:   # out-of-range values belong to the nearest end (decode_bands)
         g = np.clip(g, 0, 255).astype(np.uint8)
     out[..., BAND] = _snapped_levels(bands)[g]
