@@ -383,8 +383,6 @@ def test_edits_give_the_whole_terrain_with_the_detail_switched(shipped_pipeline,
     _edits_give_the_whole_terrain(pipe)
 
 
-
-
 def test_small_maps_are_made_whole_and_not_kept_by_the_edit_cache(shipped_pipeline):
     """Under the cache's ``min_pixels`` a whole pass is the quicker: such a map is made whole,
     its terrain the plain path's bit for bit, and nothing is kept; a larger one is kept."""
@@ -400,6 +398,7 @@ def test_small_maps_are_made_whole_and_not_kept_by_the_edit_cache(shipped_pipeli
     shipped_pipeline.generate(resize_map(small, 320), edits=cache)     # 352 px padded: kept
     assert len(cache.made) == 1 and cache.whole == 1
 
+
 def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
     """The same with the guide's contour interpolation made on every other pixel, as it is for
     maps over ``COARSE_SIDE`` px (here from 160 px, so that the test's 256 and 384 px maps take
@@ -411,6 +410,7 @@ def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
     pipe = TerrainPipeline.from_pretrained()
     pipe.runtime.guide = dataclasses.replace(pipe.runtime.guide, coarse_side=160)
     _edits_give_the_whole_terrain(pipe)
+
 
 def _edits_give_the_whole_terrain(shipped_pipeline):
     from terrasketch.app.context import Samples

@@ -692,7 +692,11 @@ class SpatialRuntime(Runtime):
 
     @torch.inference_mode()
     def encode(self, maps):
-        x = self._padded(maps)
+        return self.encode_padded(self._padded(maps))
+
+    @torch.inference_mode()
+    def encode_padded(self, x: torch.Tensor):
+        """:meth:`encode` of maps already padded (:meth:`_padded`)."""
         mu, logvar = self.vae.encode(self.vae.features(*split_map(x, self.bands)))
         zeros = torch.zeros(mu.shape[0], self.v_packed, *mu.shape[-2:], dtype=mu.dtype, device=mu.device)
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
@@ -1062,7 +1066,7 @@ class EditCache:
         map are copies: the cache edits its own in place."""
         x = self.rt._padded([prepared])
         if x.shape[-2] * x.shape[-1] < self.min_pixels:
-            z = self.rt.encode([prepared])[0]
+            z = self.rt.encode_padded(x)[0]
             h, recon = self.rt.decode(z)
             return h, recon, z
         best, box = None, None
