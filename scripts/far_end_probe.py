@@ -2,15 +2,16 @@
 of ``contour.contour_fraction`` scored as contour interpolation, and a model's terrain under
 each.
 
-    python scripts/far_end_probe.py [--model DIR] [--splits train val test] [--picture docs/img/far_end.png]
+    python scripts/far_end_probe.py [--model DIR] [--splits train val test] [--picture docs/img/far_end.png [--zoom]]
 
 * For each split of the default dataset: the RMSE (0..255, mean over patches, each surface
   min-max normalised as the evaluation does) of contour interpolation with each pixel's
   top or bottom band reaching its edge at its own region's far end (``"region"``) or at the
   band's farthest pixel in the whole map (``"map"``).
 * ``--picture``: validation maps, their real terrain and the model's terrain with its
-  guide built by each rule at inference (the model's own rule is marked), and a drawn peak
-  with small islands of every band, hillshaded.
+  guide built by each rule at inference, and by ``"region"`` with small regions reaching
+  part-way (``far_reach``; the model's own rule is marked), and a drawn peak with small
+  islands of every band, hillshaded; ``--zoom``: the top-left quarter of each, 4x.
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ from terrasketch.train.loop import resolve_dataset
 
 #: validation patches shown in the picture
 SHOWN = (3, 50, 120, 200)
+#: the ``far_reach`` the picture shows beside the two rules (docs/results.md, twenty-third session)
+FAR_REACH = 2.0
 
 
 def contour_rmse(store: DatasetStore, split: str, far_end: str) -> float:
@@ -56,17 +59,21 @@ def drawn_peak(n: int = 128) -> np.ndarray:
     return encode_map(b, none, none)
 
 
-def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path) -> None:
+def picture(pipe: TerrainPipeline, store: DatasetStore, path: Path, zoom: bool = False) -> None:
     own_rule = pipe.runtime.guide
     cells, labels = [], []
     maps = [store.pair(store.records("val")[i]) for i in SHOWN] + [(drawn_peak(), None)]
     names = [f"val {i}" for i in SHOWN] + ["drawn peak"]
-    rules = {f'"{rule}"': replace(own_rule, far_end=rule) for rule in FAR_ENDS}
+    rules = {f'"{rule}"': replace(own_rule, far_end=rule, far_reach=0.0) for rule in FAR_ENDS}
+    rules[f'"region", far_reach {FAR_REACH:g}'] = replace(own_rule, far_end="region", far_reach=FAR_REACH)
     for (topo, elev), name in zip(maps, names):
         shaded, under = shaded_under(pipe, topo, rules)
         cells += [topo, hillshade(minmax01(elev)) if elev is not None else np.zeros_like(topo), *shaded]
         labels += [name, "real" if elev is not None else "", *under]
-    save_png(path, grid(cells, 2 + len(FAR_ENDS), labels))
+    if zoom:    # the top-left quarter of each, 4x: the islands' spikes and pits
+        q = cells[0].shape[0] // 2
+        cells = [np.kron(c[:q, :q], np.ones((4, 4) + (1,) * (c.ndim - 2), c.dtype)) for c in cells]
+    save_png(path, grid(cells, 2 + len(rules), labels))
     print(f"wrote {path}")
 
 
@@ -75,6 +82,7 @@ def main() -> None:
     ap.add_argument("--model", default=None, help="model folder (default: the shipped model)")
     ap.add_argument("--splits", nargs="*", default=["train", "val", "test"])
     ap.add_argument("--picture", type=Path, default=None)
+    ap.add_argument("--zoom", action="store_true", help="the picture shows each map's top-left quarter, 4x")
     a = ap.parse_args()
     pipe = TerrainPipeline.from_pretrained(a.model)
     store = DatasetStore(resolve_dataset("default", pipe.size))
@@ -82,7 +90,7 @@ def main() -> None:
         scores = "   ".join(f'"{rule}" {contour_rmse(store, split, rule):.2f}' for rule in FAR_ENDS)
         print(f"contour interpolation, {split} ({len(store.records(split))} patches): RMSE {scores}")
     if a.picture is not None:
-        picture(pipe, store, a.picture)
+        picture(pipe, store, a.picture, a.zoom)
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
-                                 [--generator-from FOLDER] [--far-end map|region] [--ground-reach PX]
+                                 [--generator-from FOLDER] [--far-end map|region] [--far-reach PX] [--ground-reach PX]
                                  [--carve-smooth SIGMA] [--carve-depth D] [--ridge-carve-depth D]
                                  [--lock-smooth SIGMA] [--lock-hold PX] [--detail A] [--detail-slope S]
 
@@ -9,7 +9,8 @@
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
 that was kept; the card says where each part came from. ``--far-end`` sets the rule by which
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
-when it is not the one the generator was trained with, and ``--ground-reach`` how far from the
+when it is not the one the generator was trained with, ``--far-reach`` the least distance over
+which a region of those bands does, and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
 0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and
 of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke
@@ -71,6 +72,9 @@ def main() -> None:
                     help="a model folder whose stage 2 (generator/, gan_log.csv) is shipped with this run's stage 1")
     ap.add_argument("--far-end", choices=FAR_ENDS,
                     help="the guide's far-end rule at inference, when not the one stage 2 was trained with")
+    ap.add_argument("--far-reach", type=float, metavar="PX",
+                    help="under the region rule, the least distance (px per 128 px of the map's side) over which a "
+                         "region of the top or bottom band reaches its edge at inference (0: every region all the way)")
     ap.add_argument("--ground-reach", type=float, metavar="PX",
                     help="the guide's ground reach at inference (px; 0: off), when not the one stage 2 was trained with")
     ap.add_argument("--carve-smooth", type=float, metavar="SIGMA",
@@ -118,7 +122,8 @@ def main() -> None:
         shutil.copytree(other / last_part, dest / last_part)
         (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
-    asked = {"far_end": (a.far_end, "region", "--far-end"), "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
+    asked = {"far_end": (a.far_end, "region", "--far-end"), "far_reach": (a.far_reach, 0.0, "--far-reach"),
+             "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
              "carve_depth": (a.carve_depth, CARVE_DEPTH, "--carve-depth"),
              "ridge_carve_depth": (a.ridge_carve_depth, None, "--ridge-carve-depth"),

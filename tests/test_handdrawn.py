@@ -88,6 +88,46 @@ def test_the_top_and_bottom_bands_reach_their_edge_at_the_far_end(real, far_end)
         contour_fraction(plain, 4, far_end="nowhere")
 
 
+def test_a_far_reach_stops_only_the_small_regions_of_the_top_and_bottom_bands_short(real):
+    # each region reaches its edge over its own far end or far_reach px per 128 px of the
+    # map's side, whichever is longer: wide regions as under "region", islands part-way
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    f0, f = contour_fraction(b, 4), contour_fraction(b, 4, far_reach=3.0)
+    least = 3.0 * b.shape[0] / 128      # a square map
+    for band, other in ((3, b < 3), (0, b > 0)):
+        region = b == band
+        d = distance_to(other)
+        labels, n = ndimage.label(region)
+        far = np.maximum(ndimage.maximum(d, labels, np.arange(n + 1)), least)
+        t = d[region] / far[labels[region]]
+        np.testing.assert_allclose(f[region], t if band == 3 else 1 - t, atol=1e-6)
+        wide = region & (far[labels] > least)
+        assert wide.any() and (region & ~wide).any()
+        np.testing.assert_array_equal(f[wide], f0[wide])
+    middle = (b == 1) | (b == 2)
+    np.testing.assert_array_equal(f[middle], f0[middle])
+    # a wide hill, a 3 px island of the top band and a 3 px pit of the bottom band, drawn at
+    # 128 px and four times larger: the island and the pit stop part-way into their band, at
+    # nearly the same place (the pixels' centres are half a pixel further in at 128 px)
+    plain = np.ones((128, 128), np.int8)
+    plain[10:60, 10:60] = 2
+    plain[100:103, 100:103] = 2
+    plain[100:103, 20:23] = 0
+    plain[:, 120:] = 0
+    big = np.kron(plain, np.ones((4, 4), np.int8))
+    for m, scale in ((plain, 1), (big, 4)):
+        f = contour_fraction(m, 4, far_reach=3.0)
+        assert f[10 * scale:60 * scale, 10 * scale:60 * scale].max() == pytest.approx(1.0)
+        assert f[:, 120 * scale:].min() == pytest.approx(0.0)
+        island = f[100 * scale:103 * scale, 100 * scale:103 * scale].max()
+        pit = f[100 * scale:103 * scale, 20 * scale:23 * scale].min()
+        assert 0.45 <= island <= 0.7 and 0.3 <= pit <= 0.55, (scale, island, pit)
+    assert contour_fraction(plain, 4)[101, 101] == pytest.approx(1.0)   # 0: all the way, as "region"
+    with pytest.raises(ValueError, match="far_reach"):
+        contour_fraction(plain, 4, far_reach=-1.0)
+
+
 def test_distance_transforms_are_reused_only_where_their_masks_are_unchanged(real):
     topo, _ = real
     b = decode_bands(topo[..., BAND])

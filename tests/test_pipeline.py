@@ -363,6 +363,33 @@ def test_edits_give_the_whole_terrain_with_the_other_far_end_too(shipped_pipelin
     _edits_give_the_whole_terrain(pipe)
 
 
+def test_a_far_reach_makes_a_small_island_of_the_top_band_a_low_bump(shipped_pipeline, tmp_path):
+    """The guide's ``far_reach`` (not shipped; docs/results.md): a 2 x 2 px island of the top
+    band in the ring below it is the highest point of the whole terrain when every region
+    reaches its band's top (the one-pixel spikes of real maps); with ``far_reach`` 2 it rises
+    under 0.6 as far, and the wide summit is the highest point."""
+    from terrasketch.sketch.encoding import encode_map
+    assert shipped_pipeline.runtime.guide.far_reach == 0
+    n = 128
+    yy, xx = np.mgrid[:n, :n]
+    b = np.zeros((n, n), np.int8)
+    for k, radius in ((1, 60), (2, 40), (3, 16)):
+        b[np.hypot(xx - 64, yy - 64) < radius] = k
+    b[90:92, 64:66] = 3
+    none = np.zeros((n, n), bool)
+    m = encode_map(b, none, none)
+    ring = (np.hypot(xx - 64.5, yy - 90.5) >= 3) & (np.hypot(xx - 64.5, yy - 90.5) <= 5)
+
+    def rise(h):
+        return h[90:92, 64:66].max() - h[ring].mean()
+    h0 = shipped_pipeline.generate(m).height
+    h = _shipped_with(tmp_path, far_reach=2.0).generate(m).height
+    assert 0 < rise(h) < 0.6 * rise(h0)
+    summit = np.hypot(xx - 64, yy - 64) < 16
+    assert h0[90:92, 64:66].max() >= h0[summit].max()
+    assert h[summit].max() == h.max() > h[90:92, 64:66].max()
+
+
 def test_edits_give_the_whole_terrain_with_the_strokes_ground_switched(shipped_pipeline, tmp_path):
     """The same with the ground between the strokes switched from the shipped setting
     (``ground_reach``): with it, a stroke moves the guide as far as the ground's cap, and a

@@ -74,7 +74,9 @@ def test_resume_after_kill_9_ends_with_the_same_weights(tiny_dataset, tmp_path):
     path = tmp_path / "cfg.json"
     path.write_text(json.dumps(cfg.to_dict()))
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    subprocess.run(_train_cmd(path, tmp_path / "straight"), check=True, env=env, capture_output=True)
+    # the uninterrupted run goes on beside the one that is killed (one thread each)
+    straight = subprocess.Popen(_train_cmd(path, tmp_path / "straight"), env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
 
     proc = subprocess.Popen(_train_cmd(path, tmp_path / "killed"), env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -96,6 +98,8 @@ def test_resume_after_kill_9_ends_with_the_same_weights(tiny_dataset, tmp_path):
     r = subprocess.run(_train_cmd(path, tmp_path / "killed", "--resume"), env=env, capture_output=True,
                        text=True)
     assert r.returncode == 0, r.stderr
+    _, err = straight.communicate(timeout=120)
+    assert straight.returncode == 0, err
     a, b = _weights(tmp_path / "straight"), _weights(tmp_path / "killed")
     for part in a:
         assert a[part].keys() == b[part].keys()

@@ -185,7 +185,8 @@ def carve_sigma(carve_width: float, image_size: int) -> float:
 class GuideRule:
     """How the generator's guide is made from a decoded map, one rule for training, inference
     and live edits: contour interpolation (its top and bottom bands reaching their edge at
-    ``far_end``), blended towards the ground the strokes shape where no band edge is within
+    ``far_end``, each region over at least ``far_reach`` px per 128 px of the map's side),
+    blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth`` (the ridges
     to ``ridge_depth`` when it is set), their distances smoothed by ``smooth``; the lock
@@ -202,13 +203,14 @@ class GuideRule:
     depth: float = CARVE_DEPTH
     ridge_depth: float | None = None
     coarse_side: int = COARSE_SIDE
+    far_reach: float = 0.0
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
                    config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold,
-                   config.carve_depth, config.ridge_carve_depth)
+                   config.carve_depth, config.ridge_carve_depth, far_reach=config.far_reach)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
@@ -252,7 +254,8 @@ class GuideRule:
     def contour(self, bands: np.ndarray, k: int, reuse: ContourBase | None = None) -> ContourBase:
         """The contour interpolation of a band map by this rule (``reuse``: one made before,
         of bands that differ from these in places: what did not move is kept)."""
-        return ContourBase(bands, k, self.far_end, coarse_step(bands.shape, self.coarse_side), reuse)
+        return ContourBase(bands, k, self.far_end, coarse_step(bands.shape, self.coarse_side), reuse,
+                           self.far_reach)
 
     def surface(self, bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
                 contour: ContourBase | None = None, distances: tuple | None = None):

@@ -102,6 +102,11 @@ class BandGeneratorConfig:
     #: (``contour.contour_fraction``): "map" (the band's farthest pixel in the whole map) or
     #: "region" (each connected region's own; every folder before the option)
     far_end: str = "region"
+    #: under "region", the least distance (px per 128 px of the map's side) over which a region
+    #: of those bands reaches its edge, so that an island a few pixels wide rises or falls only
+    #: part of its band (``contour.contour_fraction``; 0: every region all the way, as every
+    #: folder before the option)
+    far_reach: float = 0.0
     #: how far (px) from the nearest band edge the ground between the strokes takes over from
     #: contour interpolation in that surface (``contour.ground_fraction``; 0: not at all, as
     #: every folder before the option), and the cap (px) of the stroke distances it reads
@@ -134,6 +139,7 @@ class BandGeneratorConfig:
         require(self.ground_cap > 0, f"ground_cap must be > 0, not {self.ground_cap}")
         require(self.detail >= 0, f"detail must be >= 0, not {self.detail}")
         require(self.detail_slope > 0, f"detail_slope must be > 0, not {self.detail_slope}")
+        require(self.far_reach >= 0, f"far_reach must be >= 0, not {self.far_reach}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,

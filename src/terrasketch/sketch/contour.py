@@ -12,6 +12,8 @@
   real terrain a small island of the top band barely crosses into it: as contour
   interpolation, ``"map"`` scores RMSE 15.67 / 15.46 / 15.20 against 16.32 / 16.14 / 15.77
   for ``"region"`` on the default dataset's train / val / test splits (``docs/results.md``).
+  ``far_reach`` keeps ``"region"`` for every region but the small ones: a region whose
+  farthest pixel is nearer its edge than that reaches only part of the band.
   A map of one band gets 0.5 everywhere.
 * :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
   interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
@@ -92,10 +94,17 @@ def distance_to(mask: np.ndarray) -> np.ndarray:
 FAR_ENDS = ("map", "region")
 
 
-def _set_far_end(out: np.ndarray, d: np.ndarray, region: np.ndarray, far_end: str) -> None:
+#: :func:`contour_fraction`'s ``far_reach`` is in pixels per this many pixels of the map's side
+#: (the side of the patches the models learnt from)
+REACH_SIDE = 128
+
+
+def _set_far_end(out: np.ndarray, d: np.ndarray, region: np.ndarray, far_end: str,
+                 least: float = 0.0) -> None:
     """Set ``out`` at each pixel of ``region`` to the distance still to go to the largest
-    ``d`` of the whole region (``"map"``) or of its connected component (``"region"``): the
-    far end. Computed at the region's pixels only (a band is a part of the map)."""
+    ``d`` of the whole region (``"map"``) or of its connected component (``"region"``; a
+    component whose largest ``d`` is under ``least`` goes on to ``least``): the far end.
+    Computed at the region's pixels only (a band is a part of the map)."""
     at = np.flatnonzero(region)
     vals = d.ravel()[at]
     if far_end == "map":
@@ -103,7 +112,7 @@ def _set_far_end(out: np.ndarray, d: np.ndarray, region: np.ndarray, far_end: st
         return
     labels, n = ndimage.label(region)
     lab = labels.ravel()[at]
-    top = np.zeros(n + 1, np.float64)              # each component's largest d
+    top = np.full(n + 1, least, np.float64)        # each component's largest d, at least ``least``
     np.maximum.at(top, lab, vals)
     out.ravel()[at] = np.maximum(top[lab] - vals, 0.0)
 
@@ -207,16 +216,22 @@ def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
 
 
 def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
-                     far_end: str = "region") -> np.ndarray:
+                     far_end: str = "region", far_reach: float = 0.0) -> np.ndarray:
     """Each pixel's position 0..1 inside its band (see the module docstring), float32.
 
     One distance transform per boundary between present bands gives both sides' distances:
     band ``c``'s distance to the bands below it, and the band below's distance up to it.
     ``boundaries``: :func:`band_boundaries` of these bands, when already made. ``far_end``:
     where the top and bottom bands reach their edge, ``"map"`` or ``"region"`` (module
-    docstring)."""
+    docstring). ``far_reach`` (``"region"`` only): the least distance, in pixels per
+    :data:`REACH_SIDE` px of the map's side, over which a region of the top or bottom band
+    reaches its edge: a smaller region (an island a few pixels wide) rises or falls only part
+    of its band, as such an island of real terrain barely crosses its contour; 0: every
+    region reaches its edge."""
     if far_end not in FAR_ENDS:
         raise ValueError(f"far_end must be one of {FAR_ENDS}, not {far_end!r}")
+    if not far_reach >= 0:
+        raise ValueError(f"far_reach must be >= 0, not {far_reach}")
     b = fill_unset(np.asarray(bands))
     present = _present(b)
     out = np.full(b.shape, 0.5, np.float32)
@@ -231,8 +246,9 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
         d = boundaries[c]
         np.copyto(lo, d, where=inside[i + 1])
         np.copyto(hi, d, where=inside[i])
-    _set_far_end(lo, hi, inside[0], far_end)    # no lower band: down to the far end
-    _set_far_end(hi, lo, inside[-1], far_end)   # no higher band: up to the far end
+    least = far_reach * math.sqrt(b.size) / REACH_SIDE
+    _set_far_end(lo, hi, inside[0], far_end, least)    # no lower band: down to the far end
+    _set_far_end(hi, lo, inside[-1], far_end, least)   # no higher band: up to the far end
     tot = lo + hi
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
@@ -304,7 +320,7 @@ class ContourBase:
     stays inside its band wherever the coarse grid put the band's edge."""
 
     def __init__(self, bands: np.ndarray, k: int, far_end: str = "region", step: int = 1,
-                 reuse: "ContourBase | None" = None):
+                 reuse: "ContourBase | None" = None, far_reach: float = 0.0):
         b = fill_unset(np.asarray(bands))
         self.step, self.shape = step, b.shape
         grid = np.array(b) if step == 1 else _subsample(b, step)   # a copy: the caller's bands may change
@@ -315,7 +331,7 @@ class ContourBase:
             return
         self.bands = grid
         self.bounds = band_boundaries(grid, *((reuse.bounds, reuse.bands) if like else ()))
-        f = contour_fraction(grid, k, self.bounds, far_end)
+        f = contour_fraction(grid, k, self.bounds, far_end, far_reach)
         edge = band_edge_distance(self.bounds)
         if step == 1:
             self._f, self.surface, self.edge = f, None, edge
