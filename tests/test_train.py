@@ -113,12 +113,16 @@ def test_ddp_with_two_gloo_processes_matches_one_process(tiny_dataset, tmp_path)
     path = tmp_path / "cfg.json"
     path.write_text(json.dumps(cfg.to_dict()))
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    subprocess.run(_train_cmd(path, tmp_path / "one"), check=True, env=env, capture_output=True)
+    # the one-process run goes on beside the two (one thread each)
+    one = subprocess.Popen(_train_cmd(path, tmp_path / "one"), env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     torchrun = [sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2",
                 "--master_port", "29517", "-m", "terrasketch", "train", str(path),
                 "-o", str(tmp_path / "two"), "--quiet"]
     r = subprocess.run(torchrun, env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
+    _, err = one.communicate(timeout=300)
+    assert one.returncode == 0, err
     for log, keys in (("vae_log.csv", ("total", "val_total")), ("gan_log.csv", ("g_l1", "d_loss"))):
         one = list(csv.DictReader(open(tmp_path / "one" / log)))
         two = list(csv.DictReader(open(tmp_path / "two" / log)))
@@ -201,6 +205,9 @@ def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
 
 def test_stage1_from_a_model_folder_retrains_only_stage2_exactly(tiny_spatial, tiny_dataset, tmp_path):
     src, _ = tiny_spatial
+    # a stage 1 of another architecture (checked below), asked beside the run
+    wrong = subprocess.Popen(_train_cmd("spatial-128", tmp_path / "wrong", "--stage1-from", src / "model"),
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     r = subprocess.run(_train_cmd("tiny-spatial", tmp_path / "again", "--dataset", tiny_dataset,
                                   "--stage1-from", src / "model"), capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
@@ -210,7 +217,6 @@ def test_stage1_from_a_model_folder_retrains_only_stage2_exactly(tiny_spatial, t
         assert all(torch.equal(new["models"][net][k], old["models"][net][k]) for k in old["models"][net])
     assert (tmp_path / "again" / "vae_log.csv").exists()
     # a stage 1 of another architecture: one line, nothing written
-    r = subprocess.run(_train_cmd("spatial-128", tmp_path / "wrong", "--stage1-from", src / "model"),
-                       capture_output=True, text=True)
-    assert r.returncode == 2 and "does not match" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    _, err = wrong.communicate(timeout=120)
+    assert wrong.returncode == 2 and "does not match" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "wrong" / "checkpoint.pt").exists()
