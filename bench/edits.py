@@ -1,7 +1,7 @@
 """Live edits without the browser: the app's edit cache on strokes like the browser bench's.
 
     python bench/edits.py [--sizes 1024 2048] [--strokes 12] [--rounds 1] [--model FOLDER] [--compare]
-                          [--exact-contour]
+                          [--exact-contour] [--system-malloc]
 
 For each size: a real held-out 128 px patch (the app's shipped samples), enlarged to the
 canvas size as the page enlarges it (nearest), made once, then ``--strokes`` edits drawn the
@@ -16,9 +16,18 @@ layer-by-layer one, alternated stroke by stroke, and prints the two paths' large
 difference. ``--exact-contour`` likewise times the guide's contour interpolation made pixel for
 pixel on maps over ``contour.COARSE_SIDE`` px (as before it was made on every other pixel
 there), and prints how far its terrain is from the shipped path's.
+Runs with malloc set as the `terrasketch` command sets it (`terrasketch.heap`); `--system-malloc`
+leaves it as a plain Python process has it.
 """
 
 from __future__ import annotations
+
+import sys
+
+from terrasketch.heap import keep_freed_memory
+
+if "--system-malloc" not in sys.argv:   # as the `terrasketch` command (and so the app) runs, set before
+    keep_freed_memory()                # numpy and torch start threads (terrasketch/heap.py)
 
 import argparse
 import dataclasses
@@ -64,6 +73,8 @@ def main() -> None:
     ap.add_argument("--exact-contour", action="store_true",
                     help="also time the guide's contour interpolation made pixel for pixel at every size, "
                          "alternated stroke by stroke with the shipped path in the same process")
+    ap.add_argument("--system-malloc", action="store_true",
+                    help="leave malloc as it is (the figures of a plain Python process, not the app's)")
     a = ap.parse_args()
     pipe = TerrainPipeline.from_pretrained(a.model)
     patch = np.load(SAMPLES)["maps"][0]

@@ -1,6 +1,6 @@
 """Map -> DEM latency at batch 1 (the interactive path), median of repeated runs.
 
-    python bench/latency.py [--repeats 50]
+    python bench/latency.py [--repeats 50] [--system-malloc]
 
 Rows: the shipped model (``TerrainPipeline.generate`` on a real map from the test fixture:
 the map read as the model reads it, encode, decode, terrain, back to 0..1), where those
@@ -10,9 +10,18 @@ rest is the glue between them, and what a step timed alone keeps in cache), the 
 1024 x 1024 map (one pass for the default model), and the paper-256 architecture
 (full width, 256 px; untrained weights, same compute) for comparison.
 Run on an otherwise idle machine: the figure is only as quiet as the machine.
+Runs with malloc set as the `terrasketch` command sets it (`terrasketch.heap`); `--system-malloc`
+leaves it as a plain Python process has it.
 """
 
 from __future__ import annotations
+
+import sys
+
+from terrasketch.heap import keep_freed_memory
+
+if "--system-malloc" not in sys.argv:   # as the `terrasketch` command (and so the app) runs, set before
+    keep_freed_memory()                # numpy and torch start threads (terrasketch/heap.py)
 
 import argparse
 import statistics
@@ -88,6 +97,8 @@ def big_map(topo, n: int):
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--repeats", type=int, default=50)
+    ap.add_argument("--system-malloc", action="store_true",
+                    help="leave malloc as it is (the figures of a plain Python process, not the app's)")
     a = ap.parse_args()
     print(f"torch {torch.__version__}, {torch.get_num_threads()} threads")
     pipe = TerrainPipeline.from_pretrained()

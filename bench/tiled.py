@@ -1,7 +1,7 @@
 """Terrains larger than the model's patch: time, seams and memory of large-map generation.
 
     python bench/tiled.py [--sizes 1024x1024 2048x2048 1024x2048] [--repeats 3] [--figure PNG]
-                          [--model DIR]
+                          [--model DIR] [--system-malloc]
 
 The shipped model takes a large map in one pass (fully convolutional); a patch model
 (``--model`` the paper's ``src/terrasketch/weights/cpu-128``) tiles it.
@@ -14,9 +14,18 @@ borders over the mean gradient elsewhere: 1.0 = borders look like any other pixe
 baseline is naive tiling (tiles side by side, no overlap or alignment, each tile's own
 0..1 heights), which shows what a seam scores. ``--figure`` saves, for the first size, the
 map beside the hillshades of the tiled terrain and of the naive tiling.
+Runs with malloc set as the `terrasketch` command sets it (`terrasketch.heap`); `--system-malloc`
+leaves it as a plain Python process has it.
 """
 
 from __future__ import annotations
+
+import sys
+
+from terrasketch.heap import keep_freed_memory
+
+if "--system-malloc" not in sys.argv:   # as the `terrasketch` command (and so the app) runs, set before
+    keep_freed_memory()                # numpy and torch start threads (terrasketch/heap.py)
 
 import argparse
 import time
@@ -50,6 +59,8 @@ def main() -> None:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--figure", metavar="PNG", help="save map | tiled | naive for the first size")
     ap.add_argument("--model", help="model folder (default: the shipped model)")
+    ap.add_argument("--system-malloc", action="store_true",
+                    help="leave malloc as it is (the figures of a plain Python process, not the app's)")
     a = ap.parse_args()
     globe = resolve_dem("globe")
     pipe = TerrainPipeline.from_pretrained(a.model)

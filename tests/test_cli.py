@@ -3,6 +3,7 @@ in this process (a new interpreter costs ~3 s of imports per call); ``data`` com
 start worker processes, and one test of the installed entry point run as real subprocesses."""
 
 import argparse
+import os
 import subprocess
 import sys
 
@@ -171,3 +172,41 @@ def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_pa
     _assert_clean_failure(r, tmp_path, "--like or --pixel-size", keep=("m.png", "t.tif", "t.png", "drawn.png",
                                                                       "d.tif", "d.png", "l.tif", "l.png",
                                                                       "p.tif", "p.png"))
+
+
+_FAULTS = """
+import ctypes, resource, sys, threading
+if sys.argv[1] == "cli":
+    from terrasketch.cli import main
+    assert main(["data", "list"]) == 0
+libc = ctypes.CDLL(None)
+libc.malloc.restype, libc.malloc.argtypes = ctypes.c_void_p, [ctypes.c_size_t]
+libc.free.argtypes, libc.memset.argtypes = [ctypes.c_void_p], [ctypes.c_void_p, ctypes.c_int, ctypes.c_size_t]
+faults = []
+def cycle():   # as the app's model calls: large arrays made, written and freed in a worker thread
+    for _ in range(4):
+        f0 = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+        p = libc.malloc(64 << 20)               # 64 MB: a layer of a 1024 px map, twice over
+        libc.memset(p, 1, 64 << 20)
+        libc.free(p)
+        faults.append(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - f0)
+t = threading.Thread(target=cycle)
+t.start(); t.join()
+print(max(faults[1:]))
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="glibc's malloc")
+def test_the_command_makes_large_arrays_in_reused_memory():
+    """After the command starts, a large array made again reuses the memory the last one
+    freed (no page faults: the kernel zeroes no fresh pages); a plain process faults in
+    every page of it again (16384 of 4 KB), as does the command with TERRASKETCH_SYSTEM_MALLOC=1."""
+    runs = {"plain": ("plain", {}), "cli": ("cli", {}), "opted out": ("cli", {"TERRASKETCH_SYSTEM_MALLOC": "1"})}
+    procs = {k: subprocess.Popen([sys.executable, "-c", _FAULTS, mode], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                 text=True, env={**os.environ, **env}) for k, (mode, env) in runs.items()}
+    faults = {}
+    for k, p in procs.items():   # side by side: each is mostly imports
+        out, err = p.communicate(timeout=120)
+        assert p.returncode == 0, err
+        faults[k] = int(out.split()[-1])
+    assert faults["plain"] > 16000 and faults["cli"] < 100 and faults["opted out"] > 16000, faults

@@ -13,6 +13,7 @@ from pathlib import Path
 from terrasketch import __version__
 from terrasketch.configs import shipped_configs
 from terrasketch.errors import TerrasketchError
+from terrasketch.heap import keep_freed_memory
 
 
 def _crop(text: str) -> tuple[int, int, int]:
@@ -618,6 +619,7 @@ COMMANDS = {"serve": cmd_serve, "extract": cmd_extract, "data": cmd_data, "train
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command line; user mistakes print one line and return 2."""
+    keep_freed_memory()   # first, before numpy and torch start threads: large arrays reuse freed memory (heap.py)
     args = _parser().parse_args(argv)
     try:
         COMMANDS[args.command](args)
