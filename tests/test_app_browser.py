@@ -791,3 +791,28 @@ def test_api_docs_render_offline(browser, server):
     assert "/api/generate" in paths and "/api/export" in paths
     assert outside == []
     ctx.close()
+
+
+def test_the_3d_view_draws_only_while_it_moves(page):
+    """An idle page asks for no animation frames (it costs no CPU); a drag on the 3D view
+    draws while the camera moves, and the frames stop once its glide has settled."""
+    count = ("() => { window.__frames = 0; const ask = window.requestAnimationFrame.bind(window);"
+             "window.requestAnimationFrame = (f) => { window.__frames++; return ask(f); }; }")
+    page.wait_for_timeout(200)
+    page.evaluate(count)
+    page.wait_for_timeout(500)
+    assert page.evaluate("window.__frames") == 0
+    drawn = page.evaluate("window.terrasketch.view.frames")
+    box = page.locator("#view3d canvas").bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, 5):
+        page.mouse.move(x + 30 * k, y + 8 * k)
+    page.mouse.up()
+    assert page.evaluate("window.terrasketch.view.frames") > drawn
+    page.wait_for_function("!window.terrasketch.view.looping", timeout=10000)   # the glide died out
+    asked = page.evaluate("window.__frames")
+    assert asked > 4 and page.evaluate("window.terrasketch.view.frames") > drawn + 4
+    page.wait_for_timeout(300)
+    assert page.evaluate("window.__frames") == asked

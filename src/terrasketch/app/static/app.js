@@ -393,7 +393,7 @@ function makeCanvas(info) {
   canvas.onhistory = () => { $("undo").disabled = !canvas.canUndo; $("redo").disabled = !canvas.canRedo; };
   canvas.onhistory();
   state.mapDataURL = () => canvas.dataURL();
-  view = new TerrainView($("view3d"));
+  view = state.view = new TerrainView($("view3d"));
   view.exaggeration = parseFloat($("exaggeration").value);
 }
 

@@ -19,6 +19,7 @@ export const state = {
   cancelled: 0,           // long jobs (variants, animations, exports) aborted: Cancel, Esc, or a new one replacing one
   msPerPixel: 1e-3,       // the server's model time per terrain pixel, last measured
   lastError: null,
+  view: null,             // the 3D view (view3d.js's TerrainView; its ``frames`` counts what it drew)
 };
 window.terrasketch = state;
 

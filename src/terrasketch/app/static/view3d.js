@@ -4,6 +4,8 @@ import { OrbitControls } from "./vendor/three.bundle.js";
 import { colour } from "./shade.js";
 
 const MAX_SIDE = 256;
+// How long the camera may glide on after the controls are let go (ms).
+const GLIDE_MS = 1500;
 // The palette as linear vertex colours (the palette is sRGB), sampled at LINEAR_STEPS + 1 heights.
 const LINEAR_STEPS = 1023;
 const LINEAR = (() => {
@@ -27,7 +29,24 @@ export class TerrainView {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.enableDamping = true;
     this.controls.maxPolarAngle = Math.PI * 0.49;
-    this.controls.addEventListener("change", () => this.draw());
+    // Frames are drawn while the controls are held and while the camera glides after the
+    // release (damping), for GLIDE_MS at most (what is left of it then is far under a pixel),
+    // and none while the view is still: an idle page costs no CPU. A camera move is drawn
+    // once, in the next frame, however many pointer events moved it.
+    this.held = false;
+    this.looping = false;
+    this.released = 0;
+    this.moved = false;
+    const tick = () => {
+      const moving = this.controls.update();
+      if (this.moved) { this.moved = false; this.draw(); }
+      if (this.held || (moving && performance.now() - this.released < GLIDE_MS)) requestAnimationFrame(tick);
+      else this.looping = false;
+    };
+    const wake = () => { if (!this.looping) { this.looping = true; requestAnimationFrame(tick); } };
+    this.controls.addEventListener("change", () => { this.moved = true; wake(); });
+    this.controls.addEventListener("start", () => { this.held = true; wake(); });
+    this.controls.addEventListener("end", () => { this.held = false; this.released = performance.now(); wake(); });
     this.scene.add(new THREE.HemisphereLight(0xdde8ff, 0x2a2418, 0.9));
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
     this.scene.add(this.sun);
@@ -40,8 +59,6 @@ export class TerrainView {
     this.resetCamera();
     new ResizeObserver(() => this.#fit()).observe(container);
     this.#fit();
-    const tick = () => { if (this.controls.update()) this.draw(); requestAnimationFrame(tick); };
-    requestAnimationFrame(tick);
     this.frames = 0;      // rendered frames, for tests and the curious
   }
 
