@@ -3,7 +3,7 @@
 Each map's pass allocates and frees arrays of tens to hundreds of MB (a 2048 px map's
 full-resolution layers are 128 MB each). glibc's malloc hands blocks that large to the
 kernel (``mmap``) and gives them back on ``free``, so the next pass touches fresh pages
-again: the kernel faults in and zeroes every 4 KB page, about 0.9 million of them for one
+again: the kernel faults in and zeroes every 4 KB page, about a million of them for one
 pass over a 2048 px map. :func:`keep_freed_memory` asks malloc to keep freed memory in the
 process's heap for reuse instead (all threads in one heap: the model runs in the app's
 worker threads, whose own heaps would hand large blocks to the kernel regardless). The price
