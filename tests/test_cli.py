@@ -6,6 +6,7 @@ import argparse
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -209,4 +210,7 @@ def test_the_command_makes_large_arrays_in_reused_memory():
         out, err = p.communicate(timeout=120)
         assert p.returncode == 0, err
         faults[k] = int(out.split()[-1])
-    assert faults["plain"] > 16000 and faults["cli"] < 100 and faults["opted out"] > 16000, faults
+    assert faults["cli"] < 100, faults
+    thp = Path("/sys/kernel/mm/transparent_hugepage/enabled")
+    if not (thp.exists() and "[always]" in thp.read_text()):   # else the kernel faults in 2 MB pages
+        assert faults["plain"] > 16000 and faults["opted out"] > 16000, faults
