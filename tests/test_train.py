@@ -114,15 +114,15 @@ def test_ddp_with_two_gloo_processes_matches_one_process(tiny_dataset, tmp_path)
     path.write_text(json.dumps(cfg.to_dict()))
     env = dict(os.environ, OMP_NUM_THREADS="1")
     # the one-process run goes on beside the two (one thread each)
-    one = subprocess.Popen(_train_cmd(path, tmp_path / "one"), env=env,
-                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    single = subprocess.Popen(_train_cmd(path, tmp_path / "one"), env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     torchrun = [sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2",
                 "--master_port", "29517", "-m", "terrasketch", "train", str(path),
                 "-o", str(tmp_path / "two"), "--quiet"]
     r = subprocess.run(torchrun, env=env, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr[-2000:]
-    _, err = one.communicate(timeout=300)
-    assert one.returncode == 0, err
+    _, err = single.communicate(timeout=300)
+    assert single.returncode == 0, err
     for log, keys in (("vae_log.csv", ("total", "val_total")), ("gan_log.csv", ("g_l1", "d_loss"))):
         one = list(csv.DictReader(open(tmp_path / "one" / log)))
         two = list(csv.DictReader(open(tmp_path / "two" / log)))
