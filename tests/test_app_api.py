@@ -89,6 +89,9 @@ def test_generate_is_the_pipeline(client, shipped_pipeline, real_maps):
     s = heights(client.post("/api/generate", json={"map": data_url(m), "seed": 7, "temperature": 0.5}).json())
     assert np.array_equal(s, shipped_pipeline.generate(m, seed=7, temperature=0.5).height)
     assert not np.array_equal(s, h)
+    # made for the pixel size asked for: a fainter texture on fine pixels
+    f = heights(client.post("/api/generate", json={"map": data_url(m), "pixel_size": 30}).json())
+    assert np.array_equal(f, shipped_pipeline.generate(m, pixel_size=30).height) and not np.array_equal(f, h)
 
 
 def test_an_answer_against_a_base_carries_only_what_changed(client, shipped_pipeline, real_maps):
@@ -214,6 +217,9 @@ def test_variants_adopt_exactly(client, real_maps):
     adopted = heights(client.post("/api/generate", json={"map": m, "seed": 12}).json())
     assert np.array_equal(heights(v[2]), adopted)
     assert not np.array_equal(heights(v[0]), heights(v[1]))
+    fine = client.post("/api/variants", json={"map": m, "n": 2, "seed": 10, "pixel_size": 40}).json()["variants"]
+    adopted = heights(client.post("/api/generate", json={"map": m, "seed": 11, "pixel_size": 40}).json())
+    assert np.array_equal(heights(fine[1]), adopted) and not np.array_equal(heights(fine[0]), heights(v[0]))
 
 
 def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
@@ -570,6 +576,12 @@ def test_a_dem_uploads_georef_places_its_export(client, srtm_path, tmp_path):
     (tmp_path / "t.tif").write_bytes(x.content)
     with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "t.tif") as out:
         assert out.crs == src.crs and np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+        z = out.read(1)
+    # the terrain is made for the DEM's own ground pixels (the page shows the same one)
+    px = float(np.mean(meta["pixel_size_m"]))
+    m = np.asarray(Image.open(io.BytesIO(base64.b64decode(r.json()["map"].split(",", 1)[1]))).convert("RGB"))
+    want = client.post("/api/generate", json={"map": r.json()["map"], "pixel_size": px}).json()
+    assert np.abs((z - 0) / 700 - heights(want)).max() < 1e-4 and m.shape[:2] == z.shape
     bad = client.post("/api/export", json={"map": r.json()["map"], "format": "geotiff",
                                            "georef": {"crs": "not a crs", "transform": [1, 0, 0, 0, -1, 0]}})
     assert bad.status_code == 400 and "not a georeference" in detail(bad)

@@ -183,7 +183,11 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     page.fill("#min-elev", "100")
     page.fill("#max-elev", "2100")
     page.fill("#pixel-size", "25")
+    n, before = generation(page), terrain(page)
     page.locator("#pixel-size").dispatch_event("change")
+    wait_generation(page, n + 1)    # the terrain is made again for 25 m pixels: no texture
+    assert "made for 25 m pixels" in page.text_content("#statusline")
+    assert np.abs(terrain(page) - before).mean() > 1e-4
     page.select_option("#format", "geotiff")
     with page.expect_download() as dl:
         page.click("#download")
@@ -496,7 +500,9 @@ def test_an_uploaded_dem_exports_in_the_range_its_fields_show(page, tmp_path, sr
         assert out.crs is not None
     # a hand-set pixel size is a local grid again
     page.fill("#pixel-size", "10")
+    n = generation(page)
     page.locator("#pixel-size").dispatch_event("change")
+    wait_generation(page, n + 1)
     assert "no longer placed" in page.text_content("#statusline")
     with page.expect_download() as dl:
         page.click("#download")

@@ -123,6 +123,12 @@ def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_p
     r = run("generate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "many")
     assert r.returncode == 0, r.stderr
     assert sorted(p.name for p in (tmp_path / "many").glob("*.tif")) == ["a.tif", "b.tif"]
+    # the 30 m terrain was made for its pixels: the texture is gone, as the API makes it
+    from terrasketch.evaluate.metrics import roughness
+    with rasterio.open(tmp_path / "many" / "a.tif") as src:
+        typical = src.read(1)
+    assert np.allclose((z - 100) / 1800, shipped_pipeline.generate(val_maps[0], pixel_size=30).height, atol=1e-5)
+    assert roughness(z) < 0.8 * roughness(typical)
     r = run("variants", tmp_path / "a.png", "-n", 3, "-o", tmp_path / "var", "--seed", 2)
     assert r.returncode == 0 and len(list((tmp_path / "var").glob("*.tif"))) == 3
     assert (tmp_path / "var" / "variants.png").exists()
@@ -439,10 +445,11 @@ def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
     _edits_give_the_whole_terrain(pipe)
 
 
-def _edits_give_the_whole_terrain(shipped_pipeline):
+def _edits_give_the_whole_terrain(shipped_pipeline, pixel_size=None):
     from terrasketch.app.context import Samples
     from terrasketch.sketch.drawing import resize_map
     cache = shipped_pipeline.edit_cache(min_pixels=0)   # small maps too: the edit path is what is tested
+    px = {"pixel_size": pixel_size}
     maps = Samples().maps
     for size, src in ((256, maps[5]), (384, maps[9])):
         m = resize_map(src, size)
@@ -455,15 +462,88 @@ def _edits_give_the_whole_terrain(shipped_pipeline):
             e = e.copy()
             e[rows, cols, ch] = value
             edits.append(e)
-        shipped_pipeline.generate(m, edits=cache)
+        shipped_pipeline.generate(m, edits=cache, **px)
         before = cache.regions
         for e in edits:
-            got = shipped_pipeline.generate(e, edits=cache)
-            want = shipped_pipeline.generate(e)
+            got = shipped_pipeline.generate(e, edits=cache, **px)
+            want = shipped_pipeline.generate(e, **px)
             assert np.abs(got.height - want.height).max() < 1e-5
             assert np.array_equal(got.reconstruction, want.reconstruction)
         assert cache.regions == before + len(edits)
     # an edit of most of the map is made whole
     whole = cache.whole
-    shipped_pipeline.generate(np.ascontiguousarray(m[::-1]), edits=cache)
+    shipped_pipeline.generate(np.ascontiguousarray(m[::-1]), edits=cache, **px)
     assert cache.whole == whole + 1
+
+
+def test_the_texture_follows_the_ground_pixel_size():
+    """Full strength at 500 m pixels and coarser, none at 100 m and finer, linear in log size
+    between; sides (x, y) count by their mean; a size that is no size is refused."""
+    from terrasketch.models._config import ConfigError
+    from terrasketch.models.band_generator import TextureByPixelSize
+    rule = TextureByPixelSize(100.0, 500.0)
+    assert rule.strength(926) == rule.strength(500) == 1.0
+    assert rule.strength(100) == rule.strength(30) == 0.0
+    assert rule.strength(np.sqrt(100 * 500)) == pytest.approx(0.5)
+    assert rule.strength((200.0, 300.0)) == rule.strength(250.0)
+    sizes = np.geomspace(50, 1000, 40)
+    assert np.all(np.diff([rule.strength(s) for s in sizes]) >= 0)
+    for bad in (0.0, -5.0, float("nan")):
+        with pytest.raises(ConfigError):
+            rule.strength(bad)
+    with pytest.raises(ConfigError):
+        TextureByPixelSize(500.0, 100.0)
+
+
+def test_a_map_of_fine_pixels_gets_a_smoother_terrain_in_the_same_bands(shipped_pipeline, val_maps):
+    """The shipped model's texture fades with the pixel size (``texture_by_pixel_size`` in its
+    folder): a map made for 30 m pixels is smoother than the same map at the typical size, its
+    pixels in the same bands; no pixel size, or the typical one, is the terrain as before; the
+    result carries the size it was made for. Batches, samples and frames take it too."""
+    from terrasketch.evaluate.metrics import band_agreement, roughness
+    p = shipped_pipeline
+    assert p.texture() == 1.0 and p.texture(30) == 0.0 and 0 < p.texture(250) < 1
+    m = val_maps[0]
+    plain, typical, fine = p.generate(m), p.generate(m, pixel_size=p.default_pixel_size), p.generate(m, pixel_size=30)
+    assert np.array_equal(plain.height, typical.height)
+    assert roughness(fine.height) < 0.8 * roughness(plain.height)
+    assert band_agreement(fine.height, m) > 0.95 and np.abs(fine.height - plain.height).mean() < 0.02
+    assert fine.default_pixel_size == 30.0 and plain.default_pixel_size == p.default_pixel_size
+    assert fine.to_dem(0, 1000).pixel_size == (30.0, 30.0)
+    # one model call for maps of different pixel sizes: each its own generate's terrain
+    batch = p.generate_batch([m, m, val_maps[1]], pixel_sizes=[30, None, 250])
+    for got, (mm, px) in zip(batch, ((m, 30), (m, None), (val_maps[1], 250))):
+        assert np.abs(got.height - p.generate(mm, pixel_size=px).height).max() < 1e-5
+    hs = p.heights([p.runtime.prepare(mm) for mm in val_maps], pixel_sizes=[30, 250])
+    assert np.abs(hs[0] - fine.height).max() < 1e-5
+    v = p.variants(m, 2, seed=4, pixel_size=30)
+    assert np.array_equal(v[1].height, p.generate(m, seed=5, pixel_size=30).height)
+    frames = p.interpolate(m, val_maps[1], [1.0, 0.5, 0.0], pixel_size=30)
+    assert np.array_equal(frames[0].height, fine.height)
+    with pytest.raises(TerrasketchError, match="pixel size"):
+        p.generate(m, pixel_size=0)
+
+
+def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):
+    """The edit cache at a pixel size whose texture is part-strength: every layer's noise is
+    the scaled field, on both of the cache's paths; a terrain made for another pixel size is
+    not edited into this one's."""
+    from terrasketch.app.context import Samples
+    from terrasketch.kinds.spatial import EditCache
+    from terrasketch.sketch.drawing import resize_map
+    p = shipped_pipeline
+    assert 0 < p.texture(250) < 1
+    _edits_give_the_whole_terrain(p, pixel_size=250)
+    m = resize_map(Samples().maps[4], 320)
+    e = m.copy()
+    e[150:153, 60:200, 2] = 255                 # a valley
+    for cache in (p.edit_cache(min_pixels=0), EditCache(p.runtime, layerwise=False, min_pixels=0)):
+        p.generate(m, edits=cache, pixel_size=250)
+        p.generate(m, edits=cache)              # the same map at the typical size: another terrain
+        assert cache.whole == 2
+        got = p.generate(e, edits=cache, pixel_size=250)   # edited from the 250 m terrain
+        assert cache.regions == 1
+        assert np.abs(got.height - p.generate(e, pixel_size=250).height).max() < 1e-5
+        got = p.generate(e, edits=cache)                  # and from the typical one
+        assert cache.regions == 2
+        assert np.abs(got.height - p.generate(e).height).max() < 1e-5

@@ -168,7 +168,8 @@ def _parser() -> argparse.ArgumentParser:
                        help="elevation of the highest point, metres (default: min + the training "
                        "data's typical relief)")
         p.add_argument("--pixel-size", type=float, default=None, metavar="M",
-                       help="ground metres per pixel (default: the training data's)")
+                       help="ground metres per pixel (default: the map's place if it carries one, else the "
+                       "training data's); finer pixels get a fainter texture, none at 100 m and finer")
 
     ge = sub.add_parser("generate", help="DEM (GeoTIFF + hillshade preview) from topographic maps",
                         description="Generate terrain from maps. One map and a file name: OUT.tif "
@@ -234,6 +235,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="dataset split to score (default test)")
     ev.add_argument("--limit", type=int, default=None, help="evaluate only the first N patches")
     ev.add_argument("--no-studies", action="store_true", help="skip the variant and interpolation studies")
+    ev.add_argument("--typical-pixel-size", action="store_true",
+                    help="make every terrain for the model's typical pixel size (the map alone), not for "
+                    "its patch's ground pixel size")
     ev.add_argument("--handdrawn", action="store_true",
                     help="also run the hand-drawn protocol (test maps redrawn as people draw, "
                     "single strokes on plain fields): handdrawn.json and handdrawn.png")
@@ -280,7 +284,7 @@ def cmd_evaluate(a) -> None:
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     dataset = a.dataset or resolve_dataset(pipe.info.get("training", {}).get("dataset", "default"), pipe.size)
     s = evaluate_to(a.output, pipe, dataset, a.split, studies=not a.no_studies, limit=a.limit,
-                    handdrawn=a.handdrawn)
+                    handdrawn=a.handdrawn, pixel_sizes=not a.typical_pixel_size)
     for k in SHOWN:
         if k not in s["metrics"]:
             continue
@@ -372,10 +376,11 @@ def cmd_generate(a) -> None:
     for m in a.maps:
         topo = load_map(m)   # checked before anything is said about it
         _say_if_long(pipe, Path(m).name, topo.shape[:2], a.whole)
+        georef = _placement(m, topo.shape[:2], like, a)
         result = pipe.generate(topo, seed=a.seed, temperature=a.temperature,
-                               tiled=False if a.whole else None, progress=_tile_bar(Path(m).name))
+                               tiled=False if a.whole else None, progress=_tile_bar(Path(m).name),
+                               pixel_size=_made_for(a, georef, topo.shape[:2]))
         base = out if len(a.maps) == 1 else out / Path(m).stem
-        georef = _placement(m, result.height.shape, like, a)
         where = f" ({georef.crs.to_string()})" if georef else ""
         tif, preview = _write_terrain(result, base, a, Path(m).stem, georef, inputs=a.maps)
         print(f"wrote {tif}{where} and {preview}")
@@ -403,6 +408,16 @@ def _placement(map_path, shape, like, a):
     return None if a.pixel_size is not None else map_georef(map_path)
 
 
+def _made_for(a, georef, shape) -> float | None:
+    """The ground pixel size a terrain is made for: ``--pixel-size``, else its place's (the
+    mean of its sides, as the app takes it), else None (the model's typical size)."""
+    if a.pixel_size is not None or georef is None:
+        return a.pixel_size
+    from terrasketch.geo.dem import ground_pixel_size
+    px = ground_pixel_size(georef.transform, georef.crs, shape)
+    return None if px is None else (px[0] + px[1]) / 2
+
+
 def cmd_variants(a) -> None:
     """``terrasketch variants``: N sampled terrains of one map and their contact sheet."""
     problems = []
@@ -414,10 +429,12 @@ def cmd_variants(a) -> None:
     if problems:
         raise TerrasketchError("; ".join(problems))
     from terrasketch.pipeline import TerrainPipeline
+    from terrasketch.sketch.drawing import load_map
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
-    results = pipe.variants(a.map, a.n, a.temperature, a.seed)
+    topo = load_map(a.map)
+    georef = _placement(a.map, topo.shape[:2], None, a)
+    results = pipe.variants(topo, a.n, a.temperature, a.seed, pixel_size=_made_for(a, georef, topo.shape[:2]))
     out = Path(a.output)
-    georef = _placement(a.map, results[0].height.shape, None, a)
     for i, r in enumerate(results):
         _write_terrain(r, out / f"variant-{i:02d}", a, f"variant {i}", georef, inputs=[a.map])
     _sheet(results, [f"variant {i}" for i in range(len(results))], out / "variants.png", a)
@@ -436,8 +453,9 @@ def cmd_interpolate(a) -> None:
 
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
-    gammas = np.linspace(1.0, 0.0, a.steps) if a.uniform else pipe.even_gammas(a.map_a, a.map_b, a.steps)
-    results = pipe.interpolate(a.map_a, a.map_b, gammas)
+    gammas = (np.linspace(1.0, 0.0, a.steps) if a.uniform
+              else pipe.even_gammas(a.map_a, a.map_b, a.steps, pixel_size=a.pixel_size))
+    results = pipe.interpolate(a.map_a, a.map_b, gammas, pixel_size=a.pixel_size)
     out = Path(a.output)
     for i, r in enumerate(results):
         _write_terrain(r, out / f"step-{i:02d}", a, f"g={gammas[i]:.3f}", inputs=[a.map_a, a.map_b])

@@ -23,6 +23,7 @@ larger ones (:mod:`terrasketch.mosaic`). Every terrain comes back spanning exact
 from __future__ import annotations
 
 import hashlib
+import math
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -92,6 +93,17 @@ class TerrainResult:
             raise TerrasketchError(f"the pixel size must be positive, not {px}")
         return Dem.from_array(self.metres(min_elevation, max_elevation),
                               transform=Affine(px, 0, 0, 0, -px, 0), pixel_size=px, name=name)
+
+
+def _pixel_size(pixel_size) -> float:
+    """A ground pixel size asked for, as positive metres (a clear error otherwise)."""
+    try:
+        px = float(pixel_size)
+    except (TypeError, ValueError):
+        raise TerrasketchError(f"the pixel size must be a number of metres, not {pixel_size!r}") from None
+    if not (px > 0 and math.isfinite(px)):
+        raise TerrasketchError(f"the pixel size must be positive metres, not {pixel_size}")
+    return px
 
 
 def eps(seed: int, shape: Sequence[int]) -> torch.Tensor:
@@ -185,12 +197,31 @@ class TerrainPipeline:
             h = resize_cells(h, *shape)
         return h, recon
 
-    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None, blended: bool = False) -> TerrainResult:
-        """A result at the map's shape, normalised by the kind's ``finish``."""
+    def _result(self, h: torch.Tensor | np.ndarray, shape, recon=None, z=None, blended: bool = False,
+                pixel_size: float | None = None) -> TerrainResult:
+        """A result at the map's shape, normalised by the kind's ``finish``; its pixel size the
+        one it was made for (default: the model's typical one)."""
         h, recon = self._at_shape(h, shape, recon)
         zz = None if z is None else np.asarray(z.cpu()).copy()
         return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
-                             self.default_pixel_size)
+                             self.default_pixel_size if pixel_size is None else float(pixel_size))
+
+    def texture(self, pixel_size: float | None = None) -> float:
+        """How strong the model's texture is on a map of this ground pixel size (metres per
+        pixel; None: the model's typical size): 1 as the model was trained, 0 none. Models
+        whose folder gives no rule (``texture_by_pixel_size`` in ``pipeline.json``) are always
+        at 1; the default model's texture fades out from 500 m to 100 m pixels, as real
+        terrain's pixel-scale roughness does (docs/results.md)."""
+        px = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        rule = getattr(self.runtime, "texture", None)
+        return 1.0 if rule is None else float(rule(px))
+
+    def _decode_kw(self, pixel_sizes: Sequence[float | None]) -> dict:
+        """The runtime's ``texture`` keyword for maps of these pixel sizes: empty where every
+        strength is 1 (so models without the rule, and maps at the typical size, decode as
+        they always did)."""
+        t = [self.texture(p) for p in pixel_sizes]
+        return {} if all(v == 1.0 for v in t) else {"texture": t}
 
     def tiles(self, shape: tuple[int, int]) -> bool:
         """Whether a map of this shape is made from tiles (patch models only: larger than the
@@ -199,18 +230,24 @@ class TerrainPipeline:
                 and min(shape) >= self.size)
 
     @torch.inference_mode()
-    def heights(self, maps: Sequence[np.ndarray], reconstructions: bool = False):
+    def heights(self, maps: Sequence[np.ndarray], reconstructions: bool = False,
+                pixel_sizes: Sequence[float | None] | None = None):
         """Batch authoring for prepared maps of one size (``N x H x W x 3`` uint8): heights
         at z = mu, each spanning exactly 0..1 (the kind's ``finish``). With ``reconstructions``, also the model's
-        decoded maps (a list with None for models without one)."""
+        decoded maps (a list with None for models without one). ``pixel_sizes``: each map's
+        ground metres per pixel (:meth:`texture`; default: the model's typical size)."""
         maps = list(maps)
         shape = np.asarray(maps[0]).shape[:2]
+        sizes = list(pixel_sizes) if pixel_sizes is not None else [None] * len(maps)
+        if len(sizes) != len(maps):
+            raise TerrasketchError("heights needs one pixel size per map")
         if self.latent:   # the decoded map too: finishing a terrain may need its bands
             mu, _ = self.runtime.encode(maps)
-            h, recon = self.runtime.decode(mu)
+            h, recon = self.runtime.decode(mu, **self._decode_kw(sizes))
         else:
             h, recon = self.runtime.heights(maps), None
-        out = [self._result(h[i], shape, None if recon is None else recon[i]) for i in range(len(maps))]
+        out = [self._result(h[i], shape, None if recon is None else recon[i], pixel_size=sizes[i])
+               for i in range(len(maps))]
         hs = np.stack([r.height for r in out])
         return (hs, [r.reconstruction for r in out]) if reconstructions else hs
 
@@ -222,17 +259,18 @@ class TerrainPipeline:
         return mu[0].cpu().numpy(), sigma[0].cpu().numpy()
 
     @torch.inference_mode()
-    def decode(self, z: np.ndarray, out_shape: tuple[int, int] | None = None) -> list[TerrainResult]:
+    def decode(self, z: np.ndarray, out_shape: tuple[int, int] | None = None,
+               pixel_size: float | None = None) -> list[TerrainResult]:
         """Terrains of latents (one latent, or a batch of them); ``out_shape`` is the map's
-        size (default: the latent's full extent)."""
+        size (default: the latent's full extent); ``pixel_size`` as in :meth:`generate`."""
         self._need_latent()
         zt = torch.as_tensor(np.asarray(z, np.float32)).to(self.runtime.device)
         single = zt.ndim == (1 if not self.runtime.fully_convolutional else 3)
         if single:
             zt = zt[None]
-        h, recon = self.runtime.decode(zt)
+        h, recon = self.runtime.decode(zt, **self._decode_kw([pixel_size] * zt.shape[0]))
         shape = out_shape or tuple(h.shape[-2:])
-        return [self._result(h[i], shape, None if recon is None else recon[i], zt[i])
+        return [self._result(h[i], shape, None if recon is None else recon[i], zt[i], pixel_size=pixel_size)
                 for i in range(h.shape[0])]
 
     # ---------------------------------------------------------------- the API
@@ -240,9 +278,14 @@ class TerrainPipeline:
     @torch.inference_mode()
     def generate(self, topo, seed: int | None = None, temperature: float = 1.0, *,
                  tiled: bool | None = None, tile_params: TileParams = TileParams(),
-                 progress=None, edits=None) -> TerrainResult:
+                 progress=None, edits=None, pixel_size: float | None = None) -> TerrainResult:
         """The terrain of a map: z = mu (``seed=None``), or the sample mu + temperature*sigma*eps
         with eps drawn from ``seed`` (the same seed gives the same terrain).
+
+        ``pixel_size``: the map's ground metres per pixel (default: the model's typical
+        size, ``default_pixel_size``). It sets how strong the model's texture is
+        (:meth:`texture`: the default model's is fainter on maps finer than 500 m pixels,
+        and gone at 100 m), and the result's pixel size.
 
         One-pass models take any map at its own scale. For patch models, maps larger than
         the patch (and at least a patch on each side) are made from overlapping tiles,
@@ -263,12 +306,13 @@ class TerrainPipeline:
                                        f"not {m.shape[1]}x{m.shape[0]}")
             h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
                                   tile_params, progress)
-            return TerrainResult(h, None, None, self.default_relief, self.default_pixel_size)
+            return TerrainResult(h, None, None, self.default_relief,
+                                 self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
         if seed is None and edits is not None:
-            h, recon, z = edits.decode_mu(self.runtime.prepare(m))
-            result = self._result(h[0], m.shape[:2], recon[0], z[0])
+            h, recon, z = edits.decode_mu(self.runtime.prepare(m), self.texture(pixel_size))
+            result = self._result(h[0], m.shape[:2], recon[0], z[0], pixel_size=pixel_size)
         else:
-            result = self._one_pass([m], [seed], [temperature])[0]
+            result = self._one_pass([m], [seed], [temperature], [pixel_size])[0]
         if progress:
             progress(1, 1)
         return result
@@ -282,21 +326,23 @@ class TerrainPipeline:
         make = getattr(self.runtime, "edit_cache", None)
         return make(size, **options) if make is not None else None
 
-    def _one_pass(self, maps, seeds, temperatures) -> list[TerrainResult]:
+    def _one_pass(self, maps, seeds, temperatures, pixel_sizes) -> list[TerrainResult]:
         """Maps of one shape in one model call, each at z = mu or its seed's sample."""
         shape = maps[0].shape[:2]
         xs = [self.runtime.prepare(m) for m in maps]
         with torch.inference_mode():
             if not self.latent:
-                return [self._result(h, shape) for h in self.runtime.heights(xs)]
+                return [self._result(h, shape, pixel_size=p) for h, p in zip(self.runtime.heights(xs), pixel_sizes)]
             mu, sigma = self.runtime.encode(xs)
             z = torch.stack([mu[i] if s is None else mu[i] + t * sigma[i] * eps(s, mu.shape[1:]).to(mu.device)
                              for i, (s, t) in enumerate(zip(seeds, temperatures))])
-            h, recon = self.runtime.decode(z)
-        return [self._result(h[i], shape, None if recon is None else recon[i], z[i]) for i in range(len(maps))]
+            h, recon = self.runtime.decode(z, **self._decode_kw(pixel_sizes))
+        return [self._result(h[i], shape, None if recon is None else recon[i], z[i], pixel_size=pixel_sizes[i])
+                for i in range(len(maps))]
 
     def generate_batch(self, topos, seeds: Sequence[int | None] | None = None,
-                       temperatures: Sequence[float] | None = None) -> list[TerrainResult]:
+                       temperatures: Sequence[float] | None = None,
+                       pixel_sizes: Sequence[float | None] | None = None) -> list[TerrainResult]:
         """``generate`` of several maps in one model call (the app batches concurrent
         requests): the same terrains as one call per map, to float rounding. Maps of
         different shapes, or large maps of patch models (tiles), are generated one by one."""
@@ -304,15 +350,16 @@ class TerrainPipeline:
         n = len(maps)
         seeds = list(seeds) if seeds is not None else [None] * n
         temps = list(temperatures) if temperatures is not None else [1.0] * n
-        if len(seeds) != n or len(temps) != n:
-            raise TerrasketchError("generate_batch needs one seed and one temperature per map")
+        sizes = list(pixel_sizes) if pixel_sizes is not None else [None] * n
+        if len(seeds) != n or len(temps) != n or len(sizes) != n:
+            raise TerrasketchError("generate_batch needs one seed, one temperature and one pixel size per map")
         for t in temps:
             _check_temperature(t)
         shape = maps[0].shape[:2] if maps else None
         if (n <= 1 or any(m.shape[:2] != shape for m in maps) or self.tiles(shape)
                 or (not self.latent and any(s is not None for s in seeds))):
-            return [self.generate(m, s, t) for m, s, t in zip(maps, seeds, temps)]
-        return self._one_pass(maps, seeds, temps)
+            return [self.generate(m, s, t, pixel_size=p) for m, s, t, p in zip(maps, seeds, temps, sizes)]
+        return self._one_pass(maps, seeds, temps, sizes)
 
     def _tile_heights(self, seed: int | None, temperature: float):
         """Batch function for tiling: model-sized map tiles -> heights 0..1. A seed gives
@@ -328,8 +375,9 @@ class TerrainPipeline:
         return run
 
     def samples(self, topo, seeds: Sequence[int], temperature: float = 1.0, *,
-                progress=None) -> list[TerrainResult]:
-        """One terrain per seed, each exactly ``generate(topo, seed, temperature)``."""
+                progress=None, pixel_size: float | None = None) -> list[TerrainResult]:
+        """One terrain per seed, each exactly ``generate(topo, seed, temperature,
+        pixel_size=pixel_size)``."""
         _check_temperature(temperature)
         if len(seeds) == 0:
             raise TerrasketchError("give at least one seed")
@@ -337,34 +385,35 @@ class TerrainPipeline:
         m = load_map(topo)
         out = []
         for i, s in enumerate(seeds):   # one at a time: a batch would differ in the last bits
-            out.append(self.generate(m, int(s), temperature))
+            out.append(self.generate(m, int(s), temperature, pixel_size=pixel_size))
             if progress:
                 progress(i + 1, len(seeds))
         return out
 
     def variants(self, topo, n: int, temperature: float = 1.0,
-                 seed: int | None = None) -> list[TerrainResult]:
+                 seed: int | None = None, pixel_size: float | None = None) -> list[TerrainResult]:
         """``n`` terrains: ``samples(topo, [seed, seed + 1, ..., seed + n - 1], temperature)``
         (a random first seed when ``seed`` is None)."""
         if n < 1:
             raise TerrasketchError(f"the number of variants must be at least 1, not {n}")
         first = int(seed) if seed is not None else int(torch.seed() % 2**31)
-        return self.samples(topo, [first + k for k in range(n)], temperature)
+        return self.samples(topo, [first + k for k in range(n)], temperature, pixel_size=pixel_size)
 
-    def interpolate(self, topo_a, topo_b, gammas: Sequence[float], progress=None) -> list[TerrainResult]:
+    def interpolate(self, topo_a, topo_b, gammas: Sequence[float], progress=None,
+                    pixel_size: float | None = None) -> list[TerrainResult]:
         """Terrains along z = g*mu_a + (1-g)*mu_b (g=1 is A, g=0 is B), at A's size.
 
         B is first resized to A's size if it differs (one-pass models), or must match it
         (tiled maps of patch models). g = 1 and g = 0 give exactly ``generate`` of A and B.
         ``progress(done, total)`` is called after each frame; an exception it raises stops
-        the interpolation (the app's cancel)."""
+        the interpolation (the app's cancel). ``pixel_size`` as in :meth:`generate`."""
         gammas = np.asarray(list(gammas), dtype=np.float32)
         if gammas.size == 0 or not np.isfinite(gammas).all() or (gammas < 0).any() or (gammas > 1).any():
             raise TerrasketchError("interpolation weights must be in 0..1")
         self._need_latent()
         a, b = load_map(topo_a), load_map(topo_b)
         if self.tiles(a.shape[:2]):
-            return self._interpolate_tiled(a, b, gammas, progress)
+            return self._interpolate_tiled(a, b, gammas, progress, pixel_size)
         if self.runtime.fully_convolutional and b.shape != a.shape:
             b = resize_map(b, a.shape[:2], self.bands)
         with torch.inference_mode():
@@ -376,6 +425,8 @@ class TerrainPipeline:
         # departs from min-max at the endpoints: the frames between carry those departures
         own_rule = type(self.runtime).finish is not Runtime.finish
         got: dict[float, np.ndarray] = {}   # this call's endpoints: each map hashed once
+        kw = self._decode_kw([pixel_size])
+        texture = kw["texture"][0] if kw else None
 
         def offset(g: float, h=None, recon=None) -> np.ndarray:
             if g not in got:
@@ -386,13 +437,13 @@ class TerrainPipeline:
             """An endpoint's finished terrain minus its min-max normalised one (kept per map,
             so a live g slider decodes the endpoints once, not on every move)."""
             m = a if g == 1.0 else b
-            key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest())
+            key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest(), texture)
             with self._offsets_lock:
                 if key in self._offsets:
                     self._offsets.move_to_end(key)
                     return self._offsets[key]
             if h is None:
-                h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b)
+                h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b, **kw)
             h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
             d = self.runtime.finish(h, recon) - minmax01(h, np.float32)
             with self._offsets_lock:
@@ -402,17 +453,18 @@ class TerrainPipeline:
                     self._offsets.popitem(last=False)
             return d
         with torch.inference_mode():
-            for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs)):
+            for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs, **({} if texture is None else
+                                                                              {"texture": texture}))):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
                 recon0 = None if recon is None else recon[0]
                 if g in (0.0, 1.0):
-                    r = self._result(h[0], shape, recon0, z[0])
+                    r = self._result(h[0], shape, recon0, z[0], pixel_size=pixel_size)
                     if own_rule:
                         offset(g, h, recon)
                 else:
                     # the kind's blended-frame normalisation, plus the endpoints' own departures
                     # from min-max, mixed along g: continuous at both ends (A to A stays A)
-                    r = self._result(h[0], shape, recon0, z[0], blended=True)
+                    r = self._result(h[0], shape, recon0, z[0], blended=True, pixel_size=pixel_size)
                     if own_rule:
                         r.height = minmax01(r.height + g * offset(1.0) + (1 - g) * offset(0.0), np.float32)
                 out.append(r)
@@ -421,7 +473,7 @@ class TerrainPipeline:
         return out
 
     def even_gammas(self, topo_a, topo_b, steps: int, oversample: int = 4,
-                    probe_size: int = PROBE_SIZE) -> np.ndarray:
+                    probe_size: int = PROBE_SIZE, pixel_size: float | None = None) -> np.ndarray:
         """``steps`` weights from g = 1 (A) to g = 0 (B) at which the terrain changes by the
         same amount from frame to frame (constant speed along the latent line; uniform g
         speeds up and slows down where the decoded map changes more or less).
@@ -431,7 +483,8 @@ class TerrainPipeline:
         small copy's, at a fraction of the cost); the RMS change between neighbouring probe
         frames is summed along the way, and the weights are read off at equal shares of that
         length, linearly between probes. The endpoints stay exactly 1 and 0. A jump inside
-        one probe interval stays a jump: this evens the speed, it does not hide a cut."""
+        one probe interval stays a jump: this evens the speed, it does not hide a cut.
+        ``pixel_size``: the full-size maps' (the probes' pixels are larger by the shrink)."""
         if steps < 2:
             raise TerrasketchError("an interpolation needs at least 2 frames")
         self._need_latent()
@@ -444,7 +497,8 @@ class TerrainPipeline:
         else:
             a_s, b_s = resize_map(a, small, self.bands), resize_map(b, small, self.bands)
         grid = np.linspace(1.0, 0.0, oversample * (steps - 1) + 1)
-        frames = [r.height for r in self.interpolate(a_s, b_s, grid)]
+        probe_px = None if pixel_size is None else _pixel_size(pixel_size) / scale
+        frames = [r.height for r in self.interpolate(a_s, b_s, grid, pixel_size=probe_px)]
         length = np.concatenate([[0.0], np.cumsum(frame_changes(frames))])
         uniform = np.linspace(1.0, 0.0, steps)
         if length[-1] <= 1e-5:   # nothing changes (float rounding aside)
@@ -453,11 +507,11 @@ class TerrainPipeline:
         g[0], g[-1] = 1.0, 0.0
         # weights read off linearly across a jump can step less evenly than uniform ones:
         # whichever steps more evenly on the probe is kept (the uniform frames are probed ones)
-        spaced = [frames[0], *(r.height for r in self.interpolate(a_s, b_s, g[1:-1])), frames[-1]]
+        spaced = [frames[0], *(r.height for r in self.interpolate(a_s, b_s, g[1:-1], pixel_size=probe_px)), frames[-1]]
         return g if evenness(spaced) <= evenness(frames[::oversample]) else uniform
 
     def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray,
-                           progress=None) -> list[TerrainResult]:
+                           progress=None, pixel_size: float | None = None) -> list[TerrainResult]:
         if b.shape != a.shape:
             raise TerrasketchError(f"map B is {b.shape[1]}x{b.shape[0]}, map A {a.shape[1]}x{a.shape[0]}: "
                                    "large maps interpolate only at the same size")
@@ -468,7 +522,8 @@ class TerrainPipeline:
             anchor = (band_anchor(a, self.bands) if g == 1.0 else band_anchor(b, self.bands) if g == 0.0
                       else blend_anchor(a, b, self.bands, g))
             h, _ = generate_tiled(both, self.size, self.bands, self._blend_heights(g), anchor=anchor)
-            out.append(TerrainResult(h, None, None, self.default_relief, self.default_pixel_size))
+            out.append(TerrainResult(h, None, None, self.default_relief,
+                                     self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)))
             if progress is not None:
                 progress(len(out), len(gammas))
         return out

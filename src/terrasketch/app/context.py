@@ -71,14 +71,16 @@ class AppContext:
                               "send the whole map", 409)
         return patched_map(base, im, box)
 
-    def terrain(self, t: Terrain) -> TerrainResult:
-        """The terrain a specification names: a map (z = mu or a seeded sample), or a blend."""
+    def terrain(self, t: Terrain, pixel_size: float | None = None) -> TerrainResult:
+        """The terrain a specification names: a map (z = mu or a seeded sample), or a blend;
+        made for ``pixel_size`` (default: the request's)."""
         a = self.request_map(t)[1]
+        px = t.pixel_size if pixel_size is None else pixel_size
         if t.map_b is not None or t.g is not None:
             if t.map_b is None or t.g is None:
                 raise UploadError("interpolation needs both map_b and g", 422)
-            return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g])[0]
-        return self.pipe.generate(a, seed=t.seed, temperature=t.temperature, edits=self.edits)
+            return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g], pixel_size=px)[0]
+        return self.pipe.generate(a, seed=t.seed, temperature=t.temperature, edits=self.edits, pixel_size=px)
 
     def canvas_size(self, size: int | None) -> int:
         """A canvas size asked for (None: the model's patch), checked against the app's range."""

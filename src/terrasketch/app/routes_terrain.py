@@ -43,7 +43,7 @@ async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depen
     binary = wants_binary(request)
     if t.map_b is None and t.g is None:
         pixels, a = await run_in_threadpool(ctx.request_map, t)
-        result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature), a.shape)
+        result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature, t.pixel_size), a.shape)
         return await run_in_threadpool(ctx.shown.answer, result, t.base, binary, pixels, ms=round(ms, 2))
 
     def work():
@@ -57,7 +57,8 @@ async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depen
 async def variants(v: VariantsRequest, request: Request, ctx: AppContext = Depends(context)):
     """``n`` samples; variant k is exactly /api/generate with seed + k."""
     seeds = [v.seed + k for k in range(v.n)]
-    results = await ctx.gate.run(request, lambda: ctx.pipe.samples(ctx.the_map(v.map), seeds, v.temperature))
+    results = await ctx.gate.run(request, lambda: ctx.pipe.samples(ctx.the_map(v.map), seeds, v.temperature,
+                                                                   pixel_size=v.pixel_size))
     return await run_in_threadpool(variants_answer, results, seeds)
 
 
@@ -72,11 +73,15 @@ def export_file(ctx: AppContext, x: ExportRequest) -> Response:
     """The file of an export request: the terrain in metres, placed by its georef if it has one, in
     the asked format; a heightmap's sidecar rides in a header."""
     from terrasketch.export import encode
-    georef = None
+    georef, px = None, x.pixel_size
     if x.georef is not None:
         from terrasketch.geo import Georef
+        from terrasketch.geo.dem import ground_pixel_size
         georef = Georef.from_json(x.georef.model_dump())
-    result = ctx.terrain(x)
+        shape = ctx.request_map(x)[1].shape[:2]
+        sides = ground_pixel_size(georef.transform, georef.crs, shape)
+        px = None if sides is None else (sides[0] + sides[1]) / 2   # made for its place, as the page shows it
+    result = ctx.terrain(x, px)
     dem = result.to_dem(x.min_elevation, x.max_elevation, None if georef else x.pixel_size, name=x.name,
                         georef=georef)
     suffix, media = DOWNLOADS[x.format]
@@ -110,14 +115,14 @@ def animation_file(ctx: AppContext, x: AnimationRequest, stop: threading.Event) 
     ``stop`` is set (the client left)."""
     from terrasketch.render import animation_bytes, animation_frames
     a, b = ctx.the_map(x.map), ctx.the_map(x.map_b, "map_b")
-    gammas = (ctx.pipe.even_gammas(a, b, x.frames) if x.spacing == "even"
+    gammas = (ctx.pipe.even_gammas(a, b, x.frames, pixel_size=x.pixel_size) if x.spacing == "even"
               else np.linspace(1.0, 0.0, x.frames))
 
     def check(done, total):   # the client cancelled: stop between frames
         if stop.is_set():
             ctx.gate.cancelled += 1
             raise ClientGone
-    results = ctx.pipe.interpolate(a, b, gammas, progress=check)
+    results = ctx.pipe.interpolate(a, b, gammas, progress=check, pixel_size=x.pixel_size)
     frames = animation_frames([r.to_dem(x.min_elevation, x.max_elevation, x.pixel_size) for r in results])
     name, media = (("interpolation.gif", "image/gif") if x.format == "gif"
                    else ("interpolation-frames.zip", "application/zip"))

@@ -13,14 +13,22 @@ MAX_FRAMES = 60
 
 # ---------------------------------------------------------------------------- requests
 
+def _pixel_size():
+    return Field(None, gt=0, le=1e5, allow_inf_nan=False,
+                 description="ground metres per pixel (default: the model's); finer pixels get a fainter "
+                             "texture, none at 100 m and finer")
+
+
 class Terrain(BaseModel):
-    """What to generate: a map (z = mu, or a seeded sample), or a blend of two maps."""
+    """What to generate: a map (z = mu, or a seeded sample), or a blend of two maps, at a
+    ground pixel size."""
 
     map: str = Field(description="the topographic map, a PNG data URL")
     seed: int | None = Field(None, ge=0, lt=2**63, description="sample z = mu + T*sigma*eps from this seed; null: z = mu")
     temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False, description="T, the spread of samples")
     map_b: str | None = Field(None, description="slot B's map: with g, interpolate z = g*mu_A + (1-g)*mu_B")
     g: float | None = Field(None, ge=0, le=1, allow_inf_nan=False, description="the interpolation weight of map (A)")
+    pixel_size: float | None = _pixel_size()
 
 
 class GenerateRequest(Terrain):
@@ -38,8 +46,7 @@ class Units(BaseModel):
     min_elevation: float = Field(0.0, ge=-12000, le=9000, allow_inf_nan=False, description="metres at height 0")
     max_elevation: float | None = Field(None, ge=-12000, le=20000, allow_inf_nan=False,
                                         description="metres at height 1 (default: min + the model's typical relief)")
-    pixel_size: float | None = Field(None, gt=0, le=1e5, allow_inf_nan=False,
-                                     description="ground metres per pixel (default: the model's)")
+    pixel_size: float | None = _pixel_size()
 
 
 class ExportRequest(Terrain, Units):
@@ -59,6 +66,7 @@ class VariantsRequest(BaseModel):
     n: int = Field(6, ge=1, le=MAX_VARIANTS)
     seed: int = Field(0, ge=0, lt=2**63, description="variant k uses seed + k")
     temperature: float = Field(1.0, ge=0, le=4, allow_inf_nan=False)
+    pixel_size: float | None = _pixel_size()
 
 
 class AnimationRequest(Units):

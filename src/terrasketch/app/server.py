@@ -61,9 +61,9 @@ def create_app(pipeline: TerrainPipeline | None = None, samples: Samples | None 
 
     def batch(items):
         if len(items) == 1:
-            m, s, t = items[0]
-            return [pipe.generate(m, s, t, edits=edits)]
-        return pipe.generate_batch([m for m, _, _ in items], [s for _, s, _ in items], [t for _, _, t in items])
+            m, s, t, px = items[0]
+            return [pipe.generate(m, s, t, edits=edits, pixel_size=px)]
+        return pipe.generate_batch(*(list(col) for col in zip(*items)))
 
     app.state.ctx = AppContext(pipe, samples or Samples(), ModelGate(batch),
                                pipe.folder.name if pipe.folder else "model", edits)

@@ -54,6 +54,7 @@ from terrasketch.evaluate.metrics import (
     stroke_obedience,
     summarise_table,
 )
+from terrasketch.evaluate.run import patch_pixel_size
 from terrasketch.sketch import handdrawn as hd
 from terrasketch.sketch.encoding import BAND, RIDGE, VALLEY, decode_bands, encode_map
 
@@ -125,8 +126,11 @@ def stroke_continuity(height: np.ndarray, stroke: np.ndarray, kind: str) -> floa
 
 
 def evaluate_handdrawn(pipe, dataset, split: str = "test", limit: int | None = None,
-                       single_strokes: int = 40, seed: int = 0, progress: bool = True) -> dict:
-    """Scores of every case (means with 95 % intervals) and of the single strokes."""
+                       single_strokes: int = 40, seed: int = 0, progress: bool = True,
+                       pixel_sizes: bool = True) -> dict:
+    """Scores of every case (means with 95 % intervals) and of the single strokes (made for
+    the model's typical pixel size; the redrawn maps for their patch's, unless not
+    ``pixel_sizes``)."""
     store = DatasetStore(dataset)
     recs = store.records(split)[:limit] if limit else store.records(split)
     rows = {c: [] for c in CASES}
@@ -136,9 +140,10 @@ def evaluate_handdrawn(pipe, dataset, split: str = "test", limit: int | None = N
         for i, rec in enumerate(recs):
             topo, elev = store.pair(rec)
             dem01 = minmax01(elev)
+            px = patch_pixel_size(rec, pixel_sizes)
             for j, case in enumerate(CASES):
                 drawn = redraw(topo, dem01, case, np.random.default_rng([seed, i, j]), pipe.bands)
-                h = pipe.generate(drawn).height
+                h = pipe.generate(drawn, pixel_size=px).height
                 rows[case].append(score_drawn(h, drawn, dem01, pipe.bands))
                 real[case].append(score_drawn(dem01, drawn, dem01, pipe.bands))
                 bar.update(1)

@@ -38,9 +38,20 @@ from terrasketch.pipeline import evenness
 from terrasketch.sketch.encoding import RIDGE, VALLEY
 
 
+def patch_pixel_size(rec: dict, given: bool = True) -> float | None:
+    """The ground metres per pixel a patch's terrain is made for: the mean of its sides, as a
+    user gives the app one number (None when the record has none, or not ``given``: the
+    model's typical size, the map alone)."""
+    px = rec.get("pixel_size_m")
+    return float(np.mean(px)) if given and px else None
+
+
 def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list[str] | None = None,
-                   limit: int | None = None, batch: int = 32, progress: bool = True) -> list[dict]:
-    """One row of metrics per patch (plus its source, window and elevation range)."""
+                   limit: int | None = None, batch: int = 32, progress: bool = True,
+                   pixel_sizes: bool = True) -> list[dict]:
+    """One row of metrics per patch (plus its source, window and elevation range). Each
+    terrain is made for its patch's ground pixel size (``pixel_sizes=False``: for the model's
+    typical one)."""
     store = DatasetStore(dataset)
     if store.size != pipe.size:
         raise TerrasketchError(f"{dataset} holds {store.size} px patches; the model works at {pipe.size} px")
@@ -55,7 +66,8 @@ def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list
         for k in range(0, len(recs), batch):
             chunk = recs[k:k + batch]
             pairs = [store.pair(r) for r in chunk]
-            heights, recons = pipe.heights([m for m, _ in pairs], reconstructions=True)
+            heights, recons = pipe.heights([m for m, _ in pairs], reconstructions=True,
+                                           pixel_sizes=[patch_pixel_size(r, pixel_sizes) for r in chunk])
             for rec, (topo, true_m), pred, recon in zip(chunk, pairs, heights, recons):
                 px = tuple(rec["pixel_size_m"]) if rec.get("pixel_size_m") else (1.0, 1.0)
                 row = dict(source=rec["source"], shard=rec["shard"], index=rec["index"],
@@ -74,7 +86,7 @@ def evaluate_model(pipe, dataset: str | Path, split: str = "test", sources: list
 
 
 def variant_study(pipe, dataset, split: str = "test", temperatures=(0.5, 1.0, 1.5),
-                  n: int = 6, maps: int = 48, seed: int = 0) -> list[dict]:
+                  n: int = 6, maps: int = 48, seed: int = 0, pixel_sizes: bool = True) -> list[dict]:
     """Per temperature: diversity (mean pairwise RMSE of the ``n`` variants of a map, 0..1
     heights) and each variant's sketch F1 and band agreement, over ``maps`` maps of the split
     drawn at random (48; with 12, as before, the intervals spanned the targets)."""
@@ -86,7 +98,8 @@ def variant_study(pipe, dataset, split: str = "test", temperatures=(0.5, 1.0, 1.
         div, f1, band = [], [], []
         for j, i in enumerate(sorted(pick)):
             topo, _ = store.pair(recs[i])
-            vs = pipe.variants(topo, n, temperature=t, seed=seed + 100 * j)
+            vs = pipe.variants(topo, n, temperature=t, seed=seed + 100 * j,
+                               pixel_size=patch_pixel_size(recs[i], pixel_sizes))
             hs = [minmax01(v.height) for v in vs]
             div.append(np.mean([np.sqrt(np.mean((a - b) ** 2)) for a, b in itertools.combinations(hs, 2)]))
             f1.append(np.mean([sketch_fidelity(h, topo)["f1"] for h in hs]))
@@ -102,7 +115,7 @@ def _strokes(result) -> int:
 
 
 def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, steps: int = 11,
-                        seed: int = 0) -> dict:
+                        seed: int = 0, pixel_sizes: bool = True) -> dict:
     """Per pair: the RMSE (0..1 heights) between consecutive frames along g; evenness is the
     largest step over the mean step (1 = perfectly even), at uniform g
     (``max_over_mean_step``) and at the weights the app and the CLI use, spaced for even
@@ -119,12 +132,14 @@ def interpolation_study(pipe, dataset, split: str = "test", pairs: int = 8, step
         i, j = rng.choice(len(recs), size=2, replace=False)
         a, _ = store.pair(recs[i])
         b, _ = store.pair(recs[j])
-        res = pipe.interpolate(a, b, list(gammas) + [0.5])
+        px = patch_pixel_size(recs[i], pixel_sizes)   # A's: the frames are at A's size
+        res = pipe.interpolate(a, b, list(gammas) + [0.5], pixel_size=px)
         frames = [f.height for f in res[:-1]]
         ratios.append(evenness(frames))
-        even.append(evenness([f.height for f in pipe.interpolate(a, b, pipe.even_gammas(a, b, steps))]))
-        ea = np.abs(frames[0] - pipe.generate(a).height).max()
-        eb = np.abs(frames[-1] - pipe.generate(b).height).max()
+        even.append(evenness([f.height for f in pipe.interpolate(a, b, pipe.even_gammas(a, b, steps, pixel_size=px),
+                                                                 pixel_size=px)]))
+        ea = np.abs(frames[0] - pipe.generate(a, pixel_size=px).height).max()
+        eb = np.abs(frames[-1] - pipe.generate(b, pixel_size=px).height).max()
         endpoint.append(max(ea, eb))
         ends = (_strokes(res[0]) + _strokes(res[-2])) / 2
         if ends > 0:
@@ -168,14 +183,17 @@ def stage1_summary(rows: list[dict], bands: int) -> dict | None:
 
 
 def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bool = True,
-                progress: bool = True, limit: int | None = None, handdrawn: bool = False) -> dict:
+                progress: bool = True, limit: int | None = None, handdrawn: bool = False,
+                pixel_sizes: bool = True) -> dict:
     """``patches.csv`` and ``summary.json`` (+ the latent studies, + the hand-drawn
-    protocol's ``handdrawn.json`` and ``handdrawn.png``) in ``out``."""
+    protocol's ``handdrawn.json`` and ``handdrawn.png``) in ``out``; each terrain made for its
+    patch's ground pixel size (``pixel_sizes=False``: the model's typical one)."""
     out = Path(out)
-    rows = evaluate_model(pipe, dataset, split, limit=limit, progress=progress)
+    rows = evaluate_model(pipe, dataset, split, limit=limit, progress=progress, pixel_sizes=pixel_sizes)
     write_rows(out / "patches.csv", rows)
     summary = {"model": pipe.folder.name if pipe.folder else pipe.kind, "kind": pipe.kind, "split": split,
-               "patches": len(rows), "metrics": summarise_table(rows)}
+               "patches": len(rows), "pixel_sizes": "each patch's" if pixel_sizes else "the model's typical",
+               "metrics": summarise_table(rows)}
     s1 = stage1_summary(rows, pipe.bands)
     if s1:
         summary["stage1"] = s1
@@ -184,11 +202,11 @@ def evaluate_to(out: str | Path, pipe, dataset, split: str = "test", studies: bo
         by_source[src] = summarise_table([r for r in rows if r["source"] == src])
     summary["by_source"] = by_source
     if studies and pipe.latent:  # a latent space to sample and walk
-        summary["variants"] = variant_study(pipe, dataset, split)
-        summary["interpolation"] = interpolation_study(pipe, dataset, split)
+        summary["variants"] = variant_study(pipe, dataset, split, pixel_sizes=pixel_sizes)
+        summary["interpolation"] = interpolation_study(pipe, dataset, split, pixel_sizes=pixel_sizes)
     if handdrawn:
         from terrasketch.evaluate.handdrawn import evaluate_handdrawn, protocol_picture
-        hd = evaluate_handdrawn(pipe, dataset, split, limit=limit, progress=progress)
+        hd = evaluate_handdrawn(pipe, dataset, split, limit=limit, progress=progress, pixel_sizes=pixel_sizes)
         write_json(out / "handdrawn.json", hd)
         protocol_picture(pipe, dataset, out / "handdrawn.png", split)
         summary["handdrawn"] = {c: {k: v["mean"] for k, v in t.items()} for c, t in hd["cases"].items()}

@@ -43,6 +43,7 @@ from terrasketch.models.band_generator import (
     BandGeneratorConfig,
     DemEncoder,
     DemEncoderConfig,
+    TextureByPixelSize,
     band_argmax,
     local_roughness,
     roughness_l1,
@@ -678,6 +679,30 @@ class SpatialRuntime(Runtime):
         self.pack = int(lat.get("variation_factor", self.factor)) // self.factor
         self.v_packed = self.v_channels // (self.pack * self.pack)
         self.guide = GuideRule.of(self.generator.config)
+        tex = info.get("texture_by_pixel_size")
+        #: how the texture's strength follows the ground pixel size (None: always as trained)
+        self.texture_rule = (TextureByPixelSize(float(tex["none_at_m"]), float(tex["full_at_m"]))
+                             if tex else None)
+
+    def texture(self, pixel_size) -> float:
+        """The texture's strength for a map of this ground pixel size (metres, or (x, y); None:
+        the model's typical size): 1 as trained, 0 none (``TextureByPixelSize``)."""
+        if self.texture_rule is None or pixel_size is None:
+            return 1.0
+        return self.texture_rule.strength(pixel_size)
+
+    def noise(self, soft: torch.Tensor, texture: Sequence[float] | float | None) -> torch.Tensor | None:
+        """The generator's texture noise for ``soft``'s maps at these strengths (one per map, or
+        one for all): the fixed field scaled, or None (the generator's own field, strength 1)
+        where every strength is 1."""
+        c = self.generator.config
+        if texture is None or not c.texture_channels:
+            return None
+        t = torch.as_tensor(texture, dtype=soft.dtype, device=soft.device).reshape(-1, 1, 1, 1)
+        if bool((t == 1).all()):
+            return None
+        return texture_noise(soft.shape[0], c.texture_channels, *soft.shape[-2:], device=soft.device,
+                             dtype=soft.dtype) * t
 
     def prepare(self, topo: np.ndarray) -> np.ndarray:
         """The map at its own size and scale: bands snapped, strokes redrawn at training width."""
@@ -706,10 +731,11 @@ class SpatialRuntime(Runtime):
 
     @torch.inference_mode()
     def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None,
-               strokes: torch.Tensor | None = None):
+               strokes: torch.Tensor | None = None, texture: Sequence[float] | float | None = None):
         """Heights and reconstructed maps of latents, at the padded size (the pipeline crops).
         ``fraction``, ``band`` and ``strokes`` override the decoded map's starting surface,
-        bands and stroke probabilities (see :meth:`blend`)."""
+        bands and stroke probabilities (see :meth:`blend`); ``texture``: the texture's
+        strength per map (:meth:`texture`; None: 1)."""
         soft = self.vae.decode_map(z[:, :self.map_channels])
         if strokes is not None:
             soft = torch.cat([soft[:, :self.bands], strokes], 1)
@@ -718,12 +744,12 @@ class SpatialRuntime(Runtime):
         if fraction is None and self.generator.config.use_contour:
             fraction = fractions(soft, self.bands, self.guide, idx)
         band = idx[:, None].to(soft.dtype) if band is None else band
-        h = self.generator(soft, fraction, v, band)[:, 0]
+        h = self.generator(soft, fraction, v, band, self.noise(soft, texture))[:, 0]
         recon = soft_to_map(soft, self.bands, idx).permute(0, 2, 3, 1).cpu().numpy()
         return h, (recon * 255).round().astype(np.uint8)
 
     @torch.inference_mode()
-    def blend(self, z_a, z_b, gammas):
+    def blend(self, z_a, z_b, gammas, texture: float | None = None):
         """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
         alongside: taken from the half-way map itself they would jump where a pixel's band
         flips, and the terrain with them; blended, the frames change evenly. Strokes are not
@@ -731,11 +757,12 @@ class SpatialRuntime(Runtime):
         would vanish half-way): each endpoint's strokes keep full strength over its half of
         the way and fade out over the other, ``max(min(1, 2g) p_a, min(1, 2(1-g)) p_b)``, so
         the half-way map holds the strokes of both. The endpoints are exact (they are
-        ``decode`` of each latent); the endpoints' maps and guides are made once for all g."""
+        ``decode`` of each latent); the endpoints' maps and guides are made once for all g.
+        ``texture``: the texture's strength, as in :meth:`decode`."""
         ends = None
         for g in gammas:
             if g in (0.0, 1.0):
-                yield self.decode(z_a if g == 1.0 else z_b)
+                yield self.decode(z_a if g == 1.0 else z_b, texture=texture)
                 continue
             if ends is None:
                 ends = [self._guide(z) for z in (z_a, z_b)]
@@ -743,7 +770,7 @@ class SpatialRuntime(Runtime):
             frac = None if f_a is None else g * f_a + (1 - g) * f_b
             strokes = torch.maximum(min(1.0, 2 * g) * s_a, min(1.0, 2 * (1 - g)) * s_b)
             yield self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b,
-                              strokes=strokes)
+                              strokes=strokes, texture=texture)
 
     def _guide(self, z):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
@@ -845,6 +872,7 @@ class _Made:
     dist: tuple | None = None       # the decoded strokes' (GuideRule.distances: the carving's, the lock's)
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
     acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
+    texture: float = 1.0            # the texture's strength it was made at (SpatialRuntime.texture)
 
     @property
     def nbytes(self) -> int:
@@ -989,7 +1017,7 @@ class EditCache:
         guide[0, :, kr, kc] = keep
         return guide, prev.base, prev.contour, dist, changed
 
-    def _whole(self, x: torch.Tensor) -> _Made:
+    def _whole(self, x: torch.Tensor, texture: float = 1.0) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = rt.vae.decode_map(mu)
@@ -998,12 +1026,13 @@ class EditCache:
         band = idx[:, None].to(soft.dtype)
         acts = None
         if self.layers is not None:
-            acts = self.layers.full(soft, guide, band)
+            acts = self.layers.full(soft, guide, band, texture)
             h = acts["h"]
         else:
-            h = rt.generator(soft, guide, self._zero_v(soft), band)
+            h = rt.generator(soft, guide, self._zero_v(soft), band, rt.noise(soft, texture))
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist, self._recon(soft, idx), acts)
+        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist, self._recon(soft, idx), acts,
+                     texture)
 
     def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
         """The decoded map of a soft map (and its argmax bands), ``H x W x 3`` uint8."""
@@ -1048,33 +1077,35 @@ class EditCache:
         box2 = self._box(changed)
         h = prev.h
         if box2 is not None and prev.acts is not None:   # stage 2 redone layer by layer where it changed
-            self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2)
+            self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2, prev.texture)
         elif box2 is not None:   # stage 2 on a crop around what changed in its inputs
             cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
             soft_c = soft[..., cr, cc]
             noise = None
             g = rt.generator.config
             if g.texture_channels:
-                noise = texture_noise(1, g.texture_channels, *shape, device=soft.device, dtype=soft.dtype)[..., cr, cc]
+                noise = texture_noise(1, g.texture_channels, *shape, device=soft.device,
+                                      dtype=soft.dtype)[..., cr, cc] * prev.texture
             h_c = rt.generator(soft_c, None if guide is None else guide[..., cr, cc], self._zero_v(soft_c),
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts)
+        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts, prev.texture)
 
     @torch.inference_mode()
-    def decode_mu(self, prepared: np.ndarray) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
+    def decode_mu(self, prepared: np.ndarray, texture: float = 1.0) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
         """The terrain of one prepared map at z = mu, as :meth:`SpatialRuntime.decode` gives it
-        (heights at the padded size, the reconstructed map), and mu. The heights and the
-        map are copies: the cache edits its own in place."""
+        (heights at the padded size, the reconstructed map), and mu; ``texture``: the texture's
+        strength (:meth:`SpatialRuntime.texture`; a terrain made at another is not edited). The
+        heights and the map are copies: the cache edits its own in place."""
         x = self.rt._padded([prepared])
         if x.shape[-2] * x.shape[-1] < self.min_pixels:
             z = self.rt.encode_padded(x)[0]
-            h, recon = self.rt.decode(z)
+            h, recon = self.rt.decode(z, texture=texture)
             return h, recon, z
         best, box = None, None
         for made in self.made:
-            if made.x.shape != x.shape:
+            if made.x.shape != x.shape or made.texture != texture:
                 continue
             b = self._box((made.x != x).any(1)[0])
             if b is None:
@@ -1091,7 +1122,7 @@ class EditCache:
         else:
             if best is not None:
                 self.made.remove(best)
-            out = self._whole(x)
+            out = self._whole(x, texture)
         self.made = [out, *self.made][:self.size]
         for older in self.made[1:]:
             older.acts = None    # the layers are kept for the newest terrain only (137 MB at 1024 px)

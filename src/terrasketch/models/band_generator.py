@@ -45,6 +45,7 @@ terrain and ``v ~ N(0, T^2)`` gives variants that keep the sketch.
 from __future__ import annotations
 
 import functools
+import math
 from dataclasses import dataclass
 
 import torch
@@ -195,6 +196,34 @@ def texture_noise(n: int, channels: int, height: int, width: int, *, device=None
 def _fixed_field(channels: int, height: int, width: int, seed: int) -> torch.Tensor:
     """The fixed noise of a size, drawn once (a 2048 px map's takes ~30 ms to draw)."""
     return torch.randn(1, channels, height, width, generator=torch.Generator().manual_seed(seed))
+
+
+@dataclass(frozen=True)
+class TextureByPixelSize:
+    """How strong the texture (the fixed noise the network reads and the inference grain,
+    ``detail``) is at a ground pixel size: 0 at ``none_at_m`` metres and finer, 1 (as trained)
+    at ``full_at_m`` and coarser, linear in log pixel size between. Real terrain is smoother
+    at the pixel scale on fine DEMs than on coarse ones, and the map alone does not tell them
+    apart (docs/results.md); the pixel size a user gives does."""
+    none_at_m: float
+    full_at_m: float
+
+    def __post_init__(self) -> None:
+        require(0 < self.none_at_m < self.full_at_m,
+                f"texture pixel sizes need 0 < none_at_m < full_at_m, not {self.none_at_m}, {self.full_at_m}")
+
+    def strength(self, pixel_size_m) -> float:
+        """The strength at a pixel size: metres, or (x, y) metres (their mean)."""
+        if isinstance(pixel_size_m, (tuple, list)):
+            size = sum(float(v) for v in pixel_size_m) / len(pixel_size_m)
+        else:
+            size = float(pixel_size_m)
+        require(size > 0 and math.isfinite(size), f"the pixel size must be positive metres, not {pixel_size_m}")
+        if size <= self.none_at_m:
+            return 0.0
+        if size >= self.full_at_m:
+            return 1.0
+        return math.log(size / self.none_at_m) / math.log(self.full_at_m / self.none_at_m)
 
 
 def box_mean(x: torch.Tensor, k: int) -> torch.Tensor:

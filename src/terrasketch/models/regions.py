@@ -105,12 +105,14 @@ class GeneratorActivations:
         layers += [Layer("r", ("u0", "a0"), 1, -1, 1), Layer("h", ("r", "band", "guide", "noise"), 1, -box, box)]
         self.layers = layers
 
-    def _noise(self, soft: torch.Tensor) -> torch.Tensor | None:
-        """The fixed texture noise of the whole map (crops are cut from it)."""
+    def _noise(self, soft: torch.Tensor, texture: float = 1.0) -> torch.Tensor | None:
+        """The fixed texture noise of the whole map (crops are cut from it), at strength
+        ``texture`` (the runtime's ``texture``)."""
         c = self.g.config
         if not c.texture_channels:
             return None
-        return texture_noise(1, c.texture_channels, *soft.shape[-2:], device=soft.device, dtype=soft.dtype)
+        noise = texture_noise(1, c.texture_channels, *soft.shape[-2:], device=soft.device, dtype=soft.dtype)
+        return noise if texture == 1 else noise * texture
 
     def _run(self, layer: Layer, xs: list[torch.Tensor]) -> torch.Tensor:
         g, c = self.g, self.g.config
@@ -128,10 +130,12 @@ class GeneratorActivations:
         return g.ups[i](xs[0] if len(xs) == 1 else torch.cat(xs, 1))
 
     @torch.inference_mode()
-    def full(self, soft: torch.Tensor, guide: torch.Tensor | None, band: torch.Tensor) -> dict[str, torch.Tensor]:
+    def full(self, soft: torch.Tensor, guide: torch.Tensor | None, band: torch.Tensor,
+             texture: float = 1.0) -> dict[str, torch.Tensor]:
         """Every layer's output for these inputs (one map, ``1 x C x H x W``); the heights are
-        ``["h"]``, as ``generator(soft, guide, v=0, band)`` gives them."""
-        acts = dict(zip(self.INPUTS, (soft, guide, band, self._noise(soft))))
+        ``["h"]``, as ``generator(soft, guide, v=0, band, noise)`` gives them, the noise the
+        fixed field at strength ``texture``."""
+        acts = dict(zip(self.INPUTS, (soft, guide, band, self._noise(soft, texture))))
         for layer in self.layers:
             acts[layer.name] = self._run(layer, [acts[k] for k in layer.inputs])
         for k in self.INPUTS:
@@ -140,10 +144,11 @@ class GeneratorActivations:
 
     @torch.inference_mode()
     def update(self, acts: dict[str, torch.Tensor], soft: torch.Tensor, guide: torch.Tensor | None,
-               band: torch.Tensor, box: Box) -> dict[str, Box | None]:
-        """Bring ``acts`` (:meth:`full` of earlier inputs) up to date, in place, with inputs that
-        differ from those only within ``box``. Returns each layer's redone box."""
-        inputs = dict(zip(self.INPUTS, (soft, guide, band, self._noise(soft))))
+               band: torch.Tensor, box: Box, texture: float = 1.0) -> dict[str, Box | None]:
+        """Bring ``acts`` (:meth:`full` of earlier inputs, at the same ``texture``) up to date, in
+        place, with inputs that differ from those only within ``box``. Returns each layer's
+        redone box."""
+        inputs = dict(zip(self.INPUTS, (soft, guide, band, self._noise(soft, texture))))
         boxes: dict[str, Box | None] = {"soft": box, "guide": box, "band": box, "noise": None}   # the noise is fixed
         for layer in self.layers:
             src = [acts[k] if k in acts else inputs[k] for k in layer.inputs]

@@ -46,14 +46,17 @@ function setExaggeration(x) {
 // ------------------------------------------------------------------ the terrain
 let view = null;
 let timer = null, current = null;   // the debounce timer; the AbortController of the request in flight
+let note = "";   // said after the next terrain's timing (what changed with it), then dropped
 
 // What the current terrain is, as the API describes it; with ``mapBox``, its map is that box
 // of the canvas only (``map_box``), to paste into the map of the terrain the page holds.
 function spec(mapBox = null) {
+  // the terrain is made for the ground pixel size: finer pixels get a fainter texture
+  const px = parseFloat($("pixel-size").value), ground = px > 0 ? { pixel_size: px } : {};
   if (state.mode === "blend") {
-    return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value) };
+    return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value), ...ground };
   }
-  const t = { map: canvas.dataURL(mapBox), temperature: parseFloat($("temperature").value) };
+  const t = { map: canvas.dataURL(mapBox), temperature: parseFloat($("temperature").value), ...ground };
   if (mapBox) t.map_box = mapBox;
   if ($("sample").checked) t.seed = parseInt($("seed").value || "0", 10);
   return t;
@@ -125,7 +128,8 @@ async function fetchTerrain() {
     steps.decode.push(t3 - t2); steps.paint.push(t4 - t3);
     state.msPerPixel = r.ms / (r.width * r.height);
     const what = state.mode === "blend" ? `blend g = ${(+$("gamma").value).toFixed(2)}` : ($("sample").checked ? `sample, seed ${$("seed").value}` : "z = mu");
-    status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms`);
+    status(`terrain (${what}) in ${ms.toFixed(0)} ms, model ${r.ms.toFixed(0)} ms${note}`);
+    note = "";
   } catch (e) {
     if (e.name !== "AbortError") report(e);
   } finally {
@@ -242,7 +246,7 @@ async function showVariants() {
   const u = units(), t0 = performance.now();
   const made = await longJob("variants", `making ${n} variants`, n * estimateMs(canvas.size ** 2), async (signal, progress) => {
     for (let k = 0; k < n; k++) {
-      const r = await terrain({ map, seed: seed + k, temperature }, { signal });
+      const r = await terrain({ map, seed: seed + k, temperature, pixel_size: u.pixel_size }, { signal });
       addThumb(box, r, seed + k, u);
       progress((k + 1) / n);
     }
@@ -492,7 +496,16 @@ function wireSamplingAndView() {
   $("exaggeration").oninput = (e) => { setExaggeration(+e.target.value); paint(); };
   $("sun").oninput = (e) => { $("sun-out").textContent = `${e.target.value}°`; view.setSun(+e.target.value); paint(); };
   $("reset-view").onclick = () => view.resetCamera();
-  for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => { try { units(); autoExaggeration(); paint(); status(`units updated${id === "pixel-size" ? dropGeoref("pixel size changed") : ""}`); } catch (e) { report(e); } };
+  for (const id of ["min-elev", "max-elev", "pixel-size"]) $(id).onchange = () => {
+    try {
+      units(); autoExaggeration(); paint();
+      if (id !== "pixel-size") { status("units updated"); return; }
+      // the texture follows the pixel size: a new terrain, and variants made for the old one go
+      note = `; made for ${+$("pixel-size").value} m pixels${dropGeoref("pixel size changed")}`;
+      status(`units updated${note}`);
+      dropVariants(); regenerate(true);
+    } catch (e) { report(e); }
+  };
 }
 
 // Interpolation slots, animation, export, help and Cancel.
