@@ -35,6 +35,7 @@ from pathlib import Path
 
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
+from terrasketch.models.band_generator import TextureByPixelSize
 from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
@@ -93,6 +94,10 @@ def main() -> None:
                     help="the texture added at inference, in logit units per unit noise (0: none)")
     ap.add_argument("--detail-slope", type=float, metavar="S",
                     help="the local slope (height 0..1 per pixel) at which that texture has its full amplitude")
+    ap.add_argument("--texture-pixel-sizes", type=float, nargs=2, metavar=("NONE_AT", "FULL_AT"),
+                    help="the texture (the generator's noise and --detail) fades with the ground pixel size: none at "
+                         "NONE_AT metres and finer, as trained at FULL_AT and coarser (pipeline.json's "
+                         "texture_by_pixel_size; default: always as trained)")
     a = ap.parse_args()
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
@@ -120,7 +125,12 @@ def main() -> None:
     if other is not None:
         shutil.rmtree(dest / last_part)
         shutil.copytree(other / last_part, dest / last_part)
-        (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
+    info.pop("texture_by_pixel_size", None)   # as asked here, not as an earlier ship left it
+    if a.texture_pixel_sizes:
+        none_at, full_at = a.texture_pixel_sizes
+        TextureByPixelSize(none_at, full_at)   # checked: a one-line error for an impossible pair
+        info["texture_by_pixel_size"] = {"none_at_m": none_at, "full_at_m": full_at}
+    (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "far_reach": (a.far_reach, 0.0, "--far-reach"),
              "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
@@ -182,8 +192,17 @@ def main() -> None:
     for value, _, option in asked.values():
         if value is not None:
             keep_step += f" {option} {value:g}" if isinstance(value, float) else f" {option} {value}"
+    if a.texture_pixel_sizes:
+        keep_step += " --texture-pixel-sizes {:g} {:g}".format(*a.texture_pixel_sizes)
     if other is not None:
         keep_step += f"   # stage 2 kept: see the {last} line above"
+    texture_line = ""
+    if a.texture_pixel_sizes:
+        texture_line = ("\nAt inference the texture (the generator's noise and its `detail`) follows the ground pixel "
+                        "size the terrain is made for (`TerrainPipeline.generate(..., pixel_size=)`, the app's units, "
+                        "`--pixel-size`): none at {:g} m and finer, as trained at {:g} m and coarser, linear in log "
+                        "size between (`texture_by_pixel_size` in `pipeline.json`; measured in "
+                        "`docs/results.md`).\n").format(*a.texture_pixel_sizes)
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
@@ -210,7 +229,7 @@ Training maps are redrawn the way people draw on the fly (`terrasketch/data/augm
 Config `{cfg['name']}` (`src/terrasketch/configs/{cfg['name']}.json`), seed {cfg['seed']}:
 
 {stages}
-
+{texture_line}
 Total {sum(hours.values()):.2f} h on a 2-core CPU (sum of epoch times, validation included).
 
 ## The exported epochs (per pixel; `val_` on {val_note})

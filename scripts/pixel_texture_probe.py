@@ -1,0 +1,96 @@
+"""How strong the default model's texture should be at each ground pixel size: roughness,
+RMSE and sketch F1 of real held-out maps made at several texture strengths, by source
+(docs/results.md, twenty-fifth session).
+
+    python scripts/pixel_texture_probe.py [--model FOLDER] [--strengths 1 0.5 0.25 0] [--every 3]
+                                    [--extra NAME=DATASET ...] [--picture PNG]
+
+Sets: the validation split's GLOBE patches (every ``--every``-th) and its SRTM patches, and
+any ``--extra`` dataset's training split (e.g. the Jacksboro DEM, a source the model never
+saw: ``terrasketch data build jacksboro -o jb --stride 32 --val 0 --test 0``, then
+``--extra jacksboro=jb``). A strength s is asked for as the pixel size at which the model's
+rule (``texture_by_pixel_size``) gives it, so every terrain is made by the public
+``TerrainPipeline.heights``. The test split is not read: the rule is chosen here.
+``--picture``: zoomed hillshades (the same vertical scale across a row) of two validation
+SRTM maps and two GLOBE maps made at each strength, beside their real terrain.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from terrasketch.data.store import DatasetStore
+from terrasketch.evaluate.metrics import minmax01, roughness, sketch_fidelity
+from terrasketch.pipeline import TerrainPipeline
+from terrasketch.render import grid, hillshade, save_png
+from terrasketch.train.loop import resolve_dataset
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--model", default=None, help="model folder (default: the shipped model)")
+    ap.add_argument("--strengths", type=float, nargs="+", default=[1.0, 0.5, 0.25, 0.0])
+    ap.add_argument("--every", type=int, default=3, help="every n-th validation GLOBE patch")
+    ap.add_argument("--extra", nargs="*", default=[], metavar="NAME=DATASET")
+    ap.add_argument("--picture", default=None, metavar="PNG")
+    a = ap.parse_args()
+    pipe = TerrainPipeline.from_pretrained(a.model)
+    rule = pipe.runtime.texture_rule
+    if rule is None:
+        raise SystemExit("this model's folder has no texture_by_pixel_size rule to probe")
+    store = DatasetStore(resolve_dataset("default", pipe.size))
+    val = store.records("val")
+    sets = {"GLOBE val": (store, [r for r in val if r["source"] == "globe"][::a.every]),
+            "SRTM val": (store, [r for r in val if r["source"] != "globe"])}
+    for spec in a.extra:
+        name, _, path = spec.partition("=")
+        extra = DatasetStore(path)
+        sets[name] = (extra, extra.records("train"))
+    print("| set (patches, median pixel m) | strength | roughness (real) | ratio | RMSE 0..255 | sketch F1 |")
+    print("|---|---|---|---|---|---|")
+    for name, (st, recs) in sets.items():
+        pairs = [st.pair(r) for r in recs]
+        px = np.median([np.mean(r["pixel_size_m"]) for r in recs])
+        real = np.mean([roughness(t) for _, t in pairs])
+        for s in a.strengths:
+            # the pixel size at which the rule gives strength s (log-linear between its ends)
+            size = rule.none_at_m * (rule.full_at_m / rule.none_at_m) ** s
+            assert abs(pipe.texture(size) - s) < 1e-9
+            hs = pipe.heights([m for m, _ in pairs], pixel_sizes=[size] * len(pairs))
+            rough = np.mean([roughness(h) for h in hs])
+            rmse = np.mean([255 * np.sqrt(np.mean((h - minmax01(t)) ** 2)) for h, (_, t) in zip(hs, pairs)])
+            f1 = np.mean([sketch_fidelity(h, m)["f1"] for h, (m, _) in zip(hs, pairs)])
+            print(f"| {name} ({len(recs)}, {px:.0f}) | {s:g} | {rough:.4f} ({real:.4f}) | {rough / real:.2f} | "
+                  f"{rmse:.2f} | {f1:.3f} |", flush=True)
+    if a.picture:
+        picture(pipe, rule, [sets["SRTM val"][1][i] for i in (5, 30)] + [sets["GLOBE val"][1][i] for i in (3, 20)],
+                store, a.strengths, a.picture)
+
+
+def picture(pipe, rule, recs, store, strengths, path) -> None:
+    """Per map: its real terrain, then the model's at each strength, hillshaded at the real
+    terrain's relief and pixel size, the middle 64 px enlarged 3x."""
+    from PIL import Image
+    cells, labels = [], []
+    for r in recs:
+        topo, true_m = store.pair(r)
+        px = float(np.mean(r["pixel_size_m"]))
+        relief = float(true_m.max() - true_m.min())
+
+        def shade(h01, relief=relief, px=px):
+            im = hillshade(h01[32:96, 32:96] * relief, pixel_size=(px, px), vert_exag=2.0)
+            return np.asarray(Image.fromarray(im).resize((192, 192), Image.NEAREST))
+        cells.append(shade(minmax01(true_m)))
+        labels.append(f"real, {r['source']} {px:.0f} m")
+        for s in strengths:
+            size = rule.none_at_m * (rule.full_at_m / rule.none_at_m) ** s
+            cells.append(shade(pipe.heights([topo], pixel_sizes=[size])[0]))
+            labels.append(f"texture {s:g} (as at {size:.0f} m)")
+    save_png(path, grid(cells, 1 + len(strengths), labels))
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()
