@@ -257,7 +257,7 @@ def test_export_geotiff_in_metres(client, shipped_pipeline, real_maps, tmp_path)
     path.write_bytes(r.content)
     dem = read_dem(path)
     assert dem.elevation.dtype == np.float32 and dem.shape == (128, 128)
-    expected = shipped_pipeline.generate(m).metres(200, 2200)
+    expected = shipped_pipeline.generate(m, pixel_size=30).metres(200, 2200)   # made for its 30 m pixels
     np.testing.assert_allclose(dem.elevation, expected, atol=1e-3)
     assert dem.pixel_size == (30.0, 30.0)
 
