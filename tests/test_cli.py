@@ -147,7 +147,7 @@ def test_tile_bar_counts_tiles_and_time_not_a_rate(capsys):
     assert "/s" not in err
 
 
-def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_path):
+def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_path, shipped_pipeline):
     r = run("extract", srtm_path, "-o", tmp_path / "m.png", "--size", 128)
     assert r.returncode == 0, r.stderr
     r = run("generate", tmp_path / "m.png", "-o", tmp_path / "t.tif")
@@ -165,6 +165,19 @@ def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_pa
     assert r.returncode == 0, r.stderr
     with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "l.tif") as out:
         assert out.crs == src.crs and np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
+    # each is made for its ground pixels: the place's (the map spans the DEM: 83 m, no texture), or the typical size
+    from terrasketch.geo import read_dem
+    from terrasketch.geo.dem import Georef
+    pipe = shipped_pipeline
+    drawn = np.asarray(Image.open(tmp_path / "drawn.png"))
+    with rasterio.open(tmp_path / "t.tif") as out:
+        px = Georef(out.crs, out.transform).pixel_metres(out.shape)
+    assert 50 < px < 100 and pipe.texture(px) == 0.0
+    for name, want in (("t", pipe.generate(drawn, pixel_size=px)), ("l", pipe.generate(drawn, pixel_size=px)),
+                       ("d", pipe.generate(drawn))):
+        z = read_dem(tmp_path / f"{name}.tif").elevation
+        h = (z - z.min()) / (z.max() - z.min())
+        assert np.abs(h - want.height).max() < 1e-4, name
     # --pixel-size asks for a local grid; with --like it is a contradiction
     r = run("generate", tmp_path / "m.png", "-o", tmp_path / "p.tif", "--pixel-size", 30)
     with rasterio.open(tmp_path / "p.tif") as out:

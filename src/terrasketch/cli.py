@@ -409,13 +409,11 @@ def _placement(map_path, shape, like, a):
 
 
 def _made_for(a, georef, shape) -> float | None:
-    """The ground pixel size a terrain is made for: ``--pixel-size``, else its place's (the
-    mean of its sides, as the app takes it), else None (the model's typical size)."""
+    """The ground pixel size a terrain is made for: ``--pixel-size``, else its place's
+    (``Georef.pixel_metres``), else None (the model's typical size)."""
     if a.pixel_size is not None or georef is None:
         return a.pixel_size
-    from terrasketch.geo.dem import ground_pixel_size
-    px = ground_pixel_size(georef.transform, georef.crs, shape)
-    return None if px is None else (px[0] + px[1]) / 2
+    return georef.pixel_metres(shape)
 
 
 def cmd_variants(a) -> None:

@@ -71,11 +71,13 @@ class AppContext:
                               "send the whole map", 409)
         return patched_map(base, im, box)
 
-    def terrain(self, t: Terrain, pixel_size: float | None = None) -> TerrainResult:
+    def terrain(self, t: Terrain, georef=None) -> TerrainResult:
         """The terrain a specification names: a map (z = mu or a seeded sample), or a blend;
-        made for ``pixel_size`` (default: the request's)."""
+        made for the request's pixel size, or with ``georef`` (a ``Georef`` the terrain is
+        placed by) for that place's own ground pixels, the mean of their sides (as the page
+        shows a DEM upload's map)."""
         a = self.request_map(t)[1]
-        px = t.pixel_size if pixel_size is None else pixel_size
+        px = t.pixel_size if georef is None else georef.pixel_metres(a.shape[:2])
         if t.map_b is not None or t.g is not None:
             if t.map_b is None or t.g is None:
                 raise UploadError("interpolation needs both map_b and g", 422)

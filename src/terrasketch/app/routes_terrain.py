@@ -73,15 +73,11 @@ def export_file(ctx: AppContext, x: ExportRequest) -> Response:
     """The file of an export request: the terrain in metres, placed by its georef if it has one, in
     the asked format; a heightmap's sidecar rides in a header."""
     from terrasketch.export import encode
-    georef, px = None, x.pixel_size
+    georef = None
     if x.georef is not None:
         from terrasketch.geo import Georef
-        from terrasketch.geo.dem import ground_pixel_size
         georef = Georef.from_json(x.georef.model_dump())
-        shape = ctx.request_map(x)[1].shape[:2]
-        sides = ground_pixel_size(georef.transform, georef.crs, shape)
-        px = None if sides is None else (sides[0] + sides[1]) / 2   # made for its place, as the page shows it
-    result = ctx.terrain(x, px)
+    result = ctx.terrain(x, georef)   # made for the georef's ground pixels when it has one
     dem = result.to_dem(x.min_elevation, x.max_elevation, None if georef else x.pixel_size, name=x.name,
                         georef=georef)
     suffix, media = DOWNLOADS[x.format]

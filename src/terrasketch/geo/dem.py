@@ -103,6 +103,13 @@ class Georef:
                                    "of six numbers") from None
         return cls(crs, transform)
 
+    def pixel_metres(self, shape: tuple[int, int]) -> float | None:
+        """The ground size of a pixel of a grid of ``shape`` placed here, as one number: the
+        mean of its two sides at the grid's centre (:func:`ground_pixel_size`), as the app
+        shows a DEM's pixel size; None where the CRS gives no ground size."""
+        sides = ground_pixel_size(self.transform, self.crs, shape)
+        return None if sides is None else (sides[0] + sides[1]) / 2
+
 
 @dataclass(frozen=True, eq=False)
 class Dem:
