@@ -4,6 +4,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 import torch
 from safetensors.torch import load_file
@@ -72,7 +73,7 @@ def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
 
 def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pipeline):
     r = subprocess.run([sys.executable, "-m", "terrasketch", "evaluate", "-o", tmp_path / "ev",
-                        "--dataset", dataset_128, "--split", "train", "--no-studies"],
+                        "--dataset", dataset_128, "--split", "train", "--no-studies", "--typical-pixel-size"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     s = json.loads((tmp_path / "ev" / "summary.json").read_text())
@@ -80,6 +81,16 @@ def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pi
     assert 0 <= s["metrics"]["band_agreement"]["mean"] <= 1
     assert s["metrics"]["rmse_m"]["mean"] > 0
     assert "rmse_m" in r.stdout and (tmp_path / "ev" / "patches.csv").exists()
+    assert s["pixel_sizes"] == "the model's typical"
+    # by default each patch's terrain is made for its own (SRTM) pixels: no texture, smoother
+    from terrasketch.data.store import DatasetStore
+    from terrasketch.evaluate.run import evaluate_model, patch_pixel_size, read_rows
+    recs = DatasetStore(dataset_128).records("train")
+    assert all(shipped_pipeline.texture(patch_pixel_size(r)) < 1 for r in recs)
+    own = evaluate_model(shipped_pipeline, dataset_128, "train", progress=False)
+    typical = evaluate_model(shipped_pipeline, dataset_128, "train", progress=False, pixel_sizes=False)
+    assert [r["rmse_255"] for r in typical] == pytest.approx([r["rmse_255"] for r in read_rows(tmp_path / "ev" / "patches.csv")])
+    assert np.mean([r["roughness"] for r in own]) < 0.9 * np.mean([r["roughness"] for r in typical])
 
 
 def test_variant_and_interpolation_studies(dataset_128, shipped_pipeline):
