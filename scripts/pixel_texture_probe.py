@@ -3,7 +3,7 @@ RMSE and sketch F1 of real held-out maps made at several texture strengths, by s
 (docs/results.md, twenty-fifth session).
 
     python scripts/pixel_texture_probe.py [--model FOLDER] [--strengths 1 0.5 0.25 0] [--every 3]
-                                    [--extra NAME=DATASET ...] [--picture PNG]
+                                    [--extra NAME=DATASET ...] [--picture PNG] [--drawn PNG]
 
 Sets: the validation split's GLOBE patches (every ``--every``-th) and its SRTM patches, and
 any ``--extra`` dataset's training split (e.g. the Jacksboro DEM, a source the model never
@@ -12,7 +12,9 @@ saw: ``terrasketch data build jacksboro -o jb --stride 32 --val 0 --test 0``, th
 rule (``texture_by_pixel_size``) gives it, so every terrain is made by the public
 ``TerrainPipeline.heights``. The test split is not read: the rule is chosen here.
 ``--picture``: zoomed hillshades (the same vertical scale across a row) of two validation
-SRTM maps and two GLOBE maps made at each strength, beside their real terrain.
+SRTM maps and two GLOBE maps made at each strength, beside their real terrain. ``--drawn``:
+two drawn maps (nested bands; a hill with a ridge across it), 256 px, made at the typical
+pixel size and at 30 m, their middle 128 px hillshaded and enlarged 2x: what the texture hides.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ def main() -> None:
     ap.add_argument("--every", type=int, default=3, help="every n-th validation GLOBE patch")
     ap.add_argument("--extra", nargs="*", default=[], metavar="NAME=DATASET")
     ap.add_argument("--picture", default=None, metavar="PNG")
+    ap.add_argument("--drawn", default=None, metavar="PNG")
     a = ap.parse_args()
     pipe = TerrainPipeline.from_pretrained(a.model)
     rule = pipe.runtime.texture_rule
@@ -64,9 +67,35 @@ def main() -> None:
             f1 = np.mean([sketch_fidelity(h, m)["f1"] for h, (m, _) in zip(hs, pairs)])
             print(f"| {name} ({len(recs)}, {px:.0f}) | {s:g} | {rough:.4f} ({real:.4f}) | {rough / real:.2f} | "
                   f"{rmse:.2f} | {f1:.3f} |", flush=True)
+    if a.drawn:
+        drawn_picture(pipe, a.drawn)
     if a.picture:
         picture(pipe, rule, [sets["SRTM val"][1][i] for i in (5, 30)] + [sets["GLOBE val"][1][i] for i in (3, 20)],
                 store, a.strengths, a.picture)
+
+
+def drawn_picture(pipe, path) -> None:
+    from PIL import Image
+
+    from terrasketch.sketch.encoding import encode_map
+    n = 256
+    yy, xx = np.mgrid[:n, :n]
+    angle, radius = np.arctan2(yy - n / 2, xx - n / 2), np.hypot(yy - n / 2, xx - n / 2)
+    wobble = 1 + 0.08 * np.sin(3 * angle + 1) + 0.05 * np.sin(5 * angle)
+    none = np.zeros((n, n), bool)
+    island = np.zeros((n, n), np.int8)
+    for k, r in ((1, 110), (2, 70), (3, 30)):
+        island[radius <= r * wobble] = k
+    hill = np.where(radius <= 60 * wobble, 1, 0).astype(np.int8)
+    ridge = (np.abs(yy - n // 2) <= 1) & (np.abs(xx - n // 2) <= 88)
+    cells, labels = [], []
+    for name, m in (("nested bands", encode_map(island, none, none)), ("a hill, a ridge", encode_map(hill, ridge, none))):
+        for px in (None, 30.0):
+            h = pipe.generate(m, pixel_size=px).height[64:192, 64:192]
+            cells.append(np.asarray(Image.fromarray(hillshade(h)).resize((256, 256), Image.NEAREST)))
+            labels.append(f"{name}, {'typical pixels' if px is None else '30 m pixels'}")
+    save_png(path, grid(cells, 4, labels))
+    print(f"wrote {path}")
 
 
 def picture(pipe, rule, recs, store, strengths, path) -> None:
