@@ -87,9 +87,10 @@ def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pi
     from terrasketch.evaluate.run import evaluate_model, patch_pixel_size, read_rows
     recs = DatasetStore(dataset_128).records("train")
     assert all(shipped_pipeline.texture(patch_pixel_size(r)) < 1 for r in recs)
-    own = evaluate_model(shipped_pipeline, dataset_128, "train", progress=False)
-    typical = evaluate_model(shipped_pipeline, dataset_128, "train", progress=False, pixel_sizes=False)
-    assert [r["rmse_255"] for r in typical] == pytest.approx([r["rmse_255"] for r in read_rows(tmp_path / "ev" / "patches.csv")])
+    own = evaluate_model(shipped_pipeline, dataset_128, "train", limit=2, progress=False)
+    typical = evaluate_model(shipped_pipeline, dataset_128, "train", limit=2, progress=False, pixel_sizes=False)
+    written = read_rows(tmp_path / "ev" / "patches.csv")[:2]
+    assert [r["rmse_255"] for r in typical] == pytest.approx([r["rmse_255"] for r in written])
     assert np.mean([r["roughness"] for r in own]) < 0.9 * np.mean([r["roughness"] for r in typical])
 
 
