@@ -74,6 +74,15 @@ def terrain(page) -> np.ndarray:
     return np.asarray(t["h"], np.float32).reshape(t["n"], t["w"])
 
 
+def made_for_units(page, slot: str) -> np.ndarray:
+    """The terrain /api/generate makes for an interpolation slot's map at the page's pixel size."""
+    r = page.evaluate("""async ([slot, px]) => {
+        const r = await fetch('/api/generate', {method: 'POST', headers: {'Content-Type': 'application/json'},
+                                                body: JSON.stringify({map: window.terrasketch.slots[slot], pixel_size: px})});
+        return await r.json(); }""", [slot, float(page.input_value("#pixel-size"))])
+    return np.frombuffer(base64.b64decode(r["data"]), "<f4").reshape(r["height"], r["width"])
+
+
 def _png(url) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",")[1]))).convert("RGB"))
 
@@ -162,7 +171,11 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     b_map_terrain = terrain(page)
     page.click("#b-from-canvas")   # both slots full: the blend shows, at g = 1 (A)
     page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 1.00')")
-    np.testing.assert_allclose(terrain(page), a_terrain, atol=1e-5)
+    # made for the page's units, which the real patch set: A's map at B's pixel size (the
+    # same terrain as A's own when the patch's pixels are coarse, a smoother one when fine)
+    np.testing.assert_allclose(terrain(page), made_for_units(page, "a"), atol=1e-5)
+    if float(page.input_value("#pixel-size")) >= 500:
+        np.testing.assert_allclose(terrain(page), a_terrain, atol=1e-5)
     page.locator("#gamma").fill("0")
     page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 0.00')")
     np.testing.assert_allclose(terrain(page), b_map_terrain, atol=1e-5)
