@@ -204,7 +204,7 @@ class TerrainPipeline:
         h, recon = self._at_shape(h, shape, recon)
         zz = None if z is None else np.asarray(z.cpu()).copy()
         return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
-                             self.default_pixel_size if pixel_size is None else float(pixel_size))
+                             self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
 
     def texture(self, pixel_size: float | None = None) -> float:
         """How strong the model's texture is on a map of this ground pixel size (metres per

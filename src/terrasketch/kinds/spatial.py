@@ -684,12 +684,10 @@ class SpatialRuntime(Runtime):
         self.texture_rule = (TextureByPixelSize(float(tex["none_at_m"]), float(tex["full_at_m"]))
                              if tex else None)
 
-    def texture(self, pixel_size) -> float:
-        """The texture's strength for a map of this ground pixel size (metres, or (x, y); None:
-        the model's typical size): 1 as trained, 0 none (``TextureByPixelSize``)."""
-        if self.texture_rule is None or pixel_size is None:
-            return 1.0
-        return self.texture_rule.strength(pixel_size)
+    def texture(self, pixel_size: float) -> float:
+        """The texture's strength for a map of this ground pixel size (metres): 1 as trained,
+        0 none (``TextureByPixelSize``; 1 at every size for a folder without the rule)."""
+        return 1.0 if self.texture_rule is None else self.texture_rule.strength(pixel_size)
 
     def noise(self, soft: torch.Tensor, texture: Sequence[float] | float | None) -> torch.Tensor | None:
         """The generator's texture noise for ``soft``'s maps at these strengths (one per map, or
