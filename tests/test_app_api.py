@@ -222,7 +222,7 @@ def test_variants_adopt_exactly(client, real_maps):
     assert np.array_equal(heights(fine[1]), adopted) and not np.array_equal(heights(fine[0]), heights(v[0]))
 
 
-def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
+def test_interpolation_endpoints(client, shipped_pipeline, real_maps, tmp_path):
     a, b = data_url(real_maps[2]), data_url(real_maps[3])
     h1 = heights(client.post("/api/generate", json={"map": a, "map_b": b, "g": 1.0}).json())
     h0 = heights(client.post("/api/generate", json={"map": a, "map_b": b, "g": 0.0}).json())
@@ -231,6 +231,18 @@ def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
     np.testing.assert_allclose(h0, shipped_pipeline.generate(real_maps[3]).height, atol=1e-5)
     assert 0 < np.abs(hm - h1).mean() and 0 < np.abs(hm - h0).mean()
     assert client.post("/api/generate", json={"map": a, "g": 0.5}).status_code == 422
+    # each slot at its own pixel size: the endpoints are those slots' own terrains
+    both = {"map": a, "map_b": b, "pixel_size": 30, "pixel_size_b": 900}
+    h1 = heights(client.post("/api/generate", json={**both, "g": 1.0}).json())
+    h0 = heights(client.post("/api/generate", json={**both, "g": 0.0}).json())
+    np.testing.assert_allclose(h1, shipped_pipeline.generate(real_maps[2], pixel_size=30).height, atol=1e-5)
+    np.testing.assert_allclose(h0, shipped_pipeline.generate(real_maps[3], pixel_size=900).height, atol=1e-5)
+    assert client.post("/api/generate", json={**both, "g": 0.5, "pixel_size_b": 0}).status_code == 422
+    # an export of a blend lies on the grid of the pixel size it was made for
+    r = client.post("/api/export", json={**both, "g": 0.5, "format": "geotiff", "max_elevation": 1000})
+    path = tmp_path / "blend.tif"
+    path.write_bytes(r.content)
+    assert read_dem(path).pixel_size == pytest.approx(((30 * 900) ** 0.5,) * 2)
 
     gif = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 5, "format": "gif"})
     assert gif.headers["content-type"] == "image/gif"
@@ -245,6 +257,10 @@ def test_interpolation_endpoints(client, shipped_pipeline, real_maps):
     z = client.post("/api/animation", json={"map": a, "map_b": b, "frames": 4, "format": "zip", "spacing": "uniform"})
     assert [n.split("-g")[1][:-4] for n in zipfile.ZipFile(io.BytesIO(z.content)).namelist()] == \
         ["1.000", "0.667", "0.333", "0.000"]
+    z = client.post("/api/animation", json={**both, "frames": 4, "format": "zip"})
+    g_own = [float(n.split("-g")[1][:-4]) for n in zipfile.ZipFile(io.BytesIO(z.content)).namelist()]
+    np.testing.assert_allclose(g_own, shipped_pipeline.even_gammas(real_maps[2], real_maps[3], 4, pixel_size=30,
+                                                                   pixel_size_b=900), atol=5e-4)
 
 
 def test_export_geotiff_in_metres(client, shipped_pipeline, real_maps, tmp_path):

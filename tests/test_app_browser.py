@@ -74,15 +74,6 @@ def terrain(page) -> np.ndarray:
     return np.asarray(t["h"], np.float32).reshape(t["n"], t["w"])
 
 
-def made_for_units(page, slot: str) -> np.ndarray:
-    """The terrain /api/generate makes for an interpolation slot's map at the page's pixel size."""
-    r = page.evaluate("""async ([slot, px]) => {
-        const r = await fetch('/api/generate', {method: 'POST', headers: {'Content-Type': 'application/json'},
-                                                body: JSON.stringify({map: window.terrasketch.slots[slot], pixel_size: px})});
-        return await r.json(); }""", [slot, float(page.input_value("#pixel-size"))])
-    return np.frombuffer(base64.b64decode(r["data"]), "<f4").reshape(r["height"], r["width"])
-
-
 def _png(url) -> np.ndarray:
     return np.asarray(Image.open(io.BytesIO(base64.b64decode(url.split(",")[1]))).convert("RGB"))
 
@@ -171,18 +162,21 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     b_map_terrain = terrain(page)
     page.click("#b-from-canvas")   # both slots full: the blend shows, at g = 1 (A)
     page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 1.00')")
-    # made for the page's units, which the real patch set: A's map at B's pixel size (the
-    # same terrain as A's own when the patch's pixels are coarse, a smoother one when fine)
-    np.testing.assert_allclose(terrain(page), made_for_units(page, "a"), atol=1e-5)
-    if float(page.input_value("#pixel-size")) >= 500:
-        np.testing.assert_allclose(terrain(page), a_terrain, atol=1e-5)
+    # each slot keeps the pixel size it was taken at (A the drawing's, B the real patch's), so
+    # each end is exactly its slot's own terrain, and the pixel-size field shows the blend's
+    px_a, px_b = page.evaluate("[window.terrasketch.slotPixels.a, window.terrasketch.slotPixels.b]")
+    assert px_b == float(page.evaluate("window.terrasketch.canvasPixel"))
+    np.testing.assert_allclose(terrain(page), a_terrain, atol=1e-5)
+    assert float(page.input_value("#pixel-size")) == pytest.approx(px_a, rel=1e-3)
     page.locator("#gamma").fill("0")
     page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 0.00')")
     np.testing.assert_allclose(terrain(page), b_map_terrain, atol=1e-5)
+    assert float(page.input_value("#pixel-size")) == pytest.approx(px_b, rel=1e-3)
     page.locator("#gamma").fill("0.5")
     page.wait_for_function("document.getElementById('statusline').textContent.includes('g = 0.50')")
     mid = terrain(page)
     assert np.abs(mid - a_terrain).mean() > 0.005 and np.abs(mid - b_map_terrain).mean() > 0.005
+    assert float(page.input_value("#pixel-size")) == pytest.approx((px_a * px_b) ** 0.5, rel=1e-3)
     shot(page, "05-interpolated")
 
     # the animation downloads as a GIF of 24 frames
@@ -732,6 +726,9 @@ def test_a_project_file_brings_back_the_whole_session(page, tmp_path):
     page.keyboard.press("4")
     stroke_and_wait(page, [(20, 20), (100, 90)])
     page.click("#a-from-canvas")
+    saved_px = float(page.input_value("#pixel-size"))
+    page.fill("#pixel-size", str(round(saved_px * 2)))
+    page.locator("#pixel-size").dispatch_event("change")
     page.fill("#min-elev", "120")
     page.fill("#max-elev", "1850")
     page.locator("#max-elev").dispatch_event("change")
@@ -756,6 +753,8 @@ def test_a_project_file_brings_back_the_whole_session(page, tmp_path):
     assert _units(page) == saved[1]
     assert page.is_checked("#sample") and page.input_value("#seed") == "5"
     assert page.evaluate("window.terrasketch.slots.a") is not None
+    # slot A keeps the pixel size it was taken at, though the page's changed since
+    assert page.evaluate("window.terrasketch.slotPixels.a") == pytest.approx(saved_px)
     bad = tmp_path / "notes.json"
     bad.write_text('{"hello": 1}')
     page.set_input_files("#load-project", str(bad))

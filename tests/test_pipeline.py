@@ -6,6 +6,7 @@ import pytest
 import rasterio
 from PIL import Image
 
+from terrasketch.arrays import minmax01
 from terrasketch.data.store import DatasetStore
 from terrasketch.errors import TerrasketchError
 from terrasketch.sketch import BAND, RIDGE, VALLEY
@@ -134,6 +135,19 @@ def test_generate_cli_writes_geotiff_in_metres(shipped_pipeline, val_maps, tmp_p
     assert (tmp_path / "var" / "variants.png").exists()
     r = run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "--steps", 4, "-o", tmp_path / "int")
     assert r.returncode == 0 and len(list((tmp_path / "int").glob("step-*.tif"))) == 4
+    # A at 30 m, B at 270 m: the ends are those terrains, the frames between on grids between
+    r = run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "--steps", 3, "--uniform", "-o", tmp_path / "own",
+            "--pixel-size", 30, "--pixel-size-b", 270)
+    assert r.returncode == 0, r.stderr
+    steps = []
+    for k in range(3):
+        with rasterio.open(tmp_path / "own" / f"step-{k:02d}.tif") as src:
+            steps.append((src.transform.a, src.read(1)))
+    assert [px for px, _ in steps] == pytest.approx([30, 90, 270])
+    assert np.allclose(minmax01(steps[0][1]), shipped_pipeline.generate(val_maps[0], pixel_size=30).height, atol=1e-4)
+    assert np.allclose(minmax01(steps[2][1]), shipped_pipeline.generate(val_maps[1], pixel_size=270).height, atol=1e-4)
+    r = run("interpolate", tmp_path / "a.png", tmp_path / "b.png", "-o", tmp_path / "bad", "--pixel-size-b", -2)
+    assert r.returncode == 2 and "--pixel-size-b must be positive" in r.stderr and not (tmp_path / "bad").exists()
 
 
 def test_generate_cli_errors(tmp_path):
@@ -522,6 +536,32 @@ def test_a_map_of_fine_pixels_gets_a_smoother_terrain_in_the_same_bands(shipped_
     assert np.array_equal(frames[0].height, fine.height)
     with pytest.raises(TerrasketchError, match="pixel size"):
         p.generate(m, pixel_size=0)
+
+
+def test_an_interpolation_keeps_each_endpoint_at_its_own_pixel_size(shipped_pipeline, val_maps):
+    """A at 30 m and B at the typical size: each endpoint is its own map's terrain at its own
+    pixel size, and a frame between is made for the pixel size between them (geometrically)."""
+    p = shipped_pipeline
+    a, b = val_maps
+    typical = p.default_pixel_size
+    assert p.blend_pixel_size(0.5, 30, typical) == pytest.approx((30 * typical) ** 0.5)
+    assert p.blend_pixel_size(0.3, 30) == 30.0 and p.blend_pixel_size(1.0) == typical
+    frames = p.interpolate(a, b, [1.0, 0.5, 0.0], pixel_size=30, pixel_size_b=typical)
+    assert np.array_equal(frames[0].height, p.generate(a, pixel_size=30).height)
+    assert np.array_equal(frames[-1].height, p.generate(b).height)
+    assert [f.default_pixel_size for f in frames] == pytest.approx([30, (30 * typical) ** 0.5, typical])
+    # the middle frame's texture is that size's, not either end's
+    at_30 = p.interpolate(a, b, [0.5], pixel_size=30)[0]
+    assert np.abs(frames[1].height - at_30.height).max() > 1e-3
+    # and the way is continuous: a frame beside an endpoint is nearly that endpoint
+    near = p.interpolate(a, b, [0.995, 0.005], pixel_size=30, pixel_size_b=typical)
+    for end, frame in ((frames[0], near[0]), (frames[-1], near[1])):
+        assert np.sqrt(np.mean((frame.height - end.height) ** 2)) < 0.1 * np.sqrt(
+            np.mean((frames[1].height - end.height) ** 2))
+    g = p.even_gammas(a, b, 5, pixel_size=30, pixel_size_b=typical)
+    assert g[0] == 1.0 and g[-1] == 0.0 and np.all(np.diff(g) < 0)
+    with pytest.raises(TerrasketchError, match="pixel size"):
+        p.interpolate(a, b, [0.5], pixel_size_b=-1)
 
 
 def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):

@@ -213,6 +213,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="space the weights g evenly (default: at equal amounts of terrain change per step)")
     it.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write the frames into")
     model_options(it)
+    it.add_argument("--pixel-size-b", type=float, default=None, metavar="M",
+                    help="B's ground metres per pixel (default: --pixel-size): A is made for --pixel-size, B "
+                         "for this, and each frame between for pixel_size^g * pixel_size_b^(1-g)")
     se = sub.add_parser("serve", help="the authoring app in the browser (draw, live terrain, 3D, export)",
                         description="Serve the interactive app: draw a topographic map, see its terrain "
                         "regenerate live in 2D and 3D, explore variants and interpolation, export "
@@ -312,7 +315,9 @@ def _preview_path(base: Path, inputs=()) -> Path:
 def _write_terrain(result, base: Path, a, name: str, georef=None, inputs=()) -> tuple[Path, Path]:
     from terrasketch.geo import write_geotiff
     from terrasketch.render import hillshade, save_png
-    dem = result.to_dem(a.min_elevation, a.max_elevation, a.pixel_size, name=name, georef=georef)
+    # at the pixel size the terrain was made for (--pixel-size, the map's place, or between
+    # an interpolation's two)
+    dem = result.to_dem(a.min_elevation, a.max_elevation, name=name, georef=georef)
     tif = write_geotiff(base.with_suffix(".tif"), dem)
     preview = save_png(_preview_path(base, inputs), hillshade(dem.elevation, dem.valid, dem.pixel_size))
     return tif, preview
@@ -322,7 +327,7 @@ def _sheet(results, labels, path: Path, a) -> None:
     from terrasketch.render import grid, hillshade, save_png
     cells = []
     for r in results:
-        dem = r.to_dem(a.min_elevation, a.max_elevation, a.pixel_size)
+        dem = r.to_dem(a.min_elevation, a.max_elevation)
         cells.append(hillshade(dem.elevation, dem.valid, dem.pixel_size))
     save_png(path, grid(cells, min(len(cells), 6), labels))
 
@@ -445,6 +450,8 @@ def cmd_interpolate(a) -> None:
     _check_units(a, problems)
     if not 2 <= a.steps <= 64:
         problems.append("--steps must be 2..64")
+    if a.pixel_size_b is not None and not a.pixel_size_b > 0:
+        problems.append("--pixel-size-b must be positive")
     if problems:
         raise TerrasketchError("; ".join(problems))
     import numpy as np
@@ -452,8 +459,9 @@ def cmd_interpolate(a) -> None:
     from terrasketch.pipeline import TerrainPipeline
     pipe = TerrainPipeline.from_pretrained(a.model, device=a.device)
     gammas = (np.linspace(1.0, 0.0, a.steps) if a.uniform
-              else pipe.even_gammas(a.map_a, a.map_b, a.steps, pixel_size=a.pixel_size))
-    results = pipe.interpolate(a.map_a, a.map_b, gammas, pixel_size=a.pixel_size)
+              else pipe.even_gammas(a.map_a, a.map_b, a.steps, pixel_size=a.pixel_size,
+                                    pixel_size_b=a.pixel_size_b))
+    results = pipe.interpolate(a.map_a, a.map_b, gammas, pixel_size=a.pixel_size, pixel_size_b=a.pixel_size_b)
     out = Path(a.output)
     for i, r in enumerate(results):
         _write_terrain(r, out / f"step-{i:02d}", a, f"g={gammas[i]:.3f}", inputs=[a.map_a, a.map_b])

@@ -399,21 +399,40 @@ class TerrainPipeline:
         first = int(seed) if seed is not None else int(torch.seed() % 2**31)
         return self.samples(topo, [first + k for k in range(n)], temperature, pixel_size=pixel_size)
 
+    def blend_pixel_size(self, g: float, pixel_size: float | None = None,
+                         pixel_size_b: float | None = None) -> float:
+        """The ground pixel size the frame at weight ``g`` is made for: A's ``pixel_size``
+        (None: the model's typical size) and B's ``pixel_size_b`` (None: A's) mixed
+        geometrically, ``a**g * b**(1-g)`` (a pixel size is a scale: half-way between 30 m and
+        900 m is 164 m), so g = 1 is exactly A's and g = 0 exactly B's."""
+        a = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        if pixel_size_b is None:
+            return a
+        b = _pixel_size(pixel_size_b)
+        g = float(g)
+        if g in (0.0, 1.0):
+            return a if g == 1.0 else b
+        # to 12 digits: both sizes scaled by k give exactly k times the mix (25 m, not 25.000000000000004)
+        return float(f"{a ** g * b ** (1.0 - g):.12g}")
+
     def interpolate(self, topo_a, topo_b, gammas: Sequence[float], progress=None,
-                    pixel_size: float | None = None) -> list[TerrainResult]:
+                    pixel_size: float | None = None, pixel_size_b: float | None = None) -> list[TerrainResult]:
         """Terrains along z = g*mu_a + (1-g)*mu_b (g=1 is A, g=0 is B), at A's size.
 
         B is first resized to A's size if it differs (one-pass models), or must match it
-        (tiled maps of patch models). g = 1 and g = 0 give exactly ``generate`` of A and B.
-        ``progress(done, total)`` is called after each frame; an exception it raises stops
-        the interpolation (the app's cancel). ``pixel_size`` as in :meth:`generate`."""
+        (tiled maps of patch models). g = 1 and g = 0 give exactly ``generate`` of A and B,
+        each at its own pixel size. ``progress(done, total)`` is called after each frame; an
+        exception it raises stops the interpolation (the app's cancel). ``pixel_size``: A's
+        ground pixel size, as in :meth:`generate`; ``pixel_size_b``: B's (None: A's); each
+        frame is made for :meth:`blend_pixel_size` and carries it."""
         gammas = np.asarray(list(gammas), dtype=np.float32)
         if gammas.size == 0 or not np.isfinite(gammas).all() or (gammas < 0).any() or (gammas > 1).any():
             raise TerrasketchError("interpolation weights must be in 0..1")
+        sizes = [self.blend_pixel_size(g, pixel_size, pixel_size_b) for g in gammas]
         self._need_latent()
         a, b = load_map(topo_a), load_map(topo_b)
         if self.tiles(a.shape[:2]):
-            return self._interpolate_tiled(a, b, gammas, progress, pixel_size)
+            return self._interpolate_tiled(a, b, gammas, progress, sizes)
         if self.runtime.fully_convolutional and b.shape != a.shape:
             b = resize_map(b, a.shape[:2], self.bands)
         with torch.inference_mode():
@@ -425,8 +444,8 @@ class TerrainPipeline:
         # departs from min-max at the endpoints: the frames between carry those departures
         own_rule = type(self.runtime).finish is not Runtime.finish
         got: dict[float, np.ndarray] = {}   # this call's endpoints: each map hashed once
-        kw = self._decode_kw([pixel_size])
-        texture = kw["texture"][0] if kw else None
+        textures = self._decode_kw(sizes).get("texture")   # one strength per frame; None: all at 1
+        ends = {g: self._decode_kw([self.blend_pixel_size(g, pixel_size, pixel_size_b)]) for g in (1.0, 0.0)}
 
         def offset(g: float, h=None, recon=None) -> np.ndarray:
             if g not in got:
@@ -437,7 +456,9 @@ class TerrainPipeline:
             """An endpoint's finished terrain minus its min-max normalised one (kept per map,
             so a live g slider decodes the endpoints once, not on every move)."""
             m = a if g == 1.0 else b
-            key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest(), texture)
+            kw = ends[g]                                   # the endpoint at its own pixel size
+            key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest(),
+                   kw["texture"][0] if kw else None)
             with self._offsets_lock:
                 if key in self._offsets:
                     self._offsets.move_to_end(key)
@@ -453,18 +474,18 @@ class TerrainPipeline:
                     self._offsets.popitem(last=False)
             return d
         with torch.inference_mode():
-            for g, (h, recon) in zip(gs, self.runtime.blend(mu_a, mu_b, gs, **({} if texture is None else
-                                                                              {"texture": texture}))):
+            for g, px, (h, recon) in zip(gs, sizes, self.runtime.blend(
+                    mu_a, mu_b, gs, **({} if textures is None else {"texture": textures}))):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
                 recon0 = None if recon is None else recon[0]
                 if g in (0.0, 1.0):
-                    r = self._result(h[0], shape, recon0, z[0], pixel_size=pixel_size)
+                    r = self._result(h[0], shape, recon0, z[0], pixel_size=px)
                     if own_rule:
                         offset(g, h, recon)
                 else:
                     # the kind's blended-frame normalisation, plus the endpoints' own departures
                     # from min-max, mixed along g: continuous at both ends (A to A stays A)
-                    r = self._result(h[0], shape, recon0, z[0], blended=True, pixel_size=pixel_size)
+                    r = self._result(h[0], shape, recon0, z[0], blended=True, pixel_size=px)
                     if own_rule:
                         r.height = minmax01(r.height + g * offset(1.0) + (1 - g) * offset(0.0), np.float32)
                 out.append(r)
@@ -473,7 +494,8 @@ class TerrainPipeline:
         return out
 
     def even_gammas(self, topo_a, topo_b, steps: int, oversample: int = 4,
-                    probe_size: int = PROBE_SIZE, pixel_size: float | None = None) -> np.ndarray:
+                    probe_size: int = PROBE_SIZE, pixel_size: float | None = None,
+                    pixel_size_b: float | None = None) -> np.ndarray:
         """``steps`` weights from g = 1 (A) to g = 0 (B) at which the terrain changes by the
         same amount from frame to frame (constant speed along the latent line; uniform g
         speeds up and slows down where the decoded map changes more or less).
@@ -484,7 +506,8 @@ class TerrainPipeline:
         frames is summed along the way, and the weights are read off at equal shares of that
         length, linearly between probes. The endpoints stay exactly 1 and 0. A jump inside
         one probe interval stays a jump: this evens the speed, it does not hide a cut.
-        ``pixel_size``: the full-size maps' (the probes' pixels are larger by the shrink)."""
+        ``pixel_size``, ``pixel_size_b``: the full-size maps' (as in :meth:`interpolate`; the
+        probes' pixels are larger by the shrink)."""
         if steps < 2:
             raise TerrasketchError("an interpolation needs at least 2 frames")
         self._need_latent()
@@ -498,7 +521,10 @@ class TerrainPipeline:
             a_s, b_s = resize_map(a, small, self.bands), resize_map(b, small, self.bands)
         grid = np.linspace(1.0, 0.0, oversample * (steps - 1) + 1)
         probe_px = None if pixel_size is None else _pixel_size(pixel_size) / scale
-        frames = [r.height for r in self.interpolate(a_s, b_s, grid, pixel_size=probe_px)]
+        probe_b = None if pixel_size_b is None else self.blend_pixel_size(0.0, None, pixel_size_b) / scale
+        if probe_b is not None and probe_px is None:
+            probe_px = self.default_pixel_size / scale
+        frames = [r.height for r in self.interpolate(a_s, b_s, grid, pixel_size=probe_px, pixel_size_b=probe_b)]
         length = np.concatenate([[0.0], np.cumsum(frame_changes(frames))])
         uniform = np.linspace(1.0, 0.0, steps)
         if length[-1] <= 1e-5:   # nothing changes (float rounding aside)
@@ -507,23 +533,23 @@ class TerrainPipeline:
         g[0], g[-1] = 1.0, 0.0
         # weights read off linearly across a jump can step less evenly than uniform ones:
         # whichever steps more evenly on the probe is kept (the uniform frames are probed ones)
-        spaced = [frames[0], *(r.height for r in self.interpolate(a_s, b_s, g[1:-1], pixel_size=probe_px)), frames[-1]]
+        spaced = [frames[0], *(r.height for r in self.interpolate(a_s, b_s, g[1:-1], pixel_size=probe_px,
+                                                                  pixel_size_b=probe_b)), frames[-1]]
         return g if evenness(spaced) <= evenness(frames[::oversample]) else uniform
 
     def _interpolate_tiled(self, a: np.ndarray, b: np.ndarray, gammas: np.ndarray,
-                           progress=None, pixel_size: float | None = None) -> list[TerrainResult]:
+                           progress, sizes: list[float]) -> list[TerrainResult]:
         if b.shape != a.shape:
             raise TerrasketchError(f"map B is {b.shape[1]}x{b.shape[0]}, map A {a.shape[1]}x{a.shape[0]}: "
                                    "large maps interpolate only at the same size")
         both = np.concatenate([a, b], axis=-1)
         out = []
-        for g in gammas:
+        for g, px in zip(gammas, sizes):
             g = float(g)   # the endpoints anchor to their own map's bands, as generate does
             anchor = (band_anchor(a, self.bands) if g == 1.0 else band_anchor(b, self.bands) if g == 0.0
                       else blend_anchor(a, b, self.bands, g))
             h, _ = generate_tiled(both, self.size, self.bands, self._blend_heights(g), anchor=anchor)
-            out.append(TerrainResult(h, None, None, self.default_relief,
-                                     self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)))
+            out.append(TerrainResult(h, None, None, self.default_relief, px))
             if progress is not None:
                 progress(len(out), len(gammas))
         return out

@@ -81,7 +81,8 @@ class AppContext:
         if t.map_b is not None or t.g is not None:
             if t.map_b is None or t.g is None:
                 raise UploadError("interpolation needs both map_b and g", 422)
-            return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g], pixel_size=px)[0]
+            return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g], pixel_size=px,
+                                         pixel_size_b=t.pixel_size_b)[0]
         return self.pipe.generate(a, seed=t.seed, temperature=t.temperature, edits=self.edits, pixel_size=px)
 
     def canvas_size(self, size: int | None) -> int:

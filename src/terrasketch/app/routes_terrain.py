@@ -78,8 +78,8 @@ def export_file(ctx: AppContext, x: ExportRequest) -> Response:
         from terrasketch.geo import Georef
         georef = Georef.from_json(x.georef.model_dump())
     result = ctx.terrain(x, georef)   # made for the georef's ground pixels when it has one
-    dem = result.to_dem(x.min_elevation, x.max_elevation, None if georef else x.pixel_size, name=x.name,
-                        georef=georef)
+    # on the grid of the pixel size the terrain was made for (a blend's lies between its slots')
+    dem = result.to_dem(x.min_elevation, x.max_elevation, name=x.name, georef=georef)
     suffix, media = DOWNLOADS[x.format]
     options = {}
     if x.unity:
@@ -111,15 +111,17 @@ def animation_file(ctx: AppContext, x: AnimationRequest, stop: threading.Event) 
     ``stop`` is set (the client left)."""
     from terrasketch.render import animation_bytes, animation_frames
     a, b = ctx.the_map(x.map), ctx.the_map(x.map_b, "map_b")
-    gammas = (ctx.pipe.even_gammas(a, b, x.frames, pixel_size=x.pixel_size) if x.spacing == "even"
-              else np.linspace(1.0, 0.0, x.frames))
+    gammas = (ctx.pipe.even_gammas(a, b, x.frames, pixel_size=x.pixel_size, pixel_size_b=x.pixel_size_b)
+              if x.spacing == "even" else np.linspace(1.0, 0.0, x.frames))
 
     def check(done, total):   # the client cancelled: stop between frames
         if stop.is_set():
             ctx.gate.cancelled += 1
             raise ClientGone
-    results = ctx.pipe.interpolate(a, b, gammas, progress=check, pixel_size=x.pixel_size)
-    frames = animation_frames([r.to_dem(x.min_elevation, x.max_elevation, x.pixel_size) for r in results])
+    results = ctx.pipe.interpolate(a, b, gammas, progress=check, pixel_size=x.pixel_size,
+                                   pixel_size_b=x.pixel_size_b)
+    # each frame at the pixel size it was made for (A's to B's)
+    frames = animation_frames([r.to_dem(x.min_elevation, x.max_elevation) for r in results])
     name, media = (("interpolation.gif", "image/gif") if x.format == "gif"
                    else ("interpolation-frames.zip", "application/zip"))
     return Response(animation_bytes(frames, x.format, gammas, x.duration_ms), media_type=media,

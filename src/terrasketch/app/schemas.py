@@ -19,6 +19,12 @@ def _pixel_size():
                              "texture, none at 100 m and finer")
 
 
+def _pixel_size_b():
+    return Field(None, gt=0, le=1e5, allow_inf_nan=False,
+                 description="slot B's ground metres per pixel (default: pixel_size): a blend at g is made "
+                             "for pixel_size^g * pixel_size_b^(1-g), so each endpoint is its slot's own terrain")
+
+
 class Terrain(BaseModel):
     """What to generate: a map (z = mu, or a seeded sample), or a blend of two maps, at a
     ground pixel size."""
@@ -29,6 +35,7 @@ class Terrain(BaseModel):
     map_b: str | None = Field(None, description="slot B's map: with g, interpolate z = g*mu_A + (1-g)*mu_B")
     g: float | None = Field(None, ge=0, le=1, allow_inf_nan=False, description="the interpolation weight of map (A)")
     pixel_size: float | None = _pixel_size()
+    pixel_size_b: float | None = _pixel_size_b()
 
 
 class GenerateRequest(Terrain):
@@ -72,6 +79,7 @@ class VariantsRequest(BaseModel):
 class AnimationRequest(Units):
     map: str = Field(description="slot A (g = 1)")
     map_b: str = Field(description="slot B (g = 0)")
+    pixel_size_b: float | None = _pixel_size_b()
     frames: int = Field(24, ge=2, le=MAX_FRAMES)
     format: Literal["gif", "zip"] = "gif"
     duration_ms: int = Field(80, ge=10, le=2000, description="per frame (GIF)")

@@ -747,7 +747,7 @@ class SpatialRuntime(Runtime):
         return h, (recon * 255).round().astype(np.uint8)
 
     @torch.inference_mode()
-    def blend(self, z_a, z_b, gammas, texture: float | None = None):
+    def blend(self, z_a, z_b, gammas, texture: Sequence[float] | float | None = None):
         """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
         alongside: taken from the half-way map itself they would jump where a pixel's band
         flips, and the terrain with them; blended, the frames change evenly. Strokes are not
@@ -756,9 +756,14 @@ class SpatialRuntime(Runtime):
         the way and fade out over the other, ``max(min(1, 2g) p_a, min(1, 2(1-g)) p_b)``, so
         the half-way map holds the strokes of both. The endpoints are exact (they are
         ``decode`` of each latent); the endpoints' maps and guides are made once for all g.
-        ``texture``: the texture's strength, as in :meth:`decode`."""
+        ``texture``: the texture's strength, as in :meth:`decode`: one for every frame, or one
+        per g (frames made for different ground pixel sizes)."""
+        gammas = list(gammas)
+        per = list(texture) if isinstance(texture, Sequence) else [texture] * len(gammas)
+        if len(per) != len(gammas):
+            raise ValueError(f"{len(per)} texture strengths for {len(gammas)} weights")
         ends = None
-        for g in gammas:
+        for g, texture in zip(gammas, per):
             if g in (0.0, 1.0):
                 yield self.decode(z_a if g == 1.0 else z_b, texture=texture)
                 continue

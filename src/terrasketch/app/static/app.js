@@ -53,8 +53,9 @@ let note = "";   // said after the next terrain's timing (what changed with it),
 function spec(mapBox = null) {
   // the terrain is made for the ground pixel size: finer pixels get a fainter texture
   const px = parseFloat($("pixel-size").value), ground = px > 0 ? { pixel_size: px } : {};
-  if (state.mode === "blend") {
-    return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value), ...ground };
+  if (state.mode === "blend") {   // each slot made for the pixel size it was taken at
+    return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value),
+             pixel_size: state.slotPixels.a, pixel_size_b: state.slotPixels.b };
   }
   const t = { map: canvas.dataURL(mapBox), temperature: parseFloat($("temperature").value), ...ground };
   if (mapBox) t.map_box = mapBox;
@@ -183,6 +184,9 @@ function leaveBlend() {
   if (state.mode !== "blend") return;
   state.mode = "map";
   $("blend-to-canvas").disabled = true;
+  // the pixel-size field showed the blend's: back to the canvas's own
+  if (state.canvasPixel) $("pixel-size").value = state.canvasPixel;
+  state.canvasPixel = null;
 }
 
 async function realPatch(seed) {
@@ -211,11 +215,13 @@ function applyReal(map, meta, label) {
 
 // What an undo brings back besides the map: the units, exaggeration and caption of the time.
 function pageExtras() {
-  return { min: $("min-elev").value, max: $("max-elev").value, px: $("pixel-size").value,
+  // (while blending, the field shows the blend's pixel size: the canvas's is kept aside)
+  return { min: $("min-elev").value, max: $("max-elev").value, px: state.canvasPixel || $("pixel-size").value,
            exaggeration: $("exaggeration").value, caption: $("real-info").textContent, georef: state.georef };
 }
 function restoreExtras(x) {
-  $("min-elev").value = x.min; $("max-elev").value = x.max; $("pixel-size").value = x.px;
+  $("min-elev").value = x.min; $("max-elev").value = x.max;
+  if (state.canvasPixel) state.canvasPixel = x.px; else $("pixel-size").value = x.px;
   setExaggeration(+x.exaggeration);
   $("real-info").textContent = x.caption;
   state.georef = x.georef || null;
@@ -272,24 +278,39 @@ function addThumb(box, v, seed, u) {
 
 // ------------------------------------------------------------------ interpolation
 function clearSlots() {
-  for (const w of ["a", "b"]) { state.slots[w] = null; $(`slot-${w}`).removeAttribute("src"); }
+  for (const w of ["a", "b"]) {
+    state.slots[w] = state.slotPixels[w] = null;
+    $(`slot-${w}`).removeAttribute("src"); $(`slot-${w}`).removeAttribute("title");
+  }
   $("gamma").disabled = $("anim-gif").disabled = $("anim-zip").disabled = true;
 }
-function setSlot(which, url) {
+// A slot keeps its map and the ground pixel size it was taken at (default: the canvas's now),
+// so at g = 1 and g = 0 the blend is exactly that slot's own terrain.
+function setSlot(which, url, px = null) {
   state.slots[which] = url;
+  state.slotPixels[which] = px > 0 ? px : parseFloat(state.canvasPixel || $("pixel-size").value);
   $(`slot-${which}`).src = url;
+  $(`slot-${which}`).title = `slot ${which.toUpperCase()}: made for ${+state.slotPixels[which].toPrecision(4)} m pixels`;
   const ready = state.slots.a && state.slots.b;
   $("gamma").disabled = $("anim-gif").disabled = $("anim-zip").disabled = !ready;
 }
+// The pixel size a blend at g is made for: the slots' mixed geometrically, as the server does.
+function blendPixelSize(g = parseFloat($("gamma").value)) {
+  const { a, b } = state.slotPixels;
+  return g === 1 ? a : g === 0 ? b : a ** g * b ** (1 - g);
+}
 function blend() {
   if (!(state.slots.a && state.slots.b)) return;
+  if (state.mode !== "blend") state.canvasPixel = $("pixel-size").value;
   state.mode = "blend";
   $("blend-to-canvas").disabled = false;
   $("gamma-out").textContent = (+$("gamma").value).toFixed(2);
+  $("pixel-size").value = +blendPixelSize().toPrecision(4);   // what the blend is made for
   regenerate();
 }
 async function animation(format) {
-  const frames = 24, body = { map: state.slots.a, map_b: state.slots.b, frames, format, ...units() };
+  const frames = 24, body = { ...units(), map: state.slots.a, map_b: state.slots.b, frames, format,
+                             pixel_size: state.slotPixels.a, pixel_size_b: state.slotPixels.b };
   const blob = await longJob("animation", `rendering ${frames} frames`, frames * estimateMs(canvas.size ** 2),
     async (signal) => (await call("/api/animation", body, { raw: true, signal })).blob());
   if (!blob) return;
@@ -300,7 +321,7 @@ async function animation(format) {
 // ------------------------------------------------------------------ export
 async function exportTerrain() {
   const format = $("format").value;
-  const body = { ...spec(), ...units(), format, name: "terrain" };
+  const body = { ...units(), ...spec(), format, name: "terrain" };   // a blend: its slots' pixel sizes
   if (state.georef && state.mode === "map") { body.georef = state.georef; delete body.pixel_size; }
   if ($("unity").checked && (format === "r16" || format === "png16")) body.unity = true;
   const detail = $("mesh-detail").value;   // "": full grid; "N": at most N triangles; "eM": within M metres
@@ -316,7 +337,8 @@ async function exportTerrain() {
   if (!got) return;
   const { name, blob } = got;
   download(blob, name);
-  status(`downloaded ${name} (${body.min_elevation}–${body.max_elevation} m, ${body.pixel_size} m pixels)`);
+  const px = state.mode === "blend" ? +blendPixelSize(body.g).toPrecision(4) : body.pixel_size;
+  status(`downloaded ${name} (${body.min_elevation}–${body.max_elevation} m, ${px} m pixels)`);
 }
 
 // ------------------------------------------------------------------ projects
@@ -331,6 +353,7 @@ function projectJSON() {
     view: { exaggeration: +$("exaggeration").value, sun: +$("sun").value },
     sampling: { sample: $("sample").checked, seed: parseInt($("seed").value || "0", 10), temperature: +$("temperature").value },
     slots: { a: state.slots.a, b: state.slots.b },
+    slot_pixel_sizes: { a: state.slotPixels.a, b: state.slotPixels.b },
   }, null, 1);
 }
 async function openProject(text, name) {
@@ -353,7 +376,8 @@ async function openProject(text, name) {
   $("sample").checked = !!p.sampling.sample; $("seed").value = p.sampling.seed;
   $("temperature").value = p.sampling.temperature; $("temperature-out").textContent = (+p.sampling.temperature).toFixed(2);
   clearSlots();
-  for (const w of ["a", "b"]) if (p.slots && p.slots[w]) setSlot(w, p.slots[w]);
+  // (a project saved before slots kept their pixel size: the project's own)
+  for (const w of ["a", "b"]) if (p.slots && p.slots[w]) setSlot(w, p.slots[w], p.slot_pixel_sizes?.[w] || p.units.pixel_size);
   regenerate(true);
   status(`opened project ${name}`);
 }
@@ -500,6 +524,15 @@ function wireSamplingAndView() {
     try {
       units(); autoExaggeration(); paint();
       if (id !== "pixel-size") { status("units updated"); return; }
+      if (state.mode === "blend") {
+        // the field shows the blend's pixel size: both slots scaled alike to give it
+        const k = parseFloat($("pixel-size").value) / blendPixelSize();
+        for (const w of ["a", "b"]) setSlot(w, state.slots[w], state.slotPixels[w] * k);
+        note = `; made for ${+$("pixel-size").value} m pixels (both slots scaled by ${+k.toPrecision(3)})`;
+        status(`units updated${note}`);
+        regenerate(true);
+        return;
+      }
       // the texture follows the pixel size: a new terrain, and variants made for the old one go
       note = `; made for ${+$("pixel-size").value} m pixels${dropGeoref("pixel size changed")}`;
       status(`units updated${note}`);

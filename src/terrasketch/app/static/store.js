@@ -2,7 +2,9 @@
 export const state = {
   info: null,
   mode: "map",            // "map": the canvas's terrain; "blend": slot A/B interpolation
-  slots: { a: null, b: null },
+  slots: { a: null, b: null },  // interpolation slots' maps (data URLs)
+  slotPixels: { a: null, b: null },  // the ground pixel size each slot was taken at
+  canvasPixel: null,      // while blending: the canvas's own pixel size (the field shows the blend's)
   terrain: null,          // {heights, w, h, token, layers}: token names it to the server (null: unnamed),
                           // layers are the canvas's layers it was made from (null: not the canvas's)
   georef: null,           // {crs, transform} of a DEM upload's map: exports land where the DEM was
