@@ -10,7 +10,9 @@ any ``--extra`` dataset's training split (e.g. the Jacksboro DEM, a source the m
 saw: ``terrasketch data build jacksboro -o jb --stride 32 --val 0 --test 0``, then
 ``--extra jacksboro=jb``). A strength s is asked for as the pixel size at which the model's
 rule (``texture_by_pixel_size``) gives it, so every terrain is made by the public
-``TerrainPipeline.heights``. The test split is not read: the rule is chosen here.
+``TerrainPipeline.heights``. The test split is not read: the rule is chosen here. (A rule
+that smooths, ``smooth_px`` > 0, as the shipped one since the twenty-sixth session, keeps the
+noise and smooths by ``smooth_px * (1 - s)`` px at strength s.)
 ``--picture``: zoomed hillshades (the same vertical scale across a row) of two validation
 SRTM maps and two GLOBE maps made at each strength, beside their real terrain. ``--drawn``:
 two drawn maps (nested bands; a hill with a ridge across it), 256 px, made at the typical

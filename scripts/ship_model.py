@@ -98,7 +98,12 @@ def main() -> None:
                     help="the texture (the generator's noise and --detail) fades with the ground pixel size: none at "
                          "NONE_AT metres and finer, as trained at FULL_AT and coarser (pipeline.json's "
                          "texture_by_pixel_size; default: always as trained)")
+    ap.add_argument("--texture-smooth", type=float, default=0.0, metavar="SIGMA",
+                    help="with --texture-pixel-sizes: keep the noise as trained and smooth the finished terrain "
+                         "instead, by a Gaussian of up to SIGMA px at NONE_AT and finer (default 0: fade the noise)")
     a = ap.parse_args()
+    if a.texture_smooth and not a.texture_pixel_sizes:
+        ap.error("--texture-smooth needs --texture-pixel-sizes")
     cfg = json.loads((a.run / "config.json").read_text())
     kind = get_kind(cfg["kind"])
     last, last_part = kind.stages[-1], kind.parts[-1]   # the stage --generator-from replaces
@@ -128,8 +133,10 @@ def main() -> None:
     info.pop("texture_by_pixel_size", None)   # as asked here, not as an earlier ship left it
     if a.texture_pixel_sizes:
         none_at, full_at = a.texture_pixel_sizes
-        TextureByPixelSize(none_at, full_at)   # checked: a one-line error for an impossible pair
+        TextureByPixelSize(none_at, full_at, a.texture_smooth)   # checked: a one-line error for impossible values
         info["texture_by_pixel_size"] = {"none_at_m": none_at, "full_at_m": full_at}
+        if a.texture_smooth:
+            info["texture_by_pixel_size"]["smooth_px"] = a.texture_smooth
     (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "far_reach": (a.far_reach, 0.0, "--far-reach"),
@@ -194,10 +201,20 @@ def main() -> None:
             keep_step += f" {option} {value:g}" if isinstance(value, float) else f" {option} {value}"
     if a.texture_pixel_sizes:
         keep_step += " --texture-pixel-sizes {:g} {:g}".format(*a.texture_pixel_sizes)
+    if a.texture_smooth:
+        keep_step += f" --texture-smooth {a.texture_smooth:g}"
     if other is not None:
         keep_step += f"   # stage 2 kept: see the {last} line above"
     texture_line = ""
-    if a.texture_pixel_sizes:
+    if a.texture_pixel_sizes and a.texture_smooth:
+        texture_line = ("\nAt inference the texture (the generator's noise and its `detail`) follows the ground pixel "
+                        "size the terrain is made for (`TerrainPipeline.generate(..., pixel_size=)`, the app's units, "
+                        "`--pixel-size`). The noise stays as trained; the finished terrain is smoothed instead, each "
+                        "pixel held in its band: by a Gaussian of sigma {2:g} px at {0:g} m and finer, not at all at "
+                        "{1:g} m and coarser, sigma falling linearly in log size between (`texture_by_pixel_size` in "
+                        "`pipeline.json`; measured in `docs/results.md`).\n").format(*a.texture_pixel_sizes,
+                                                                                     a.texture_smooth)
+    elif a.texture_pixel_sizes:
         texture_line = ("\nAt inference the texture (the generator's noise and its `detail`) follows the ground pixel "
                         "size the terrain is made for (`TerrainPipeline.generate(..., pixel_size=)`, the app's units, "
                         "`--pixel-size`): none at {:g} m and finer, as trained at {:g} m and coarser, linear in log "

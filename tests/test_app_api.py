@@ -89,7 +89,7 @@ def test_generate_is_the_pipeline(client, shipped_pipeline, real_maps):
     s = heights(client.post("/api/generate", json={"map": data_url(m), "seed": 7, "temperature": 0.5}).json())
     assert np.array_equal(s, shipped_pipeline.generate(m, seed=7, temperature=0.5).height)
     assert not np.array_equal(s, h)
-    # made for the pixel size asked for: a fainter texture on fine pixels
+    # made for the pixel size asked for: a smoother terrain on fine pixels
     f = heights(client.post("/api/generate", json={"map": data_url(m), "pixel_size": 30}).json())
     assert np.array_equal(f, shipped_pipeline.generate(m, pixel_size=30).height) and not np.array_equal(f, h)
 

@@ -192,7 +192,7 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     page.fill("#pixel-size", "25")
     n, before = generation(page), terrain(page)
     page.locator("#pixel-size").dispatch_event("change")
-    wait_generation(page, n + 1)    # the terrain is made again for 25 m pixels: no texture
+    wait_generation(page, n + 1)    # the terrain is made again for 25 m pixels: smoothed
     assert "made for 25 m pixels" in page.text_content("#statusline")
     assert np.abs(terrain(page) - before).mean() > 1e-4
     page.select_option("#format", "geotiff")

@@ -165,14 +165,14 @@ def test_terrain_from_an_extracted_map_lands_where_the_dem_was(srtm_path, tmp_pa
     assert r.returncode == 0, r.stderr
     with rasterio.open(srtm_path) as src, rasterio.open(tmp_path / "l.tif") as out:
         assert out.crs == src.crs and np.allclose(tuple(out.bounds), tuple(src.bounds), atol=1e-9)
-    # each is made for its ground pixels: the place's (the map spans the DEM: 83 m, no texture), or the typical size
+    # each is made for its ground pixels: the place's (the map spans the DEM: 83 m, smoothed), or the typical size
     from terrasketch.geo import read_dem
     from terrasketch.geo.dem import Georef
     pipe = shipped_pipeline
     drawn = np.asarray(Image.open(tmp_path / "drawn.png"))
     with rasterio.open(tmp_path / "t.tif") as out:
         px = Georef(out.crs, out.transform).pixel_metres(out.shape)
-    assert 50 < px < 100 and pipe.texture(px) == 0.0
+    assert 50 < px < 100 and pipe.smoothing(px) > 0
     for name, want in (("t", pipe.generate(drawn, pixel_size=px)), ("l", pipe.generate(drawn, pixel_size=px)),
                        ("d", pipe.generate(drawn))):
         z = read_dem(tmp_path / f"{name}.tif").elevation

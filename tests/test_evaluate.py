@@ -82,11 +82,11 @@ def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pi
     assert s["metrics"]["rmse_m"]["mean"] > 0
     assert "rmse_m" in r.stdout and (tmp_path / "ev" / "patches.csv").exists()
     assert s["pixel_sizes"] == "the model's typical"
-    # by default each patch's terrain is made for its own (SRTM) pixels: no texture, smoother
+    # by default each patch's terrain is made for its own (SRTM) pixels: smoothed
     from terrasketch.data.store import DatasetStore
     from terrasketch.evaluate.run import evaluate_model, patch_pixel_size, read_rows
     recs = DatasetStore(dataset_128).records("train")
-    assert all(shipped_pipeline.texture(patch_pixel_size(r)) < 1 for r in recs)
+    assert all(shipped_pipeline.smoothing(patch_pixel_size(r)) > 0 for r in recs)
     own = evaluate_model(shipped_pipeline, dataset_128, "train", limit=2, progress=False)
     typical = evaluate_model(shipped_pipeline, dataset_128, "train", limit=2, progress=False, pixel_sizes=False)
     written = read_rows(tmp_path / "ev" / "patches.csv")[:2]

@@ -507,21 +507,44 @@ def test_the_texture_follows_the_ground_pixel_size():
             rule.strength(bad)
     with pytest.raises(ConfigError):
         TextureByPixelSize(500.0, 100.0)
+    # without smoothing the noise fades; with it the noise stays and the sigma grows instead
+    assert rule.noise(250) == rule.strength(250) and rule.sigma(30) == 0.0
+    smooth = TextureByPixelSize(100.0, 500.0, 0.6)
+    assert smooth.noise(30) == smooth.noise(250) == 1.0
+    assert smooth.sigma(30) == 0.6 and smooth.sigma(926) == 0.0
+    assert smooth.sigma(np.sqrt(100 * 500)) == pytest.approx(0.3)
+    with pytest.raises(ConfigError):
+        TextureByPixelSize(100.0, 500.0, -1.0)
 
 
 def test_a_map_of_fine_pixels_gets_a_smoother_terrain_in_the_same_bands(shipped_pipeline, val_maps):
-    """The shipped model's texture fades with the pixel size (``texture_by_pixel_size`` in its
-    folder): a map made for 30 m pixels is smoother than the same map at the typical size, its
-    pixels in the same bands; no pixel size, or the typical one, is the terrain as before; the
-    result carries the size it was made for. Batches, samples and frames take it too."""
+    """The shipped model's texture follows the pixel size (``texture_by_pixel_size`` in its
+    folder): its noise stays as trained and a terrain finer than 500 m pixels is smoothed,
+    each pixel kept in its band. A map made for 30 m pixels is smoother than the same map at
+    the typical size, in the same bands; no pixel size, or the typical one, is the terrain as
+    before; the result carries the size it was made for. Batches, samples and frames take it
+    too."""
+    from scipy import ndimage
+
     from terrasketch.evaluate.metrics import band_agreement, roughness
+    from terrasketch.kinds.spatial import band_space_to_unit
+    from terrasketch.sketch.encoding import decode_bands
     p = shipped_pipeline
-    assert p.texture() == 1.0 and p.texture(30) == 0.0 and 0 < p.texture(250) < 1
+    assert p.texture() == p.texture(30) == p.texture(250) == 1.0
+    assert p.smoothing() == 0.0 and p.smoothing(30) == 0.55 and 0 < p.smoothing(250) < 0.55
     m = val_maps[0]
     plain, typical, fine = p.generate(m), p.generate(m, pixel_size=p.default_pixel_size), p.generate(m, pixel_size=30)
     assert np.array_equal(plain.height, typical.height)
     assert roughness(fine.height) < 0.8 * roughness(plain.height)
     assert band_agreement(fine.height, m) > 0.95 and np.abs(fine.height - plain.height).mean() < 0.02
+    # the smoothing as the finish does it, from the raw heights in band space: a Gaussian, each
+    # pixel clipped back into its decoded band, then the band rule
+    rt, (hh, ww), mg = p.runtime, m.shape[:2], p.runtime.margin
+    h, recon = rt.decode(rt.encode_padded(rt._padded([rt.prepare(m)]))[0])
+    raw, bands = h[0, mg:mg + hh, mg:mg + ww].numpy(), decode_bands(recon[0, mg:mg + hh, mg:mg + ww, BAND], rt.bands)
+    lo = bands.astype(np.float32) / rt.bands
+    smoothed = np.clip(ndimage.gaussian_filter(raw, 0.55, mode="nearest"), lo, lo + 1 / rt.bands)
+    assert np.abs(fine.height - band_space_to_unit(smoothed, bands, rt.bands)).max() < 1e-5
     assert fine.default_pixel_size == 30.0 and plain.default_pixel_size == p.default_pixel_size
     assert fine.to_dem(0, 1000).pixel_size == (30.0, 30.0)
     # one model call for maps of different pixel sizes: each its own generate's terrain
@@ -565,14 +588,20 @@ def test_an_interpolation_keeps_each_endpoint_at_its_own_pixel_size(shipped_pipe
 
 
 def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):
-    """The edit cache at a pixel size whose texture is part-strength: every layer's noise is
-    the scaled field, on both of the cache's paths; a terrain made for another pixel size is
-    not edited into this one's."""
+    """The shipped model's edits at 30 m, where its terrain is smoothed; and a model folder
+    whose rule fades the noise instead, at a pixel size where it is part-strength: every
+    layer's noise is the scaled field, on both of the cache's paths; a terrain made for
+    another pixel size is not edited into this one's."""
+    from terrasketch import TerrainPipeline
     from terrasketch.app.context import Samples
     from terrasketch.kinds.spatial import EditCache
+    from terrasketch.models.band_generator import TextureByPixelSize
     from terrasketch.sketch.drawing import resize_map
-    p = shipped_pipeline
-    assert 0 < p.texture(250) < 1
+    assert shipped_pipeline.smoothing(30) > 0
+    _edits_give_the_whole_terrain(shipped_pipeline, pixel_size=30)
+    p = TerrainPipeline.from_pretrained()
+    p.runtime.texture_rule = TextureByPixelSize(100.0, 500.0)   # the noise fades, no smoothing
+    assert 0 < p.texture(250) < 1 and p.smoothing(250) == 0.0
     _edits_give_the_whole_terrain(p, pixel_size=250)
     m = resize_map(Samples().maps[4], 320)
     e = m.copy()

@@ -169,7 +169,7 @@ def _parser() -> argparse.ArgumentParser:
                        "data's typical relief)")
         p.add_argument("--pixel-size", type=float, default=None, metavar="M",
                        help="ground metres per pixel (default: the map's place if it carries one, else the "
-                       "training data's); finer pixels get a fainter texture, none at 100 m and finer")
+                       "training data's); finer pixels get a smoother terrain, smoothest at 100 m and finer")
 
     ge = sub.add_parser("generate", help="DEM (GeoTIFF + hillshade preview) from topographic maps",
                         description="Generate terrain from maps. One map and a file name: OUT.tif "

@@ -203,18 +203,35 @@ class TerrainPipeline:
         one it was made for (default: the model's typical one)."""
         h, recon = self._at_shape(h, shape, recon)
         zz = None if z is None else np.asarray(z.cpu()).copy()
-        return TerrainResult(self.runtime.finish(h, recon, blended), recon, zz, self.default_relief,
+        return TerrainResult(self.runtime.finish(h, recon, blended, **self._finish_kw(pixel_size)), recon, zz,
+                             self.default_relief,
                              self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
 
     def texture(self, pixel_size: float | None = None) -> float:
-        """How strong the model's texture is on a map of this ground pixel size (metres per
-        pixel; None: the model's typical size): 1 as the model was trained, 0 none. Models
-        whose folder gives no rule (``texture_by_pixel_size`` in ``pipeline.json``) are always
-        at 1; the default model's texture fades out from 500 m to 100 m pixels, as real
-        terrain's pixel-scale roughness does (docs/results.md)."""
+        """How strong the noise the model's generator reads is on a map of this ground pixel
+        size (metres per pixel; None: the model's typical size): 1 as the model was trained,
+        0 none. Models whose folder gives no rule (``texture_by_pixel_size`` in
+        ``pipeline.json``) are always at 1, and so is the default model, which smooths its
+        terrain on fine pixels instead (:meth:`smoothing`; docs/results.md); a rule without
+        smoothing fades the noise out from its ``full_at_m`` to its ``none_at_m``."""
         px = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
         rule = getattr(self.runtime, "texture", None)
         return 1.0 if rule is None else float(rule(px))
+
+    def smoothing(self, pixel_size: float | None = None) -> float:
+        """The sigma (px) by which the model smooths a terrain of this ground pixel size (None:
+        the model's typical size) instead of fading its noise: 0 for models whose folder says
+        nothing of it. The default model keeps its noise as trained and smooths terrains
+        finer than 500 m pixels, by 0.55 px at 100 m and finer (docs/results.md)."""
+        px = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        rule = getattr(self.runtime, "smoothing", None)
+        return 0.0 if rule is None else float(rule(px))
+
+    def _finish_kw(self, pixel_size: float | None) -> dict:
+        """The runtime's ``finish`` keywords for a terrain of this pixel size: empty where it
+        is not smoothed (so other kinds finish as they always did)."""
+        sigma = self.smoothing(pixel_size)
+        return {"smooth": sigma} if sigma > 0 else {}
 
     def _decode_kw(self, pixel_sizes: Sequence[float | None]) -> dict:
         """The runtime's ``texture`` keyword for maps of these pixel sizes: empty where every
@@ -283,9 +300,9 @@ class TerrainPipeline:
         with eps drawn from ``seed`` (the same seed gives the same terrain).
 
         ``pixel_size``: the map's ground metres per pixel (default: the model's typical
-        size, ``default_pixel_size``). It sets how strong the model's texture is
-        (:meth:`texture`: the default model's is fainter on maps finer than 500 m pixels,
-        and gone at 100 m), and the result's pixel size.
+        size, ``default_pixel_size``). It sets how smooth the terrain is at the pixel scale
+        (:meth:`smoothing`: the default model smooths maps finer than 500 m pixels, most at
+        100 m and finer; :meth:`texture`), and the result's pixel size.
 
         One-pass models take any map at its own scale. For patch models, maps larger than
         the patch (and at least a patch on each side) are made from overlapping tiles,
@@ -445,7 +462,8 @@ class TerrainPipeline:
         own_rule = type(self.runtime).finish is not Runtime.finish
         got: dict[float, np.ndarray] = {}   # this call's endpoints: each map hashed once
         textures = self._decode_kw(sizes).get("texture")   # one strength per frame; None: all at 1
-        ends = {g: self._decode_kw([self.blend_pixel_size(g, pixel_size, pixel_size_b)]) for g in (1.0, 0.0)}
+        end_px = {g: self.blend_pixel_size(g, pixel_size, pixel_size_b) for g in (1.0, 0.0)}
+        ends = {g: self._decode_kw([px]) for g, px in end_px.items()}
 
         def offset(g: float, h=None, recon=None) -> np.ndarray:
             if g not in got:
@@ -456,9 +474,9 @@ class TerrainPipeline:
             """An endpoint's finished terrain minus its min-max normalised one (kept per map,
             so a live g slider decodes the endpoints once, not on every move)."""
             m = a if g == 1.0 else b
-            kw = ends[g]                                   # the endpoint at its own pixel size
+            kw, fin = ends[g], self._finish_kw(end_px[g])   # the endpoint at its own pixel size
             key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest(),
-                   kw["texture"][0] if kw else None)
+                   kw["texture"][0] if kw else None, fin.get("smooth"))
             with self._offsets_lock:
                 if key in self._offsets:
                     self._offsets.move_to_end(key)
@@ -466,7 +484,8 @@ class TerrainPipeline:
             if h is None:
                 h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b, **kw)
             h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
-            d = self.runtime.finish(h, recon) - minmax01(h, np.float32)
+            # (a blended frame's finish is min-max, after the same smoothing)
+            d = self.runtime.finish(h, recon, **fin) - self.runtime.finish(h, recon, blended=True, **fin)
             with self._offsets_lock:
                 self._offsets[key] = d
                 while len(self._offsets) > 1 and (len(self._offsets) > OFFSETS_KEPT or sum(

@@ -15,8 +15,8 @@ MAX_FRAMES = 60
 
 def _pixel_size():
     return Field(None, gt=0, le=1e5, allow_inf_nan=False,
-                 description="ground metres per pixel (default: the model's); finer pixels get a fainter "
-                             "texture, none at 100 m and finer")
+                 description="ground metres per pixel (default: the model's); finer pixels get a smoother "
+                             "terrain, smoothest at 100 m and finer")
 
 
 def _pixel_size_b():

@@ -34,6 +34,7 @@ from typing import Sequence
 import numpy as np
 import torch
 import torch.nn.functional as F
+from scipy import ndimage
 
 from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
@@ -681,13 +682,19 @@ class SpatialRuntime(Runtime):
         self.guide = GuideRule.of(self.generator.config)
         tex = info.get("texture_by_pixel_size")
         #: how the texture's strength follows the ground pixel size (None: always as trained)
-        self.texture_rule = (TextureByPixelSize(float(tex["none_at_m"]), float(tex["full_at_m"]))
+        self.texture_rule = (TextureByPixelSize(float(tex["none_at_m"]), float(tex["full_at_m"]),
+                                                float(tex.get("smooth_px", 0.0)))
                              if tex else None)
 
     def texture(self, pixel_size: float) -> float:
-        """The texture's strength for a map of this ground pixel size (metres): 1 as trained,
-        0 none (``TextureByPixelSize``; 1 at every size for a folder without the rule)."""
-        return 1.0 if self.texture_rule is None else self.texture_rule.strength(pixel_size)
+        """The noise's strength for a map of this ground pixel size (metres): 1 as trained,
+        0 none (``TextureByPixelSize.noise``; 1 at every size for a folder without the rule)."""
+        return 1.0 if self.texture_rule is None else self.texture_rule.noise(pixel_size)
+
+    def smoothing(self, pixel_size: float) -> float:
+        """The sigma (px) the finished terrain of a map of this ground pixel size is smoothed
+        by (``TextureByPixelSize.sigma``; 0 for a folder without the rule)."""
+        return 0.0 if self.texture_rule is None else self.texture_rule.sigma(pixel_size)
 
     def noise(self, soft: torch.Tensor, texture: Sequence[float] | float | None) -> torch.Tensor | None:
         """The generator's texture noise for ``soft``'s maps at these strengths (one per map, or
@@ -788,7 +795,7 @@ class SpatialRuntime(Runtime):
         changed (:class:`EditCache`, with these options)."""
         return EditCache(self, size, **options)
 
-    def finish(self, height, recon, blended: bool = False):
+    def finish(self, height, recon, blended: bool = False, smooth: float = 0.0):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
         :func:`band_space_to_unit`); the bands are those the terrain was placed in.
 
@@ -796,10 +803,20 @@ class SpatialRuntime(Runtime):
         in the endpoints' blended bands, not in its decoded map's: min-max normalised. The
         band rule would jump there (its stretch of the top band switches on and off as the
         highest pixel crosses the band edge: the largest interpolation step was 2.0x the
-        mean with it, 1.35x without, on the validation split)."""
+        mean with it, 1.35x without, on the validation split).
+
+        ``smooth``: first smooth the heights by a Gaussian of this sigma (px; the texture on
+        fine pixels, :meth:`smoothing`), each pixel then held inside its band."""
+        bands = None if blended else decode_bands(recon[..., BAND], self.bands)
+        if smooth > 0:
+            height = ndimage.gaussian_filter(np.asarray(height, np.float32), smooth, mode="nearest",
+                                             output=np.float32)
+            if bands is not None:
+                lo = bands.astype(np.float32) / np.float32(self.bands)
+                height = np.clip(height, lo, lo + np.float32(1.0 / self.bands), out=height)
         if blended:
             return super().finish(height, recon)
-        return band_space_to_unit(height, decode_bands(recon[..., BAND], self.bands), self.bands)
+        return band_space_to_unit(height, bands, self.bands)
 
 
 SpatialKind.runtime_class = SpatialRuntime

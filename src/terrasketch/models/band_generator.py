@@ -202,15 +202,35 @@ def _fixed_field(channels: int, height: int, width: int, seed: int) -> torch.Ten
 class TextureByPixelSize:
     """How strong the texture (the fixed noise the network reads and the inference grain,
     ``detail``) is at a ground pixel size: 0 at ``none_at_m`` metres and finer, 1 (as trained)
-    at ``full_at_m`` and coarser, linear in log pixel size between. Real terrain is smoother
-    at the pixel scale on fine DEMs than on coarse ones, and the map alone does not tell them
-    apart (docs/results.md); the pixel size a user gives does."""
+    at ``full_at_m`` and coarser, linear in log pixel size between (:meth:`strength`). Real
+    terrain is smoother at the pixel scale on fine DEMs than on coarse ones, and the map alone
+    does not tell them apart (docs/results.md); the pixel size a user gives does.
+
+    Two ways to take the texture out. With ``smooth_px`` 0, the noise is scaled by the
+    strength (:meth:`noise`). With ``smooth_px`` > 0, the noise stays as trained and the
+    finished terrain is smoothed instead, by a Gaussian of sigma ``smooth_px * (1 -
+    strength)`` px (:meth:`sigma`): the generator never saw weaker noise in training, and fed
+    it, it draws concentric rings beside strokes and a comb along band edges."""
     none_at_m: float
     full_at_m: float
+    smooth_px: float = 0.0
 
     def __post_init__(self) -> None:
         require(0 < self.none_at_m < self.full_at_m,
                 f"texture pixel sizes need 0 < none_at_m < full_at_m, not {self.none_at_m}, {self.full_at_m}")
+        require(self.smooth_px >= 0 and math.isfinite(self.smooth_px),
+                f"the texture's smoothing must be >= 0 px, not {self.smooth_px}")
+
+    def noise(self, pixel_size_m) -> float:
+        """How strong the noise is at a pixel size: the strength, or 1 when the terrain is
+        smoothed instead."""
+        strength = self.strength(pixel_size_m)
+        return 1.0 if self.smooth_px else strength
+
+    def sigma(self, pixel_size_m) -> float:
+        """The sigma (px) of the smoothing at a pixel size: 0 without ``smooth_px``."""
+        strength = self.strength(pixel_size_m)
+        return self.smooth_px * (1.0 - strength) if self.smooth_px else 0.0
 
     def strength(self, pixel_size_m) -> float:
         """The strength at a pixel size: metres, or (x, y) metres (their mean)."""

@@ -51,7 +51,7 @@ let note = "";   // said after the next terrain's timing (what changed with it),
 // What the current terrain is, as the API describes it; with ``mapBox``, its map is that box
 // of the canvas only (``map_box``), to paste into the map of the terrain the page holds.
 function spec(mapBox = null) {
-  // the terrain is made for the ground pixel size: finer pixels get a fainter texture
+  // the terrain is made for the ground pixel size: finer pixels get a smoother terrain
   const px = parseFloat($("pixel-size").value), ground = px > 0 ? { pixel_size: px } : {};
   if (state.mode === "blend") {   // each slot made for the pixel size it was taken at
     return { map: state.slots.a, map_b: state.slots.b, g: parseFloat($("gamma").value),
