@@ -616,3 +616,16 @@ def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):
         got = p.generate(e, edits=cache)                  # and from the typical one
         assert cache.regions == 2
         assert np.abs(got.height - p.generate(e).height).max() < 1e-5
+
+
+@pytest.mark.parametrize("sigma", [0.1, 0.3, 0.55, 1.0, 2.5])
+def test_the_quick_gaussian_is_scipys(sigma):
+    """``arrays.gaussian_blur`` (the terrain's smoothing on fine pixels) gives what
+    ``scipy.ndimage.gaussian_filter`` gives with edges repeated, on a map that is not square."""
+    from scipy import ndimage
+
+    from terrasketch.arrays import gaussian_blur
+    x = np.random.default_rng(3).random((37, 52)).astype(np.float32)
+    got = gaussian_blur(x, sigma)
+    assert got.dtype == np.float32 and got.shape == x.shape
+    np.testing.assert_allclose(got, ndimage.gaussian_filter(x, sigma, mode="nearest"), atol=2e-6)

@@ -34,8 +34,8 @@ from typing import Sequence
 import numpy as np
 import torch
 import torch.nn.functional as F
-from scipy import ndimage
 
+from terrasketch.arrays import gaussian_blur
 from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
@@ -809,11 +809,12 @@ class SpatialRuntime(Runtime):
         fine pixels, :meth:`smoothing`), each pixel then held inside its band."""
         bands = None if blended else decode_bands(recon[..., BAND], self.bands)
         if smooth > 0:
-            height = ndimage.gaussian_filter(np.asarray(height, np.float32), smooth, mode="nearest",
-                                             output=np.float32)
-            if bands is not None:
-                lo = bands.astype(np.float32) / np.float32(self.bands)
-                height = np.clip(height, lo, lo + np.float32(1.0 / self.bands), out=height)
+            height = gaussian_blur(height, smooth)
+            if bands is not None:   # each pixel back inside its band, [k/K, (k+1)/K]
+                lo = bands.astype(np.float32) * np.float32(1.0 / self.bands)
+                np.maximum(height, lo, out=height)
+                lo += np.float32(1.0 / self.bands)
+                np.minimum(height, lo, out=height)
         if blended:
             return super().finish(height, recon)
         return band_space_to_unit(height, bands, self.bands)
