@@ -471,8 +471,9 @@ class TerrainPipeline:
             return got[g]
 
         def _offset(g: float, h=None, recon=None) -> np.ndarray:
-            """An endpoint's finished terrain minus its min-max normalised one (kept per map,
-            so a live g slider decodes the endpoints once, not on every move)."""
+            """An endpoint's finished terrain minus its finish as a blended frame (min-max
+            normalised, after the same smoothing), at the endpoint's own pixel size; kept per
+            map, so a live g slider decodes the endpoints once, not on every move."""
             m = a if g == 1.0 else b
             kw, fin = ends[g], self._finish_kw(end_px[g])   # the endpoint at its own pixel size
             key = (m.shape, hashlib.blake2b(m.tobytes(), digest_size=16).digest(),
@@ -484,7 +485,6 @@ class TerrainPipeline:
             if h is None:
                 h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b, **kw)
             h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
-            # (a blended frame's finish is min-max, after the same smoothing)
             d = self.runtime.finish(h, recon, **fin) - self.runtime.finish(h, recon, blended=True, **fin)
             with self._offsets_lock:
                 self._offsets[key] = d
