@@ -140,8 +140,10 @@ def compare(out: str | Path, base: str = "cpu-128", budget: float = 1.0, rows: l
             row_base = own_cfg if overrides.get("base") == DEFAULT_BASE else base_cfg
             cfg = row_config(row_base, {k: v for k, v in overrides.items() if k != "base"}, budget, name)
             results[name] = _train_row(out, name, label, cfg, stage1_done, data_root, limit, progress)
-        table = _write_table(out, results, base, budget, base_cfg.dataset, data_root)
-    return table
+        # the tables as each row finishes (a long run can be read part-way); the pictures once,
+        # at the end (each redraw loads every row's model)
+        _write_table(out, results, base, budget, base_cfg.dataset, data_root, pictures=False)
+    return _write_table(out, results, base, budget, base_cfg.dataset, data_root)
 
 
 def _done(out: Path, name: str, config: dict, limit: int | None) -> dict | None:
@@ -247,13 +249,16 @@ def _table(results: dict, base: str, budget: float, dataset) -> dict:
                      for n, r in results.items()]}
 
 
-def _write_table(out: Path, results: dict, base: str, budget: float, dataset, data_root: Path) -> dict:
-    """``table.json``, ``table.md``, ``bars.png`` and ``samples.png`` for the rows done so far;
-    returns the table."""
+def _write_table(out: Path, results: dict, base: str, budget: float, dataset, data_root: Path,
+                 pictures: bool = True) -> dict:
+    """``table.json`` and ``table.md`` for the rows done so far, and with ``pictures``
+    ``bars.png`` and ``samples.png``; returns the table."""
     table = _table(results, base, budget, dataset)
     table["claims"] = paired_differences(out, results)
     write_json(out / "table.json", table)
     write_bytes(out / "table.md", markdown_table(table).encode())
+    if not pictures:
+        return table
     bar_chart(table, out / "bars.png")
     size = DatasetStore(data_root).size
     models = [(n, TerrainPipeline.classical(r["config"]["kind"], size) if r["config"]["kind"] in CLASSICAL
