@@ -78,9 +78,7 @@ class AppContext:
         shows a DEM upload's map)."""
         a = self.request_map(t)[1]
         px = t.pixel_size if georef is None else georef.pixel_metres(a.shape[:2])
-        if t.map_b is not None or t.g is not None:
-            if t.map_b is None or t.g is None:
-                raise UploadError("interpolation needs both map_b and g", 422)
+        if is_blend(t):
             return self.pipe.interpolate(a, self.the_map(t.map_b, "map_b"), [t.g], pixel_size=px,
                                          pixel_size_b=t.pixel_size_b)[0]
         return self.pipe.generate(a, seed=t.seed, temperature=t.temperature, edits=self.edits, pixel_size=px)
@@ -92,6 +90,17 @@ class AppContext:
         if not self.pipe.size <= size <= MAX_CANVAS:
             raise UploadError(f"size must be {self.pipe.size}..{MAX_CANVAS} px, not {size}", 422)
         return size
+
+
+def is_blend(t: Terrain) -> bool:
+    """Whether a terrain request names a blend of two maps; a clear error for half of one."""
+    if t.map_b is None and t.g is None:
+        if t.pixel_size_b is not None:
+            raise UploadError("pixel_size_b is slot B's pixel size: it goes with map_b and g (a blend)", 422)
+        return False
+    if t.map_b is None or t.g is None:
+        raise UploadError("interpolation needs both map_b and g", 422)
+    return True
 
 
 def context(request: Request) -> AppContext:

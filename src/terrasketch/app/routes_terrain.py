@@ -11,7 +11,7 @@ from fastapi import APIRouter, Depends, Request
 from fastapi.responses import Response
 from starlette.concurrency import run_in_threadpool
 
-from terrasketch.app.context import BINARY, BINARY_HEADER, AppContext, context, variants_answer, wants_binary
+from terrasketch.app.context import BINARY, BINARY_HEADER, AppContext, context, is_blend, variants_answer, wants_binary
 from terrasketch.app.gate import ClientGone
 from terrasketch.app.schemas import (
     AnimationRequest,
@@ -41,7 +41,7 @@ async def generate(t: GenerateRequest, request: Request, ctx: AppContext = Depen
     for maps of one size share a model call. With ``base``, the answer may carry only the
     box that differs from that terrain."""
     binary = wants_binary(request)
-    if t.map_b is None and t.g is None:
+    if not is_blend(t):
         pixels, a = await run_in_threadpool(ctx.request_map, t)
         result, ms = await ctx.gate.run_batched(request, (a, t.seed, t.temperature, t.pixel_size), a.shape)
         return await run_in_threadpool(ctx.shown.answer, result, t.base, binary, pixels, ms=round(ms, 2))
