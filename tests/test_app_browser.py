@@ -4,6 +4,7 @@ server on the shipped model.  Screenshots of every step go to ``test-artifacts/`
 
 import base64
 import io
+import json
 import os
 import shutil
 import time
@@ -178,6 +179,11 @@ def test_draw_view_undo_interpolate_export(page, tmp_path):
     assert np.abs(mid - a_terrain).mean() > 0.005 and np.abs(mid - b_map_terrain).mean() > 0.005
     assert float(page.input_value("#pixel-size")) == pytest.approx((px_a * px_b) ** 0.5, rel=1e-3)
     shot(page, "05-interpolated")
+    # a project saved while blending keeps the canvas's own pixel size, and each slot's
+    with page.expect_download() as dl:
+        page.click("#save-project")
+    saved = json.loads(open(dl.value.path()).read())
+    assert saved["units"]["pixel_size"] == px_b and saved["slot_pixel_sizes"] == {"a": px_a, "b": px_b}
 
     # the animation downloads as a GIF of 24 frames
     with page.expect_download() as dl:

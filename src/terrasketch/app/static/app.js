@@ -348,7 +348,9 @@ const PROJECT_FORMAT = "terrasketch-project";
 function projectJSON() {
   return JSON.stringify({
     format: PROJECT_FORMAT, version: 1, model: state.info.model, size: canvas.size, map: canvas.dataURL(),
-    units: { min_elevation: +$("min-elev").value, max_elevation: +$("max-elev").value, pixel_size: +$("pixel-size").value },
+    // the canvas's own pixel size (while blending, the field shows the blend's)
+    units: { min_elevation: +$("min-elev").value, max_elevation: +$("max-elev").value,
+             pixel_size: +(state.canvasPixel || $("pixel-size").value) },
     caption: $("real-info").textContent, georef: state.georef,
     view: { exaggeration: +$("exaggeration").value, sun: +$("sun").value },
     sampling: { sample: $("sample").checked, seed: parseInt($("seed").value || "0", 10), temperature: +$("temperature").value },
