@@ -1,7 +1,15 @@
 import contextlib
+import os
 from pathlib import Path
 
 import pytest
+
+# The README's test command runs the tests on every core (pytest-xdist, one worker per core).
+# Each worker then gets its share of the cores for torch (and the commands tests start),
+# instead of every worker's threads fighting over all of them: set before torch is imported.
+if os.environ.get("PYTEST_XDIST_WORKER_COUNT"):
+    _share = max(1, (os.cpu_count() or 1) // int(os.environ["PYTEST_XDIST_WORKER_COUNT"]))
+    os.environ.setdefault("OMP_NUM_THREADS", str(_share))
 
 FIXTURES = Path(__file__).parent / "fixtures"
 SRTM = FIXTURES / "srtm_tamalpais.tif"
