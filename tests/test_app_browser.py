@@ -69,10 +69,18 @@ def wait_generation(page, n, timeout=20000):
     page.wait_for_function(f"window.terrasketch && window.terrasketch.generation >= {n}", timeout=timeout)
 
 
+# the page's terrain as base64 of its float32 bytes: exact, and ~20x quicker out of the page
+# than a JSON array of numbers (2.3 s against 0.1 s at 512 px)
+_HEIGHTS = """(() => { const t = window.terrasketch.terrain, h = t.heights;
+  const b = new Uint8Array(h.buffer, h.byteOffset, h.byteLength); let s = "";
+  for (let i = 0; i < b.length; i += 0x8000) s += String.fromCharCode.apply(null, b.subarray(i, i + 0x8000));
+  return {d: btoa(s), w: t.w, n: t.h, type: h.constructor.name}; })()"""
+
+
 def terrain(page) -> np.ndarray:
-    t = page.evaluate("({h: Array.from(window.terrasketch.terrain.heights), "
-                      "w: window.terrasketch.terrain.w, n: window.terrasketch.terrain.h})")
-    return np.asarray(t["h"], np.float32).reshape(t["n"], t["w"])
+    t = page.evaluate(_HEIGHTS)
+    assert t["type"] == "Float32Array", t["type"]
+    return np.frombuffer(base64.b64decode(t["d"]), "<f4").reshape(t["n"], t["w"]).copy()
 
 
 def _png(url) -> np.ndarray:

@@ -189,8 +189,11 @@ function leaveBlend() {
   state.canvasPixel = null;
 }
 
-async function realPatch(seed) {
-  const r = await call(`/api/samples/random${seed === undefined ? "" : `?seed=${seed}`}`);
+async function realPatch() {
+  await showPatch(call("/api/samples/random"));
+}
+async function showPatch(answer) {
+  const r = await answer;
   await applyReal(r.map, r.meta, patchLabel(r));
 }
 async function galleryPatch(index) {
@@ -473,7 +476,7 @@ function wireTools() {
 }
 
 // Projects, first-run hints, undo/redo, the map file, real patches (random, gallery, your DEM).
-async function wireFiles() {
+async function wireFiles(samples) {
   $("save-project").onclick = () => download(new Blob([projectJSON()], { type: "application/json" }), "terrain.terrasketch.json");
   $("load-project").onchange = async (e) => {
     const f = e.target.files[0]; e.target.value = "";
@@ -494,7 +497,7 @@ async function wireFiles() {
     try { leaveBlend(); await canvas.load(await fileToMap(f, canvas.size), () => { state.georef = null; }); status(`loaded map ${f.name}`); } catch (err) { report(err); }
   };
   $("random-real").onclick = () => realPatch().catch(report);
-  for (const g of (await call("/api/samples")).samples) {
+  for (const g of (await samples).samples) {
     const o = document.createElement("option");
     o.value = g.index;
     o.textContent = `${g.place || `patch #${g.index}`}: ${Math.round(g.elevation_min_m)}–${Math.round(g.elevation_max_m)} m`;
@@ -595,19 +598,23 @@ function wireKeys(info) {
 }
 
 async function main() {
-  state.info = await call("/api/info");
+  // what the page opens with, asked for at once (none waits on another); a failure is
+  // reported where it is awaited
+  const opening = { info: call("/api/info"), samples: call("/api/samples"), first: call("/api/samples/random?seed=0") };
+  for (const p of Object.values(opening)) p.catch(() => {});
+  state.info = await opening.info;
   const info = state.info;
   showModel(info);
   makeBandButtons(info);
   makeCanvas(info);
   makeCanvasSizes(info);
   wireTools();
-  await wireFiles();
+  await wireFiles(opening.samples);
   wireSamplingAndView();
   wireSlotsAndExport();
   wireKeys(info);
   selectTool({ kind: "band", band: 0 });
-  await realPatch(0);   // open on a real held-out patch, so there is terrain to look at at once
+  await showPatch(opening.first);   // open on a real held-out patch, so there is terrain to look at at once
   canvas.forget();      // ... which is where undo stops (not at the blank canvas before it)
 }
 
