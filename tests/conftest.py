@@ -104,3 +104,10 @@ def serving(app):
     finally:
         srv.should_exit = True
         t.join(10)
+
+
+def pytest_collection_modifyitems(config, items):
+    """On several workers the long tests start first, so that none is left running alone at
+    the end (collection order otherwise puts training and the browser last)."""
+    if os.environ.get("PYTEST_XDIST_WORKER_COUNT"):
+        items.sort(key=lambda item: item.get_closest_marker("slow") is None)

@@ -500,6 +500,7 @@ def _abandon(port, path, body: bytes, after_s: float):
     c.close()
 
 
+@pytest.mark.slow
 def test_a_request_whose_client_left_is_dropped_before_the_model(live_server, real_maps):
     """Latest wins on the server: model calls queue one at a time, and a queued request
     whose client has disconnected (the page aborts superseded terrain requests) is skipped."""

@@ -117,6 +117,7 @@ def stroke_and_wait(page, points):
     page.wait_for_function("!document.getElementById('statusline').textContent.includes('…')")
 
 
+@pytest.mark.slow
 def test_draw_view_undo_interpolate_export(page, tmp_path):
     shot(page, "01-opened")
     n = generation(page)
@@ -600,6 +601,7 @@ def test_the_layout_fits_the_window(browser, server, width, height):
         ctx.close()
 
 
+@pytest.mark.slow
 def test_a_stroke_drawn_while_a_terrain_generates_supersedes_it(page):
     page.select_option("#canvas-size", "1024")
     page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 1024", timeout=60000)
@@ -618,6 +620,7 @@ def _stats(page) -> dict:
     return page.evaluate("fetch('/api/stats').then((r) => r.json())")
 
 
+@pytest.mark.slow
 def test_long_work_shows_progress_and_cancels(page):
     page.select_option("#canvas-size", "512")
     page.wait_for_function("window.terrasketch.terrain && window.terrasketch.terrain.w === 512", timeout=60000)
@@ -720,6 +723,7 @@ def test_pen_pressure_sets_the_width_and_the_outline_shows_the_brush(page):
     assert abs(outline.bounding_box()["width"] - 12 * box["width"] / 128) < 3
 
 
+@pytest.mark.slow
 def test_smoothing_steadies_a_shaky_stroke(page):
     _clear(page)
     page.keyboard.press("r")

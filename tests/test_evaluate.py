@@ -28,6 +28,7 @@ def tiny_cfg(tiny_dataset, tmp_path_factory):
     return _tiny("tiny", tiny_dataset, folder), _tiny("tiny-spatial", tiny_dataset, folder)
 
 
+@pytest.mark.slow
 def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
     paper, own = map(str, tiny_cfg)
     table = compare(tmp_path / "cmp", paper, budget=1.0, progress=False, default_base=own)
@@ -71,6 +72,7 @@ def test_comparison_runs_end_to_end_on_tiny(tiny_cfg, tmp_path):
     assert all(torch.equal(a[k], b[k]) for k in a)
 
 
+@pytest.mark.slow
 def test_evaluate_command_on_the_shipped_model(dataset_128, tmp_path, shipped_pipeline):
     r = subprocess.run([sys.executable, "-m", "terrasketch", "evaluate", "-o", tmp_path / "ev",
                         "--dataset", dataset_128, "--split", "train", "--no-studies", "--typical-pixel-size"],

@@ -176,6 +176,7 @@ def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
         ([evenness(f) for f in now], [evenness(f) for f in band_rule])
 
 
+@pytest.mark.slow
 def test_even_gammas_even_out_the_frames(shipped_pipeline):
     """Weights spaced for even change: 1 down to 0 exactly, decreasing, and frames that
     change more evenly than at uniform g; a large map is probed on its small copy."""
@@ -587,6 +588,7 @@ def test_an_interpolation_keeps_each_endpoint_at_its_own_pixel_size(shipped_pipe
         p.interpolate(a, b, [0.5], pixel_size_b=-1)
 
 
+@pytest.mark.slow
 def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):
     """The shipped model's edits at 30 m, where its terrain is smoothed; and a model folder
     whose rule fades the noise instead, at a pixel size where it is part-strength: every

@@ -67,6 +67,7 @@ def _weights(run_dir):
             for part in ("vae", "generator")}
 
 
+@pytest.mark.slow
 def test_resume_after_kill_9_ends_with_the_same_weights(tiny_dataset, tmp_path):
     import json
     cfg = _cfg(tiny_dataset)
@@ -107,6 +108,7 @@ def test_resume_after_kill_9_ends_with_the_same_weights(tiny_dataset, tmp_path):
             assert torch.equal(a[part][k], b[part][k]), (part, k)
 
 
+@pytest.mark.slow
 def test_ddp_with_two_gloo_processes_matches_one_process(tiny_dataset, tmp_path):
     import json
     cfg = _cfg(tiny_dataset)
@@ -163,6 +165,7 @@ def test_resume_may_retune_only_stages_not_started(tiny_dataset, tmp_path):
         run(changed, tmp_path / "r", resume=True, progress=False)
 
 
+@pytest.mark.slow
 def test_device_option_cpu_path_and_a_missing_gpu(tiny_dataset, tmp_path):
     from terrasketch.train.loop import resolve_device
     assert resolve_device("cpu").type == "cpu" and resolve_device("auto").type in ("cpu", "cuda")
@@ -203,6 +206,7 @@ def test_stage2_exports_its_best_validation_epoch(tiny_spatial):
     assert same == (best == len(rows))
 
 
+@pytest.mark.slow
 def test_stage1_from_a_model_folder_retrains_only_stage2_exactly(tiny_spatial, tiny_dataset, tmp_path):
     src, _ = tiny_spatial
     # a stage 1 of another architecture (checked below), asked beside the run
