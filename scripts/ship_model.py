@@ -4,6 +4,7 @@
                                  [--generator-from FOLDER] [--far-end map|region] [--far-reach PX] [--ground-reach PX]
                                  [--carve-smooth SIGMA] [--carve-depth D] [--ridge-carve-depth D]
                                  [--lock-smooth SIGMA] [--lock-hold PX] [--detail A] [--detail-slope S]
+                                 [--texture-pixel-sizes NONE_AT FULL_AT [--texture-smooth SIGMA]] [--wall-smooth SIGMA]
 
 ``--generator-from`` ships the run's stage 1 with the stage 2 of another model folder (its
 ``generator/``, ``gan_log.csv`` and exported epoch), for a stage 1 retrained under a generator
@@ -17,7 +18,9 @@ of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a s
 (``--ridge-carve-depth`` a ridge, when that differs), and
 ``--lock-hold`` how far from a stroke that weight stays 1
 (``contour.carve_strokes``); ``--detail`` and ``--detail-slope`` the texture the generator adds
-at inference (``BandGeneratorConfig.detail``). The card says which were set.
+at inference (``BandGeneratorConfig.detail``); ``--texture-pixel-sizes`` how that texture follows
+the ground pixel size; ``--wall-smooth`` the slope made where the map skips a band
+(``kinds.spatial.soften_walls``). The card says which were set.
 
 The card's figures are read from the run (its config, logs and dataset manifest) and, when
 given, from the evaluation of the shipped model (``terrasketch evaluate``'s summary.json);
@@ -101,7 +104,13 @@ def main() -> None:
     ap.add_argument("--texture-smooth", type=float, default=0.0, metavar="SIGMA",
                     help="with --texture-pixel-sizes: keep the noise as trained and smooth the finished terrain "
                          "instead, by a Gaussian of up to SIGMA px at NONE_AT and finer (default 0: fade the noise)")
+    ap.add_argument("--wall-smooth", type=float, default=0.0, metavar="SIGMA",
+                    help="where the map skips a band between neighbouring pixels, let each side reach half-way into "
+                         "the skipped bands and smooth the heights there by a Gaussian of SIGMA px (pipeline.json's "
+                         "walls; default 0: every pixel kept in its band)")
     a = ap.parse_args()
+    if a.wall_smooth < 0:
+        ap.error("--wall-smooth must be 0 or more")
     if a.texture_smooth and not a.texture_pixel_sizes:
         ap.error("--texture-smooth needs --texture-pixel-sizes")
     cfg = json.loads((a.run / "config.json").read_text())
@@ -137,6 +146,9 @@ def main() -> None:
         info["texture_by_pixel_size"] = {"none_at_m": none_at, "full_at_m": full_at}
         if a.texture_smooth:
             info["texture_by_pixel_size"]["smooth_px"] = a.texture_smooth
+    info.pop("walls", None)
+    if a.wall_smooth:
+        info["walls"] = {"smooth_px": a.wall_smooth}
     (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "far_reach": (a.far_reach, 0.0, "--far-reach"),
@@ -203,6 +215,8 @@ def main() -> None:
         keep_step += " --texture-pixel-sizes {:g} {:g}".format(*a.texture_pixel_sizes)
     if a.texture_smooth:
         keep_step += f" --texture-smooth {a.texture_smooth:g}"
+    if a.wall_smooth:
+        keep_step += f" --wall-smooth {a.wall_smooth:g}"
     if other is not None:
         keep_step += f"   # stage 2 kept: see the {last} line above"
     texture_line = ""
@@ -220,6 +234,13 @@ def main() -> None:
                         "`--pixel-size`): none at {:g} m and finer, as trained at {:g} m and coarser, linear in log "
                         "size between (`texture_by_pixel_size` in `pipeline.json`; measured in "
                         "`docs/results.md`).\n").format(*a.texture_pixel_sizes)
+    if a.wall_smooth:
+        texture_line += ("\nWhere the map skips a band between neighbouring pixels (band 1 drawn beside band 3: a "
+                         "cliff), the pixels either side may reach half-way into the skipped bands and take the "
+                         f"heights smoothed by a Gaussian of sigma {a.wall_smooth:g} px, the terrain's lowest and highest "
+                         "pixels kept: the cliff's face is spread over the pixels either side of the edge instead of "
+                         "one pixel edge (the outline's pixel staircase stays: it is in the map) (`walls` in "
+                         "`pipeline.json`, `kinds.spatial.soften_walls`; measured in `docs/results.md`).\n")
     card = f"""# Model card: `{a.name}`
 
 The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.

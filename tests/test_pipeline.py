@@ -528,7 +528,7 @@ def test_a_map_of_fine_pixels_gets_a_smoother_terrain_in_the_same_bands(shipped_
     from scipy import ndimage
 
     from terrasketch.evaluate.metrics import band_agreement, roughness
-    from terrasketch.kinds.spatial import band_space_to_unit
+    from terrasketch.kinds.spatial import band_space_to_unit, soften_walls
     from terrasketch.sketch.encoding import decode_bands
     p = shipped_pipeline
     assert p.texture() == p.texture(30) == p.texture(250) == 1.0
@@ -545,6 +545,7 @@ def test_a_map_of_fine_pixels_gets_a_smoother_terrain_in_the_same_bands(shipped_
     raw, bands = h[0, mg:mg + hh, mg:mg + ww].numpy(), decode_bands(recon[0, mg:mg + hh, mg:mg + ww, BAND], rt.bands)
     lo = bands.astype(np.float32) / rt.bands
     smoothed = np.clip(ndimage.gaussian_filter(raw, 0.55, mode="nearest"), lo, lo + 1 / rt.bands)
+    smoothed = soften_walls(smoothed, bands, rt.bands, rt.wall_sigma)   # where a band is skipped
     assert np.abs(fine.height - band_space_to_unit(smoothed, bands, rt.bands)).max() < 1e-5
     assert fine.default_pixel_size == 30.0 and plain.default_pixel_size == p.default_pixel_size
     assert fine.to_dem(0, 1000).pixel_size == (30.0, 30.0)

@@ -284,3 +284,74 @@ def test_band_space_to_unit_spans_0_to_1_and_keeps_every_pixel_in_its_band():
     assert (band_space_to_unit(np.full((5, 5), 0.3, np.float32), np.ones((5, 5), np.int8), 4) == 0).all()
     one = np.array([[0.30, 0.40], [0.45, 0.35]], np.float32)
     np.testing.assert_allclose(band_space_to_unit(one, np.ones((2, 2), np.int8), 4), (one - 0.30) / 0.15, atol=1e-6)
+
+
+def test_walls_where_a_band_is_skipped_become_a_slope_and_nothing_else_moves():
+    """``soften_walls``: the pixels either side of a skipped band reach half-way into it (a
+    jump of three bands: a whole band each) and take smoothed heights; every other pixel,
+    a band edge of one step included, pixels without a band, and the terrain's lowest and
+    highest pixels keep their height."""
+    from terrasketch.kinds.spatial import soften_walls
+    k = 4
+    b = np.zeros((24, 24), np.int8)
+    b[:, 12:] = 2                 # a cliff: band 0 beside band 2, band 1 skipped
+    b[:6, 12:] = 3                # ... and band 0 beside band 3 up there: two skipped
+    b[18:, :9] = 1                # band 1 beside band 0: one step, no wall
+    b[20, 3] = -1                 # a pixel without a band
+    rng = np.random.default_rng(0)
+    h = ((np.maximum(b, 0) + 0.3 + 0.4 * rng.random(b.shape)) / k).astype(np.float32)
+    h[10, 11] = 0.01              # the terrain's lowest pixel, at the foot of the cliff
+    out = soften_walls(h, b, k, 0.7)
+    assert out[10, 11] == 0.01 and out.min() == h.min() and out.max() == h.max()   # its range stays
+    wall = np.zeros(b.shape, bool)
+    wall[:, 11:13] = True         # the two columns either side of the cliff
+    assert out.dtype == np.float32 and np.array_equal(out[~wall], h[~wall])
+    low, high = out[:, 11], out[:, 12]
+    reach = np.where(np.arange(24) < 6, 1.0, 0.5)        # half of the skipped bands
+    assert (low >= 0).all() and (low <= (1 + reach) / k + 1e-6).all()
+    assert (high <= (b[:, 12] + 1) / k + 1e-6).all() and (high >= (b[:, 12] - reach) / k - 1e-6).all()
+    assert low.mean() > h[:, 11].mean() + 0.02 and high.mean() < h[:, 12].mean() - 0.02   # toward each other
+    assert (low > 1 / k).any() and (high < b[:, 12] / k).any()                          # into the skipped bands
+    step = lambda x: np.abs(np.diff(x, axis=1))[:, 11].mean()   # noqa: E731 (the jump across the edge)
+    assert step(out) < 0.7 * step(h)
+    steps = np.array([[0, 1, 2, 3]] * 4, np.int8)        # one band at a time: no wall
+    assert np.array_equal(soften_walls(h[:4, :4], steps, k, 0.7), h[:4, :4])
+
+
+def test_a_drawn_cliff_is_a_slope_along_its_outline_and_edits_still_give_the_whole_terrain(shipped_pipeline):
+    """The shipped model on a mesa drawn in band 4 on a band-2 plain (band 3 skipped): the
+    jump across its outline (between pixels the decoded map puts two bands apart) is spread
+    over the pixels either side (``walls`` in the folder), at the typical pixel size and at
+    30 m, and nothing else moves; an edit's terrain is still the whole regeneration's."""
+    from terrasketch import TerrainPipeline
+    from terrasketch.sketch.encoding import encode_map
+    p = shipped_pipeline
+    assert p.runtime.wall_sigma == 0.7
+    s = 192
+    yy, xx = np.mgrid[:s, :s]
+    bands = np.ones((s, s), np.int8)
+    bands[np.hypot(yy - 96, xx - 90) < 50 + 8 * np.sin(3 * np.arctan2(yy - 96, xx - 90))] = 3
+    none = np.zeros((s, s), bool)
+    m = encode_map(bands, none, none)
+    sheer = TerrainPipeline.from_pretrained()
+    sheer.runtime.wall_sigma = 0.0                     # every pixel held in its band
+    for px in (None, 30):
+        got, before = p.generate(m, pixel_size=px), sheer.generate(m, pixel_size=px)
+        decoded = decode_bands(got.reconstruction[..., BAND], p.bands).astype(int)
+        across = np.abs(np.diff(decoded, axis=1)) >= 2   # pixel pairs either side of the cliff
+        assert across.sum() > 50
+        jumps = [np.abs(np.diff(h, axis=1))[across].mean() for h in (got.height, before.height)]
+        assert jumps[0] < 0.8 * jumps[1], (px, jumps)
+        wall = np.zeros(decoded.shape, bool)             # pixels with a 4-neighbour two bands away
+        wall[:, 1:] |= across
+        wall[:, :-1] |= across
+        down = np.abs(np.diff(decoded, axis=0)) >= 2
+        wall[1:] |= down
+        wall[:-1] |= down
+        assert np.array_equal(got.height[~wall], before.height[~wall])   # nothing else moves
+        assert got.height.min() == 0 and got.height.max() == 1
+    e = m.copy()
+    e[60:63, 20:170, 0] = 255                          # a ridge across the plain and the mesa
+    cache = p.edit_cache(min_pixels=0)
+    p.generate(m, edits=cache)
+    assert np.abs(p.generate(e, edits=cache).height - p.generate(e).height).max() < 1e-5 and cache.regions == 1

@@ -685,6 +685,8 @@ class SpatialRuntime(Runtime):
         self.texture_rule = (TextureByPixelSize(float(tex["none_at_m"]), float(tex["full_at_m"]),
                                                 float(tex.get("smooth_px", 0.0)))
                              if tex else None)
+        #: the Gaussian sigma (px) of the walls where the map skips a band (0: none; :func:`soften_walls`)
+        self.wall_sigma = float(info.get("walls", {}).get("smooth_px", 0.0))
 
     def texture(self, pixel_size: float) -> float:
         """The noise's strength for a map of this ground pixel size (metres): 1 as trained,
@@ -797,7 +799,9 @@ class SpatialRuntime(Runtime):
 
     def finish(self, height, recon, blended: bool = False, smooth: float = 0.0):
         """Band space to exactly 0..1 without moving any pixel out of its band (see
-        :func:`band_space_to_unit`); the bands are those the terrain was placed in.
+        :func:`band_space_to_unit`); the bands are those the terrain was placed in. The one
+        exception, in a folder that asks for it (``walls`` in ``pipeline.json``): the pixels
+        either side of a skipped band, which reach into it (:func:`soften_walls`).
 
         ``blended``: a frame between two interpolation endpoints, whose heights were placed
         in the endpoints' blended bands, not in its decoded map's: min-max normalised. The
@@ -817,10 +821,54 @@ class SpatialRuntime(Runtime):
                 np.minimum(height, lo, out=height)
         if blended:
             return super().finish(height, recon)
+        if self.wall_sigma > 0:
+            height = soften_walls(height, bands, self.bands, self.wall_sigma)
         return band_space_to_unit(height, bands, self.bands)
 
 
 SpatialKind.runtime_class = SpatialRuntime
+
+
+def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: float) -> np.ndarray:
+    """The walls where a map skips a band, spread over the pixels either side.
+
+    Where two neighbouring pixels (4-neighbours) are two or more bands apart (band 1 drawn
+    beside band 3: a cliff), each kept in its band would make the terrain jump across the
+    pixel edge: a one-pixel face that follows the map's pixel staircase, often with the
+    generator's lowest heights in a moat at its foot. There, and only there, each side's
+    pixels may reach half-way into the skipped bands (a pixel of band k below a pixel
+    j bands up: up to (k + 1 + (j - 1) / 2) / K; likewise down), and take the heights
+    smoothed by a Gaussian of ``sigma`` px, clipped into that range. Band space in and out
+    (band k in [k/K, (k+1)/K]); pixels off a wall, pixels without a band, and the terrain's
+    lowest and highest pixels keep their height (no pixel passes those two: they set where
+    every pixel lands in 0..1, so the walls change nothing else). Local (a pixel reads its
+    4 sigma neighbourhood), so an edit's terrain is still a whole regeneration's."""
+    b = np.asarray(band_idx).astype(np.int16)
+    valid = b >= 0
+    up = np.zeros(b.shape, np.int16)     # how many bands the highest neighbour is above
+    down = np.zeros(b.shape, np.int16)   # ... the lowest below
+    for axis in (0, 1):
+        here = (slice(1, None), slice(None)) if axis == 0 else (slice(None), slice(1, None))
+        there = (slice(None, -1), slice(None)) if axis == 0 else (slice(None), slice(None, -1))
+        d = np.where(valid[here] & valid[there], b[there] - b[here], 0).astype(np.int16)
+        np.maximum(up[here], d, out=up[here])
+        np.maximum(down[here], -d, out=down[here])
+        np.maximum(up[there], -d, out=up[there])
+        np.maximum(down[there], d, out=down[there])
+    wall = (up >= 2) | (down >= 2)
+    if not wall.any():
+        return height
+    out = np.array(height, np.float32)
+    # the terrain's lowest and highest pixels keep their heights, and no pixel passes them:
+    # they set where every pixel lands in 0..1 (a canyon floor raised would move them all)
+    lowest, highest = out.min(), out.max()
+    wall &= (out > lowest) & (out < highest)
+    smooth = gaussian_blur(out, sigma)[wall]
+    k, bw = b[wall].astype(np.float32), np.float32(1.0 / bands)
+    lo = np.maximum((k - np.maximum(down[wall] - 1, 0) * np.float32(0.5)) * bw, lowest)
+    hi = np.minimum((k + 1 + np.maximum(up[wall] - 1, 0) * np.float32(0.5)) * bw, highest)
+    out[wall] = np.clip(smooth, lo, hi)
+    return out
 
 
 def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> np.ndarray:
