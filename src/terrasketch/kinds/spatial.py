@@ -844,6 +844,8 @@ def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: fl
     every pixel lands in 0..1, so the walls change nothing else). Local (a pixel reads its
     4 sigma neighbourhood), so an edit's terrain is still a whole regeneration's."""
     b = np.asarray(band_idx).astype(np.int16)
+    if not any((np.abs(np.diff(b, axis=a)) >= 2).any() for a in (0, 1)):
+        return height            # no band skipped (most maps): nothing to do, cheaply
     valid = b >= 0
     up = np.zeros(b.shape, np.int16)     # how many bands the highest neighbour is above
     down = np.zeros(b.shape, np.int16)   # ... the lowest below
