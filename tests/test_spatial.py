@@ -314,6 +314,19 @@ def test_walls_where_a_band_is_skipped_become_a_slope_and_nothing_else_moves():
     assert (low > 1 / k).any() and (high < b[:, 12] / k).any()                          # into the skipped bands
     step = lambda x: np.abs(np.diff(x, axis=1))[:, 11].mean()   # noqa: E731 (the jump across the edge)
     assert step(out) < 0.7 * step(h)
+    # a cliff in one corner of a larger map: the same as smoothing the whole map (the walls
+    # are smoothed on a box around them)
+    from terrasketch.arrays import gaussian_blur
+    big = np.ones((80, 90), np.int8)
+    big[50:70, 60:75] = 3
+    hb = ((big + 0.2 + 0.6 * rng.random(big.shape)) / k).astype(np.float32)
+    got = soften_walls(hb, big, k, 0.7)
+    moved = got != hb
+    assert moved.any() and not moved[:45].any() and not moved[:, :55].any()
+    whole = gaussian_blur(hb, 0.7)
+    lo = np.where(big == 3, 2.5 / k, 1 / k)
+    hi = np.where(big == 3, 4 / k, 2.5 / k)
+    np.testing.assert_array_equal(got[moved], np.clip(whole, lo, hi)[moved])
     steps = np.array([[0, 1, 2, 3]] * 4, np.int8)        # one band at a time: no wall
     assert np.array_equal(soften_walls(h[:4, :4], steps, k, 0.7), h[:4, :4])
 

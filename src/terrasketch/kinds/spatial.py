@@ -35,7 +35,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from terrasketch.arrays import gaussian_blur
+from terrasketch.arrays import box_of, gaussian_blur
 from terrasketch.data.augment import AugmentParams, SketchDataset
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
 from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
@@ -844,32 +844,50 @@ def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: fl
     every pixel lands in 0..1, so the walls change nothing else). Local (a pixel reads its
     4 sigma neighbourhood), so an edit's terrain is still a whole regeneration's."""
     b = np.asarray(band_idx).astype(np.int16)
-    if not any((np.abs(np.diff(b, axis=a)) >= 2).any() for a in (0, 1)):
+    skip0 = np.abs(np.diff(b, axis=0)) >= 2          # neighbour pairs two or more bands apart
+    skip1 = np.abs(np.diff(b, axis=1)) >= 2
+    if not (skip0.any() or skip1.any()):
         return height            # no band skipped (most maps): nothing to do, cheaply
-    valid = b >= 0
-    up = np.zeros(b.shape, np.int16)     # how many bands the highest neighbour is above
-    down = np.zeros(b.shape, np.int16)   # ... the lowest below
+    # every wall pixel lies in the box of those pairs' pixels, and so do its neighbours across
+    skip = np.zeros(b.shape, bool)
+    skip[:-1] |= skip0
+    skip[1:] |= skip0
+    skip[:, :-1] |= skip1
+    skip[:, 1:] |= skip1
+    r_lo, r_hi, c_lo, c_hi = box_of(skip)
+    box = (slice(r_lo, r_hi), slice(c_lo, c_hi))
+    bb = b[box]
+    valid = bb >= 0
+    up = np.zeros(bb.shape, np.int16)     # how many bands the highest neighbour is above
+    down = np.zeros(bb.shape, np.int16)   # ... the lowest below
     for axis in (0, 1):
         here = (slice(1, None), slice(None)) if axis == 0 else (slice(None), slice(1, None))
         there = (slice(None, -1), slice(None)) if axis == 0 else (slice(None), slice(None, -1))
-        d = np.where(valid[here] & valid[there], b[there] - b[here], 0).astype(np.int16)
+        d = np.where(valid[here] & valid[there], bb[there] - bb[here], 0).astype(np.int16)
         np.maximum(up[here], d, out=up[here])
         np.maximum(down[here], -d, out=down[here])
         np.maximum(up[there], -d, out=up[there])
         np.maximum(down[there], d, out=down[there])
-    wall = (up >= 2) | (down >= 2)
-    if not wall.any():
-        return height
     out = np.array(height, np.float32)
     # the terrain's lowest and highest pixels keep their heights, and no pixel passes them:
     # they set where every pixel lands in 0..1 (a canyon floor raised would move them all)
     lowest, highest = out.min(), out.max()
-    wall &= (out > lowest) & (out < highest)
-    smooth = gaussian_blur(out, sigma)[wall]
-    k, bw = b[wall].astype(np.float32), np.float32(1.0 / bands)
+    part = out[box]
+    wall = ((up >= 2) | (down >= 2)) & (part > lowest) & (part < highest)
+    if not wall.any():
+        return out
+    # smoothed on the box around the walls only, grown by the kernel's reach: exact there
+    w0, w1, v0, v1 = box_of(wall)
+    reach = int(4.0 * sigma + 0.5)
+    g0, g1 = max(w0 + r_lo - reach, 0), min(w1 + r_lo + reach, b.shape[0])
+    h0, h1 = max(v0 + c_lo - reach, 0), min(v1 + c_lo + reach, b.shape[1])
+    full = np.zeros(b.shape, bool)
+    full[box] = wall
+    smooth = gaussian_blur(out[g0:g1, h0:h1], sigma)[full[g0:g1, h0:h1]]
+    k, bw = bb[wall].astype(np.float32), np.float32(1.0 / bands)
     lo = np.maximum((k - np.maximum(down[wall] - 1, 0) * np.float32(0.5)) * bw, lowest)
     hi = np.minimum((k + 1 + np.maximum(up[wall] - 1, 0) * np.float32(0.5)) * bw, highest)
-    out[wall] = np.clip(smooth, lo, hi)
+    part[wall] = np.clip(smooth, lo, hi)
     return out
 
 
