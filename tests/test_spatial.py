@@ -337,6 +337,7 @@ def test_a_drawn_cliff_is_a_slope_along_its_outline_and_edits_still_give_the_who
     over the pixels either side (``walls`` in the folder), at the typical pixel size and at
     30 m, and nothing else moves; an edit's terrain is still the whole regeneration's."""
     from terrasketch import TerrainPipeline
+    from terrasketch.evaluate.metrics import band_agreement
     from terrasketch.sketch.encoding import encode_map
     p = shipped_pipeline
     assert p.runtime.wall_sigma == 0.7
@@ -351,6 +352,10 @@ def test_a_drawn_cliff_is_a_slope_along_its_outline_and_edits_still_give_the_who
     for px in (None, 30):
         got, before = p.generate(m, pixel_size=px), sheer.generate(m, pixel_size=px)
         decoded = decode_bands(got.reconstruction[..., BAND], p.bands).astype(int)
+        # stage 1 decodes a pixel of the mesa's edge as band 1, never drawn; kept to the drawn
+        # bands, the plain lies at the bottom of the range (that pixel was its lowest point,
+        # the plain at 35 % of the range: band agreement 0.21)
+        assert set(np.unique(decoded)) == {1, 3} and band_agreement(got.height, m) > 0.95
         across = np.abs(np.diff(decoded, axis=1)) >= 2   # pixel pairs either side of the cliff
         assert across.sum() > 50
         jumps = [np.abs(np.diff(h, axis=1))[across].mean() for h in (got.height, before.height)]
@@ -368,3 +373,33 @@ def test_a_drawn_cliff_is_a_slope_along_its_outline_and_edits_still_give_the_who
     cache = p.edit_cache(min_pixels=0)
     p.generate(m, edits=cache)
     assert np.abs(p.generate(e, edits=cache).height - p.generate(e).height).max() < 1e-5 and cache.regions == 1
+
+
+def test_decoded_maps_keep_to_the_bands_their_map_drew():
+    """``keep_drawn_bands``: a pixel whose most likely band lies outside its map's drawn
+    range gets the most likely band inside it; every other pixel, and every map without
+    ranges, is left as decoded."""
+    from terrasketch.kinds.spatial import drawn_ranges, keep_drawn_bands
+    from terrasketch.models.band_generator import band_argmax
+    from terrasketch.sketch.encoding import band_levels
+    torch.manual_seed(0)
+    soft = torch.softmax(torch.randn(2, 4, 6, 7), 1)
+    soft = torch.cat([soft, torch.rand(2, 2, 6, 7)], 1)          # the band and stroke channels
+    maps = torch.zeros(2, 3, 6, 7)
+    levels = torch.as_tensor(band_levels(4), dtype=torch.float32) / 255
+    maps[0, BAND] = levels[1]
+    maps[0, BAND, :, 4:] = levels[2]                              # map 0 drew bands 1 and 2
+    maps[1, BAND] = levels[0]
+    maps[1, BAND, 3:] = levels[3]                                 # map 1 drew bands 0 to 3
+    ranges = drawn_ranges(maps, 4)
+    assert ranges.tolist() == [[1, 2], [0, 3]]
+    out = keep_drawn_bands(soft, 4, ranges)
+    before, after = band_argmax(soft, 4), band_argmax(out, 4)
+    stray = (before[0] < 1) | (before[0] > 2)
+    assert stray.any() and ((after[0] >= 1) & (after[0] <= 2)).all()
+    assert torch.equal(out[0][:, ~stray], soft[0][:, ~stray]) and torch.equal(out[1], soft[1])
+    assert torch.equal(out[:, 4:], soft[:, 4:])                   # strokes untouched
+    torch.testing.assert_close(out[0, :4].sum(0), torch.ones(6, 7))
+    two = soft[0, 1:3, stray]                                     # the drawn bands' odds kept
+    torch.testing.assert_close(out[0, 1:3, stray], two / two.sum(0), rtol=1e-5, atol=1e-6)
+    assert keep_drawn_bands(soft, 4, None) is soft

@@ -233,6 +233,12 @@ class TerrainPipeline:
         sigma = self.smoothing(pixel_size)
         return {"smooth": sigma} if sigma > 0 else {}
 
+    def _ranges_kw(self, prepared: Sequence[np.ndarray]) -> dict:
+        """The runtime's ``ranges`` keyword for latents of these prepared maps: the bands each
+        drew, which their decoded maps keep to (empty for kinds without it)."""
+        rule = getattr(self.runtime, "band_ranges", None)
+        return {} if rule is None else {"ranges": rule(prepared)}
+
     def _decode_kw(self, pixel_sizes: Sequence[float | None]) -> dict:
         """The runtime's ``texture`` keyword for maps of these pixel sizes: empty where every
         strength is 1 (so models without the rule, and maps at the typical size, decode as
@@ -260,7 +266,7 @@ class TerrainPipeline:
             raise TerrasketchError("heights needs one pixel size per map")
         if self.latent:   # the decoded map too: finishing a terrain may need its bands
             mu, _ = self.runtime.encode(maps)
-            h, recon = self.runtime.decode(mu, **self._decode_kw(sizes))
+            h, recon = self.runtime.decode(mu, **self._decode_kw(sizes), **self._ranges_kw(maps))
         else:
             h, recon = self.runtime.heights(maps), None
         out = [self._result(h[i], shape, None if recon is None else recon[i], pixel_size=sizes[i])
@@ -353,7 +359,7 @@ class TerrainPipeline:
             mu, sigma = self.runtime.encode(xs)
             z = torch.stack([mu[i] if s is None else mu[i] + t * sigma[i] * eps(s, mu.shape[1:]).to(mu.device)
                              for i, (s, t) in enumerate(zip(seeds, temperatures))])
-            h, recon = self.runtime.decode(z, **self._decode_kw(pixel_sizes))
+            h, recon = self.runtime.decode(z, **self._decode_kw(pixel_sizes), **self._ranges_kw(xs))
         return [self._result(h[i], shape, None if recon is None else recon[i], z[i], pixel_size=pixel_sizes[i])
                 for i in range(len(maps))]
 
@@ -453,8 +459,10 @@ class TerrainPipeline:
         if self.runtime.fully_convolutional and b.shape != a.shape:
             b = resize_map(b, a.shape[:2], self.bands)
         with torch.inference_mode():
-            mu_a, _ = self.runtime.encode([self.runtime.prepare(a)])
-            mu_b, _ = self.runtime.encode([self.runtime.prepare(b)])
+            prep_a, prep_b = self.runtime.prepare(a), self.runtime.prepare(b)
+            mu_a, _ = self.runtime.encode([prep_a])
+            mu_b, _ = self.runtime.encode([prep_b])
+        r_a, r_b = self._ranges_kw([prep_a]), self._ranges_kw([prep_b])   # the bands each drew
         out, shape = [], a.shape[:2]
         gs = [float(g) for g in gammas]   # one frame at a time, so the endpoints equal generate() exactly
         # a kind that normalises its terrains otherwise than min-max (the default's band rule)
@@ -483,7 +491,7 @@ class TerrainPipeline:
                     self._offsets.move_to_end(key)
                     return self._offsets[key]
             if h is None:
-                h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b, **kw)
+                h, recon = self.runtime.decode(mu_a if g == 1.0 else mu_b, **kw, **(r_a if g == 1.0 else r_b))
             h, recon = self._at_shape(h[0], shape, None if recon is None else recon[0])
             d = self.runtime.finish(h, recon, **fin) - self.runtime.finish(h, recon, blended=True, **fin)
             with self._offsets_lock:
@@ -493,8 +501,9 @@ class TerrainPipeline:
                     self._offsets.popitem(last=False)
             return d
         with torch.inference_mode():
+            both = {"ranges": (r_a["ranges"], r_b["ranges"])} if r_a else {}
             for g, px, (h, recon) in zip(gs, sizes, self.runtime.blend(
-                    mu_a, mu_b, gs, **({} if textures is None else {"texture": textures}))):
+                    mu_a, mu_b, gs, **({} if textures is None else {"texture": textures}), **both)):
                 z = mu_a if g == 1.0 else mu_b if g == 0.0 else g * mu_a + (1 - g) * mu_b
                 recon0 = None if recon is None else recon[0]
                 if g in (0.0, 1.0):

@@ -177,6 +177,33 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
     return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
 
 
+def drawn_ranges(maps: torch.Tensor, bands: int) -> torch.Tensor:
+    """``N x 2`` (long): each ``B x 3 x H x W`` map's lowest and highest drawn band."""
+    idx = split_map(maps, bands)[0].flatten(1)
+    return torch.stack([idx.min(1).values, idx.max(1).values], 1)
+
+
+def keep_drawn_bands(soft: torch.Tensor, bands: int, ranges: torch.Tensor | None) -> torch.Tensor:
+    """Soft maps whose pixels decode to a band their map never drew (stage 1 at a band
+    edge: a pixel of band 1 on a map of bands 2 and 4) given, at those pixels only, the most
+    likely band of the drawn range (``ranges``: :func:`drawn_ranges`; None: as decoded). One
+    such pixel would be the terrain's lowest or highest point and set the whole range."""
+    if ranges is None:
+        return soft
+    lo, hi = (r.to(soft.device)[:, None, None] for r in ranges.unbind(1))
+    idx = band_argmax(soft, bands)
+    stray = (idx < lo) | (idx > hi)
+    if not bool(stray.any()):
+        return soft
+    k = torch.arange(bands, device=soft.device)[None, :, None, None]
+    keep = ((k >= lo[:, None]) & (k <= hi[:, None])).to(soft.dtype)
+    p = (soft[:, :bands] + 1e-12) * keep
+    p = p / p.sum(1, keepdim=True)
+    out = soft.clone()
+    out[:, :bands] = torch.where(stray[:, None], p, soft[:, :bands])
+    return out
+
+
 def carve_sigma(carve_width: float, image_size: int) -> float:
     """The carve width a generator was trained with: ``carve_width``, or (0, and folders
     from before it was configurable) the training stroke width at ``image_size``."""
@@ -736,14 +763,20 @@ class SpatialRuntime(Runtime):
         zeros = torch.zeros(mu.shape[0], self.v_packed, *mu.shape[-2:], dtype=mu.dtype, device=mu.device)
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
+    def band_ranges(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
+        """Each prepared map's lowest and highest drawn band (:func:`drawn_ranges`)."""
+        return drawn_ranges(self.tensor(maps), self.bands)
+
     @torch.inference_mode()
     def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None,
-               strokes: torch.Tensor | None = None, texture: Sequence[float] | float | None = None):
+               strokes: torch.Tensor | None = None, texture: Sequence[float] | float | None = None,
+               ranges: torch.Tensor | None = None):
         """Heights and reconstructed maps of latents, at the padded size (the pipeline crops).
         ``fraction``, ``band`` and ``strokes`` override the decoded map's starting surface,
         bands and stroke probabilities (see :meth:`blend`); ``texture``: the texture's
-        strength per map (:meth:`texture`; None: 1)."""
-        soft = self.vae.decode_map(z[:, :self.map_channels])
+        strength per map (:meth:`texture`; None: 1); ``ranges``: the bands each latent's map
+        drew (:meth:`band_ranges`; the decoded map is kept inside them, :func:`keep_drawn_bands`)."""
+        soft = keep_drawn_bands(self.vae.decode_map(z[:, :self.map_channels]), self.bands, ranges)
         if strokes is not None:
             soft = torch.cat([soft[:, :self.bands], strokes], 1)
         v = F.pixel_unshuffle(z[:, self.map_channels:], self.pack) if self.v_channels else None
@@ -756,7 +789,8 @@ class SpatialRuntime(Runtime):
         return h, (recon * 255).round().astype(np.uint8)
 
     @torch.inference_mode()
-    def blend(self, z_a, z_b, gammas, texture: Sequence[float] | float | None = None):
+    def blend(self, z_a, z_b, gammas, texture: Sequence[float] | float | None = None,
+              ranges: tuple[torch.Tensor, torch.Tensor] | None = None):
         """``z = g*z_a + (1-g)*z_b``, with each pixel's band and starting surface blended
         alongside: taken from the half-way map itself they would jump where a pixel's band
         flips, and the terrain with them; blended, the frames change evenly. Strokes are not
@@ -768,25 +802,30 @@ class SpatialRuntime(Runtime):
         ``texture``: the texture's strength, as in :meth:`decode`: one for every frame, or one
         per g (frames made for different ground pixel sizes)."""
         gammas = list(gammas)
+        # each endpoint kept in its map's drawn bands (``ranges``: A's and B's), a frame between
+        # in the bands either drew
+        r_a, r_b = ranges if ranges is not None else (None, None)
+        both = None if ranges is None else torch.stack([torch.minimum(r_a[:, 0], r_b[:, 0]),
+                                                        torch.maximum(r_a[:, 1], r_b[:, 1])], 1)
         per = list(texture) if isinstance(texture, Sequence) else [texture] * len(gammas)
         if len(per) != len(gammas):
             raise ValueError(f"{len(per)} texture strengths for {len(gammas)} weights")
         ends = None
         for g, texture in zip(gammas, per):
             if g in (0.0, 1.0):
-                yield self.decode(z_a if g == 1.0 else z_b, texture=texture)
+                yield self.decode(z_a if g == 1.0 else z_b, texture=texture, ranges=r_a if g == 1.0 else r_b)
                 continue
             if ends is None:
-                ends = [self._guide(z) for z in (z_a, z_b)]
+                ends = [self._guide(z, r) for z, r in ((z_a, r_a), (z_b, r_b))]
             (f_a, k_a, s_a), (f_b, k_b, s_b) = ends
             frac = None if f_a is None else g * f_a + (1 - g) * f_b
             strokes = torch.maximum(min(1.0, 2 * g) * s_a, min(1.0, 2 * (1 - g)) * s_b)
             yield self.decode(g * z_a + (1 - g) * z_b, fraction=frac, band=g * k_a + (1 - g) * k_b,
-                              strokes=strokes, texture=texture)
+                              strokes=strokes, texture=texture, ranges=both)
 
-    def _guide(self, z):
+    def _guide(self, z, ranges=None):
         """A latent's starting surface (or None), decoded band and stroke probabilities."""
-        soft = self.vae.decode_map(z[:, :self.map_channels])
+        soft = keep_drawn_bands(self.vae.decode_map(z[:, :self.map_channels]), self.bands, ranges)
         idx = band_argmax(soft, self.bands)
         frac = (fractions(soft, self.bands, self.guide, idx)
                 if self.generator.config.use_contour else None)
@@ -962,6 +1001,7 @@ class _Made:
     recon: np.ndarray | None = None  # the decoded map (H x W x 3 uint8, the map encoding)
     acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
     texture: float = 1.0            # the texture's strength it was made at (SpatialRuntime.texture)
+    ranges: torch.Tensor | None = None  # the map's drawn bands (drawn_ranges): a map with others is made whole
 
     @property
     def nbytes(self) -> int:
@@ -1106,10 +1146,10 @@ class EditCache:
         guide[0, :, kr, kc] = keep
         return guide, prev.base, prev.contour, dist, changed
 
-    def _whole(self, x: torch.Tensor, texture: float = 1.0) -> _Made:
+    def _whole(self, x: torch.Tensor, texture: float = 1.0, ranges: torch.Tensor | None = None) -> _Made:
         rt = self.rt
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
-        soft = rt.vae.decode_map(mu)
+        soft = keep_drawn_bands(rt.vae.decode_map(mu), rt.bands, ranges)
         idx = band_argmax(soft, rt.bands)
         guide, base, contour, dist, _ = self._guide(soft, idx)
         band = idx[:, None].to(soft.dtype)
@@ -1121,7 +1161,7 @@ class EditCache:
             h = rt.generator(soft, guide, self._zero_v(soft), band, rt.noise(soft, texture))
         self.whole += 1
         return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist, self._recon(soft, idx), acts,
-                     texture)
+                     texture, ranges)
 
     def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
         """The decoded map of a soft map (and its argmax bands), ``H x W x 3`` uint8."""
@@ -1136,7 +1176,7 @@ class EditCache:
         # stage 1 on a crop around the changed pixels
         cr, cc, kr, kc = self._crop(box, self.vae_reach, shape)
         mu_c, _ = rt.vae.encode(rt.vae.features(*split_map(x[..., cr, cc], rt.bands)))
-        soft_c = rt.vae.decode_map(mu_c)
+        soft_c = keep_drawn_bands(rt.vae.decode_map(mu_c), rt.bands, prev.ranges)   # the same drawn bands
         new_part = soft_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         soft = prev.soft
         # what changed in the soft map, its bands and its strokes are found in the kept part only
@@ -1179,7 +1219,8 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts, prev.texture)
+        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts, prev.texture,
+                     prev.ranges)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray, texture: float = 1.0) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
@@ -1188,13 +1229,14 @@ class EditCache:
         strength (:meth:`SpatialRuntime.texture`; a terrain made at another is not edited). The
         heights and the map are copies: the cache edits its own in place."""
         x = self.rt._padded([prepared])
+        ranges = drawn_ranges(x, self.rt.bands)
         if x.shape[-2] * x.shape[-1] < self.min_pixels:
             z = self.rt.encode_padded(x)[0]
-            h, recon = self.rt.decode(z, texture=texture)
+            h, recon = self.rt.decode(z, texture=texture, ranges=ranges)
             return h, recon, z
         best, box = None, None
         for made in self.made:
-            if made.x.shape != x.shape or made.texture != texture:
+            if made.x.shape != x.shape or made.texture != texture or not torch.equal(made.ranges, ranges):
                 continue
             b = self._box((made.x != x).any(1)[0])
             if b is None:
@@ -1211,7 +1253,7 @@ class EditCache:
         else:
             if best is not None:
                 self.made.remove(best)
-            out = self._whole(x, texture)
+            out = self._whole(x, texture, ranges)
         self.made = [out, *self.made][:self.size]
         for older in self.made[1:]:
             older.acts = None    # the layers are kept for the newest terrain only (137 MB at 1024 px)
