@@ -178,9 +178,13 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
 
 
 def drawn_ranges(maps: torch.Tensor, bands: int) -> torch.Tensor:
-    """``N x 2`` (long): each ``B x 3 x H x W`` map's lowest and highest drawn band."""
-    idx = split_map(maps, bands)[0].flatten(1)
-    return torch.stack([idx.min(1).values, idx.max(1).values], 1)
+    """``N x 2`` (long): each ``B x 3 x H x W`` map's lowest and highest drawn band, as
+    :func:`split_map` reads its bands (the nearest level is monotone in the value: the levels
+    of the lowest and highest green, not of every pixel)."""
+    lo, hi = torch.aminmax(maps[:, BAND].flatten(1), dim=1)
+    levels = torch.as_tensor(band_levels(bands), dtype=maps.dtype, device=maps.device) / 255.0
+    ends = torch.stack([lo, hi], 1)
+    return (ends[..., None] - levels).abs().argmin(-1)
 
 
 def keep_drawn_bands(soft: torch.Tensor, bands: int, ranges: torch.Tensor | None) -> torch.Tensor:
@@ -190,17 +194,27 @@ def keep_drawn_bands(soft: torch.Tensor, bands: int, ranges: torch.Tensor | None
     such pixel would be the terrain's lowest or highest point and set the whole range."""
     if ranges is None:
         return soft
-    lo, hi = (r.to(soft.device)[:, None, None] for r in ranges.unbind(1))
-    idx = band_argmax(soft, bands)
-    stray = (idx < lo) | (idx > hi)
-    if not bool(stray.any()):
-        return soft
-    k = torch.arange(bands, device=soft.device)[None, :, None, None]
-    keep = ((k >= lo[:, None]) & (k <= hi[:, None])).to(soft.dtype)
-    p = (soft[:, :bands] + 1e-12) * keep
-    p = p / p.sum(1, keepdim=True)
-    out = soft.clone()
-    out[:, :bands] = torch.where(stray[:, None], p, soft[:, :bands])
+    out = soft
+    for i, (lo, hi) in enumerate(ranges.tolist()):
+        if lo == 0 and hi == bands - 1:
+            continue             # every band drawn (most maps): nothing to keep out, cheaply
+        # a pixel is stray where a band outside the range is at least as likely as every band
+        # inside it (channel planes compared one by one: a reduction across the channels is
+        # strided, and ~10x slower on a large map)
+        inside, outside = soft[i, lo], None
+        for c in range(bands):
+            if lo < c <= hi:
+                inside = torch.maximum(inside, soft[i, c])
+            elif not lo <= c <= hi:
+                outside = soft[i, c] if outside is None else torch.maximum(outside, soft[i, c])
+        y, x = (outside >= inside).nonzero(as_tuple=True)
+        if not len(y):
+            continue
+        if out is soft:
+            out = soft.clone()
+        p = soft[i, lo:hi + 1, y, x] + 1e-12          # the drawn bands' odds there, renormalised
+        out[i, :bands, y, x] = 0.0
+        out[i, lo:hi + 1, y, x] = p / p.sum(0, keepdim=True)
     return out
 
 
