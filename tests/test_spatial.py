@@ -349,6 +349,7 @@ def test_a_drawn_cliff_is_a_slope_along_its_outline_and_edits_still_give_the_who
     m = encode_map(bands, none, none)
     sheer = TerrainPipeline.from_pretrained()
     sheer.runtime.wall_sigma = 0.0                     # every pixel held in its band
+    assert p.runtime.band_ranges([p.runtime.prepare(m)]).tolist() == [[1, 3]]   # the bands drawn
     for px in (None, 30):
         got, before = p.generate(m, pixel_size=px), sheer.generate(m, pixel_size=px)
         decoded = decode_bands(got.reconstruction[..., BAND], p.bands).astype(int)

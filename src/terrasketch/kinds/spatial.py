@@ -170,21 +170,23 @@ class SpatialGANStage(StageConfig):
 
 # ---------------------------------------------------------------------- shared helpers
 
+def nearest_band(green: torch.Tensor, bands: int) -> torch.Tensor:
+    """Band indices (long) of green values in 0..1: the nearest painted level."""
+    levels = torch.as_tensor(band_levels(bands), dtype=green.dtype, device=green.device) / 255.0
+    return (green[..., None] - levels).abs().argmin(-1)
+
+
 def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """Band indices (nearest painted level) and stroke masks of ``B x 3 x H x W`` maps in 0..1."""
-    levels = torch.as_tensor(band_levels(bands), dtype=maps.dtype, device=maps.device) / 255.0
-    idx = (maps[:, BAND, ..., None] - levels).abs().argmin(-1)
-    return idx, (maps[:, RIDGE] > 0.5).to(maps.dtype), (maps[:, VALLEY] > 0.5).to(maps.dtype)
+    return (nearest_band(maps[:, BAND], bands), (maps[:, RIDGE] > 0.5).to(maps.dtype),
+            (maps[:, VALLEY] > 0.5).to(maps.dtype))
 
 
 def drawn_ranges(maps: torch.Tensor, bands: int) -> torch.Tensor:
     """``N x 2`` (long): each ``B x 3 x H x W`` map's lowest and highest drawn band, as
     :func:`split_map` reads its bands (the nearest level is monotone in the value: the levels
     of the lowest and highest green, not of every pixel)."""
-    lo, hi = torch.aminmax(maps[:, BAND].flatten(1), dim=1)
-    levels = torch.as_tensor(band_levels(bands), dtype=maps.dtype, device=maps.device) / 255.0
-    ends = torch.stack([lo, hi], 1)
-    return (ends[..., None] - levels).abs().argmin(-1)
+    return nearest_band(torch.stack(torch.aminmax(maps[:, BAND].flatten(1), dim=1), 1), bands)
 
 
 def keep_drawn_bands(soft: torch.Tensor, bands: int, ranges: torch.Tensor | None) -> torch.Tensor:
@@ -778,8 +780,10 @@ class SpatialRuntime(Runtime):
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
     def band_ranges(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
-        """Each prepared map's lowest and highest drawn band (:func:`drawn_ranges`)."""
-        return drawn_ranges(self.tensor(maps), self.bands)
+        """Each prepared map's lowest and highest drawn band, as :func:`drawn_ranges` reads
+        them from its tensor (here from the uint8 green's ends, not a copy of every map)."""
+        ends = [(g.min(), g.max()) for g in (np.asarray(m)[..., BAND] for m in maps)]
+        return nearest_band(torch.tensor(ends, dtype=torch.float32) / 255.0, self.bands)
 
     @torch.inference_mode()
     def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None,
