@@ -42,6 +42,9 @@ from terrasketch.models.band_generator import TextureByPixelSize
 from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
+#: the generator config's keys that make its guide (``kinds.spatial.GuideRule.of``)
+GUIDE_KEYS = ("carve_width", "carve_smooth", "carve_depth", "ridge_carve_depth", "lock_smooth", "lock_hold",
+              "far_end", "far_reach", "ground_reach", "ground_cap")
 
 #: Metrics of the evaluation summary shown on the card, with their labels.
 CARD_METRICS = [("rmse_255", "RMSE, 0..255 scale"), ("rmse_m", "RMSE, metres"),
@@ -159,12 +162,16 @@ def main() -> None:
              "lock_smooth": (a.lock_smooth, 0.0, "--lock-smooth"), "lock_hold": (a.lock_hold, 0.0, "--lock-hold"),
              "detail": (a.detail, 0.0, "--detail"), "detail_slope": (a.detail_slope, 0.01, "--detail-slope")}
     changed = {}
+    teacher = cfg.get(last, {}).get("teacher") if other is None else None
+    # a distilled stage 2 was trained with its teacher's guide rule, which its run's folder holds
+    as_trained = (json.loads((a.run / "model" / last_part / "config.json").read_text())["config"] if teacher
+                  else cfg.get(last, {}))
     if any(value is not None for value, _, _ in asked.values()):
         g = json.loads((dest / last_part / "config.json").read_text())
         for key, (value, default, option) in asked.items():
             if value is not None:
                 # the run's recipe, not the folder's config: that may carry an earlier ship's setting
-                trained = cfg.get(last, {}).get(key, default)
+                trained = as_trained.get(key, default)
                 g["config"][key] = value
                 if key == "ground_reach":   # the cap it reads travels with it (the folder describes itself)
                     g["config"].setdefault("ground_cap", GROUND_CAP)
@@ -197,6 +204,10 @@ def main() -> None:
                      else f"`{a.generator_from}`")
             from_ += (f"; kept from {where} (`--generator-from`): trained on the decodes of that "
                       "model's stage 1, not of this one; its log rows are that run's")
+        if s == last and teacher:
+            from_ += (f"; distilled from the generator of `{teacher}` (`gan.teacher`): trained to give its "
+                      "heights from the same inputs, with its guide rule ("
+                      + ", ".join(f"{k} {as_trained[k]}" for k in GUIDE_KEYS if k in as_trained) + ")")
         if s == last:
             for key, (trained, value, option) in changed.items():
                 from_ += (f"; its `{key}` is `{value}` at inference, where it was trained with "

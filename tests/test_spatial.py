@@ -404,3 +404,67 @@ def test_decoded_maps_keep_to_the_bands_their_map_drew():
     two = soft[0, 1:3, stray]                                     # the drawn bands' odds kept
     torch.testing.assert_close(out[0, 1:3, stray], two / two.sum(0), rtol=1e-5, atol=1e-6)
     assert keep_drawn_bands(soft, 4, None) is soft
+
+
+def test_a_student_starts_from_the_teacher_with_its_deepest_levels_left_out():
+    from terrasketch.kinds.spatial import init_from_teacher
+    torch.manual_seed(0)
+    teacher = _gen(levels=4)
+    torch.nn.init.normal_(teacher.out.weight, std=0.1)   # a teacher that is not contour interpolation
+    teacher.eval()
+    soft, guide = _soft(_bands()), torch.rand(2, 2, 64, 64) * 0.8 + 0.1
+    v = torch.randn(2, 2, 8, 8)
+    twin = _gen(levels=4)
+    assert init_from_teacher(twin, teacher) == len(twin.state_dict())
+    with torch.no_grad():
+        assert torch.equal(twin.eval()(soft, guide, v), teacher(soft, guide, v))
+    student = _gen(levels=3)
+    copied = init_from_teacher(student, teacher)
+    assert copied == len(student.state_dict())         # every tensor it has, the deepest conv by half
+    w = student.state_dict()["ups.2.1.0.weight"]
+    assert torch.equal(w, teacher.state_dict()["ups.2.1.0.weight"][:, w.shape[1]:])
+    with torch.no_grad():
+        assert not torch.equal(student.eval()(soft, guide, v), _gen(levels=3).eval()(soft, guide, v))
+
+
+def test_distilling_brings_the_student_to_the_teachers_heights():
+    from terrasketch.kinds.spatial import distil_step
+    torch.manual_seed(0)
+    teacher = _gen(levels=4)
+    torch.nn.init.normal_(teacher.out.weight, std=0.1)
+    teacher.eval()
+    for p in teacher.parameters():
+        p.requires_grad_(False)
+    student = _gen(levels=3)     # from scratch: contour interpolation
+    opt = torch.optim.Adam(student.parameters(), lr=3e-3)
+    soft, guide = _soft(_bands(4)), torch.rand(4, 2, 64, 64) * 0.8 + 0.1
+    target = torch.rand(4, 1, 64, 64)
+    losses = [distil_step(student, teacher, opt, soft, guide, target, torch.ones(4, 1, 64, 64),
+                          l1_weight=100.0, z_factor=8) for _ in range(40)]
+    assert losses[-1]["g_teacher_l1"] < 0.5 * losses[0]["g_teacher_l1"]
+    assert all(p.grad is None for p in teacher.parameters())      # the teacher stays as it is
+    assert {"g_teacher_l1", "g_l1", "g_loss", "g_rough_ratio"} <= set(losses[0])
+
+
+def test_a_distilled_run_exports_the_students_shape_with_the_teachers_guide(tiny_spatial, tiny_dataset, tmp_path):
+    import csv
+
+    from terrasketch.errors import TerrasketchError
+    from terrasketch.train import load_config, run
+    teacher_dir, teacher_pipe = tiny_spatial
+    cfg = load_config("tiny-spatial")
+    cfg.dataset = str(tiny_dataset)
+    cfg.vae.epochs, cfg.gan.epochs = 1, 1
+    cfg.gan.teacher, cfg.gan.levels, cfg.gan.ground_reach = str(teacher_dir / "model"), 3, 0.0
+    run(cfg, tmp_path / "run", progress=False)
+    g = load_model(tmp_path / "run" / "model" / "generator")
+    t = teacher_pipe.runtime.generator.config
+    assert g.config.levels == 3 and g.config.width == t.width
+    assert (g.config.ground_reach, g.config.far_end, g.config.noise_channels) == (t.ground_reach, t.far_end,
+                                                                                  t.noise_channels)
+    rows = list(csv.DictReader(open(tmp_path / "run" / "gan_log.csv")))
+    assert float(rows[0]["g_teacher_l1"]) > 0 and float(rows[0]["val_teacher_l1"]) > 0
+    assert "d_loss" not in rows[0]                                   # no discriminator
+    cfg.gan.teacher = str(tmp_path / "nowhere")
+    with pytest.raises(TerrasketchError, match="gan.teacher"):
+        run(cfg, tmp_path / "bad", progress=False)

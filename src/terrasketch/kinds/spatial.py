@@ -27,6 +27,7 @@ height inside the drawn bands. The paper's framework, rebuilt so the terrain obe
 from __future__ import annotations
 
 import copy
+import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Sequence
@@ -164,6 +165,15 @@ class SpatialGANStage(StageConfig):
     #: band and the truth's (``inband_w1``), against the terraces an L1-trained generator
     #: makes by piling uncertain pixels into the middle of their band
     inband_weight: float = 0.0
+    #: a model folder, or a shipped model's name, whose generator this stage distils (""
+    #: off, as every run before the option): the generator learns to give the teacher's
+    #: heights from the same decoded maps, guides, variation latents (0 half the time, else
+    #: ``N(0, s^2)``, s up to :data:`DISTIL_V_SCALE`: what generate and the variants feed it)
+    #: and texture noise, by L1 weighted near strokes as ``l1_weight`` is; no discriminator,
+    #: no DEM encoder. It takes the teacher's config (guide rule, inputs) with its own
+    #: ``width``, ``levels`` and ``upsample``, and starts from the teacher's weights where
+    #: their shapes allow (:func:`init_from_teacher`)
+    teacher: str = ""
     ema: float = 0.999
     augment: bool = True
 
@@ -380,6 +390,17 @@ class SpatialKind(Kind):
         """How stage 2's guide is made (from the generator's config, which carries it)."""
         return GuideRule.of(self.generator_config())
 
+    @property
+    def teacher(self) -> BandGenerator | None:
+        """The generator stage 2 distils (``gan.teacher``; None: trained as a cGAN), frozen, in
+        eval mode, without its inference-only texture."""
+        name = self.cfg.gan.teacher
+        if not name:
+            return None
+        if getattr(self, "_teacher", None) is None:
+            self._teacher = load_teacher(name, self.device)
+        return self._teacher
+
     # ------------------------------------------------------------------ building
     def vae_config(self) -> SpatialVAEConfig:
         """The stage-1 network's config from the training config."""
@@ -388,8 +409,12 @@ class SpatialKind(Kind):
                                 factor=c.vae.factor, width=c.vae.width, inner_width=c.vae.inner_width)
 
     def generator_config(self) -> BandGeneratorConfig:
-        """The stage-2 network's config from the training config."""
+        """The stage-2 network's config from the training config (distilling, the teacher's
+        with the config's width, levels and upsampling)."""
         c = self.cfg
+        if c.gan.teacher:
+            return dataclasses.replace(self.teacher.config, image_size=c.image_size, width=c.gan.width,
+                                       levels=c.gan.levels, upsample=c.gan.upsample)
         return BandGeneratorConfig(image_size=c.image_size, z_channels=c.gan.z_channels,
                                    width=c.gan.width, levels=c.gan.levels,
                                    use_contour=c.gan.use_contour, stroke_lock=c.gan.stroke_lock,
@@ -403,6 +428,8 @@ class SpatialKind(Kind):
     def build(self) -> dict:
         c = self.cfg
         g = BandGenerator(self.generator_config())
+        if self.teacher is not None:
+            init_from_teacher(g, self.teacher)
         nets = {"vae": SpatialVAE(self.vae_config()), "g": g,
                 "e": DemEncoder(DemEncoderConfig(image_size=c.image_size, z_channels=max(1, c.gan.z_channels),
                                                  factor=c.gan.z_factor)),
@@ -424,7 +451,8 @@ class SpatialKind(Kind):
         return opts, {k: torch.optim.lr_scheduler.ExponentialLR(o, decay[k]) for k, o in opts.items()}
 
     def step_schedulers(self, stage, scheds):
-        for k in (("vae",) if stage == "vae" else ("g", "d")):
+        # distilling, the discriminator is not trained: its schedule stays where it is
+        for k in (("vae",) if stage == "vae" else ("g",) if self.cfg.gan.teacher else ("g", "d")):
             scheds[k].step()
 
     def lr(self, stage, opts):
@@ -513,9 +541,19 @@ class SpatialKind(Kind):
         rows = []
         for maps, target, weight in self._batches(loader, c.max_steps_per_epoch):
             soft, frac = self.condition(vae, maps)
+            pixel_weight = weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight)
+            if self.teacher is not None:
+                with autocast(self.cfg, self.device):
+                    losses = distil_step(g, self.teacher, opts["g"], soft, frac, target, pixel_weight,
+                                         l1_weight=c.l1_weight, z_factor=c.z_factor)
+                ema_update(ema, unwrap(g), c.ema)
+                rows.append(losses)
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix(teacher_l1=f"{losses['g_teacher_l1']:.4f}", l1=f"{losses['g_l1']:.4f}")
+                continue
             with autocast(self.cfg, self.device):
-                losses = cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target,
-                                       weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight),
+                losses = cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target, pixel_weight,
                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
                                        rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0,
@@ -558,6 +596,8 @@ class SpatialKind(Kind):
                 gen = unwrap(nets["g_ema"])(soft, frac, z)
                 err = gen - target
                 row["val_l1"] = float(err.abs().mean())
+                if self.teacher is not None:
+                    row["val_teacher_l1"] = float((gen - self.teacher(soft, frac, z)).abs().mean())
                 row["val_rmse"] = float(err.pow(2).mean().sqrt())
                 # generated / true roughness (1: the truth's texture; < 1 smoother)
                 row["val_rough_ratio"] = float(local_roughness(gen).mean() / local_roughness(target).mean())
@@ -699,6 +739,84 @@ def cvae_gan_step(g, e, d, opt_g, opt_d, soft, frac, target, pixel_weight, *, l1
             # the generated terrain's roughness over the truth's (1: as rough as real terrain)
             "g_rough_ratio": float(local_roughness(fake.detach()).mean() / local_roughness(target).mean()),
             "g_loss": float(g_loss.detach())}
+
+
+#: distilling, the variation latents fed to teacher and student are 0 half the time, else
+#: ``N(0, s^2)`` with s uniform up to this (the variants' temperatures)
+DISTIL_V_SCALE = 1.5
+
+
+def load_teacher(name: str, device="cpu") -> BandGenerator:
+    """The generator of a model folder or of a shipped model (by name), frozen, in eval mode,
+    its inference-only texture (``detail``) off: what ``gan.teacher`` names."""
+    from pathlib import Path
+
+    from terrasketch.errors import TerrasketchError
+    from terrasketch.models import load_model
+    from terrasketch.pipeline import shipped_model_dir
+    folder = Path(name)
+    if not folder.is_dir() and shipped_model_dir(name).is_dir():
+        folder = shipped_model_dir(name)
+    if not (folder / "generator").is_dir():
+        raise TerrasketchError(f"gan.teacher: {name} is neither a model folder with a generator/ nor a "
+                               "shipped model's name")
+    g = load_model(folder / "generator", device)
+    if not isinstance(g, BandGenerator):
+        raise TerrasketchError(f"gan.teacher: {folder}'s generator is a {type(g).__name__}, not a BandGenerator")
+    g.config = dataclasses.replace(g.config, detail=0.0)
+    for p in g.parameters():
+        p.requires_grad_(False)
+    return g.eval()
+
+
+def init_from_teacher(student: BandGenerator, teacher: BandGenerator) -> int:
+    """Copy into ``student`` every weight of ``teacher`` that has its name and shape; with
+    fewer levels, the deepest up-block the student keeps takes the half of the teacher's first
+    conv that reads the skip connection (the student's only input there): the teacher with
+    its deepest levels left out. Returns how many tensors were copied."""
+    mine, theirs = student.state_dict(), teacher.state_dict()
+    deepest = f"ups.{student.config.levels - 1}.1.0.weight"
+    copied = 0
+    with torch.no_grad():
+        for k, t in mine.items():
+            src = theirs.get(k)
+            if src is None:
+                continue
+            if src.shape == t.shape:
+                t.copy_(src)
+            elif k == deepest and student.config.levels < teacher.config.levels and src.shape[1] == 2 * t.shape[1]:
+                t.copy_(src[:, t.shape[1]:])       # [upsampled deeper level, skip]: the skip half
+            else:
+                continue
+            copied += 1
+    return copied
+
+
+def distil_step(g, teacher, opt, soft, frac, target, pixel_weight, *, l1_weight: float,
+                z_factor: int) -> dict[str, float]:
+    """One update of the student ``g`` towards the frozen ``teacher``'s heights (``gan.teacher``):
+    the same soft maps, guides, decoded bands, texture noise and variation latents (0 for half
+    the batch, else ``N(0, s^2)``, ``s`` uniform in ``[0, DISTIL_V_SCALE]``); loss
+    ``l1_weight * mean(pixel_weight * |G - teacher|)``; ``z_factor``: the latent's cell (px).
+    Named losses, ``g_l1`` against the truth."""
+    n, (h, w) = soft.shape[0], soft.shape[-2:]
+    c = teacher.config
+    f = z_factor
+    scale = torch.rand(n, 1, 1, 1, device=soft.device) * DISTIL_V_SCALE
+    scale = torch.where(torch.rand(n, 1, 1, 1, device=soft.device) < 0.5, torch.zeros_like(scale), scale)
+    v = torch.randn(n, max(1, c.z_channels), h // f, w // f, device=soft.device) * scale
+    noise = torch.randn(n, c.noise_channels, h, w, device=soft.device) if c.noise_channels else None
+    band = band_argmax(soft, 4)[:, None].to(soft.dtype)
+    with torch.no_grad():
+        want = teacher(soft, frac, v, band, noise)
+    fake = g(soft, frac, v, band, noise)
+    loss = l1_weight * ((fake - want).abs() * pixel_weight).mean()
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    opt.step()
+    return {"g_teacher_l1": float((fake - want).abs().mean().detach()),
+            "g_l1": float((fake - target).abs().mean().detach()), "g_loss": float(loss.detach()),
+            "g_rough_ratio": float(local_roughness(fake.detach()).mean() / local_roughness(target).mean())}
 
 
 # ---------------------------------------------------------------------- inference
