@@ -13,12 +13,14 @@ from typing import Iterator
 
 
 @contextlib.contextmanager
-def serving(timeout: float = 60) -> Iterator[tuple[str, subprocess.Popen]]:
-    """Yield (base URL ending in '/', the server process) once /api/info answers."""
+def serving(timeout: float = 60, model: str | None = None) -> Iterator[tuple[str, subprocess.Popen]]:
+    """Yield (base URL ending in '/', the server process) once /api/info answers; ``model``: a
+    model folder to serve (default: the shipped model)."""
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         port = s.getsockname()[1]
-    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port)],
+    proc = subprocess.Popen([sys.executable, "-m", "terrasketch", "serve", "--port", str(port),
+                             *(["--model", model] if model else [])],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     url = f"http://127.0.0.1:{port}/"
     try:

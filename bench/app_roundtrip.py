@@ -1,6 +1,6 @@
 """Round trip of the app: a stroke on the canvas -> the new terrain drawn, at several canvas sizes.
 
-    python bench/app_roundtrip.py [--sizes 128 1024 2048] [--strokes 30] [--requests 50]
+    python bench/app_roundtrip.py [--sizes 128 1024 2048] [--strokes 30] [--requests 50] [--model FOLDER]
 
 Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then measures:
 
@@ -42,8 +42,9 @@ def main() -> None:
     ap.add_argument("--sizes", type=int, nargs="+", default=[128, 1024, 2048])
     ap.add_argument("--strokes", type=int, default=30)
     ap.add_argument("--requests", type=int, default=50)
+    ap.add_argument("--model", default=None, help="model folder to serve (default: the shipped model)")
     a = ap.parse_args()
-    with serving() as (url, _):
+    with serving(model=a.model) as (url, _):
         sample = json.load(urllib.request.urlopen(url + "api/samples/random?seed=0"))
         rng = np.random.default_rng(0)
         # each request a map not sent before (one more random stroke): the server's edit

@@ -39,6 +39,7 @@ from pathlib import Path
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
 from terrasketch.models.band_generator import TextureByPixelSize
+from terrasketch.pipeline import SHIPPED
 from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
@@ -55,8 +56,16 @@ CARD_METRICS = [("rmse_255", "RMSE, 0..255 scale"), ("rmse_m", "RMSE, metres"),
                 ("s1_ridge_f1", "stage 1: ridge F1 (2 px)"), ("s1_valley_f1", "stage 1: valley F1 (2 px)")]
 
 
+#: what a distilled stage 2 (``gan.teacher``) reads of its section: the rest is the teacher's
+#: (its guide rule and inputs) or unused (no discriminator, no DEM encoder)
+DISTIL_KEYS = ("teacher", "width", "levels", "upsample", "lr", "beta1", "beta2", "lr_decay", "batch_size",
+               "epochs", "l1_weight", "stroke_weight", "z_factor", "ema", "augment")
+
+
 def _section(cfg: dict, stage: str) -> str:
-    return ", ".join(f"{k} {v}" for k, v in cfg[stage].items() if k not in ("max_steps_per_epoch",))
+    keys = DISTIL_KEYS if cfg[stage].get("teacher") else cfg[stage]
+    return ", ".join(f"{k} {cfg[stage][k]}" for k in keys
+                     if k in cfg[stage] and k != "max_steps_per_epoch" and cfg[stage][k] != "")
 
 
 def _results(path: Path | None) -> str:
@@ -252,9 +261,21 @@ def main() -> None:
                          "pixels kept: the cliff's face is spread over the pixels either side of the edge instead of "
                          "one pixel edge (the outline's pixel staircase stays: it is in the map) (`walls` in "
                          "`pipeline.json`, `kinds.spatial.soften_walls`; measured in `docs/results.md`).\n")
+    seeded = logs[kind.stages[0]][0].get("seeded_from") if logs[kind.stages[0]] else None
+    seed_step = f" --stage1-from {seeded}" if seeded else ""
+    teacher_hours = ""
+    if teacher:
+        from terrasketch.pipeline import shipped_model_dir
+        t_dir = Path(teacher) if Path(teacher).is_dir() else shipped_model_dir(teacher)
+        t_log = t_dir / f"{last}_log.csv"
+        if t_log.exists():
+            t_h = sum(float(r["seconds"]) for r in csv.DictReader(open(t_log))) / 3600
+            teacher_hours = (f"; stage 2's teacher, `{teacher}`, took {t_h:.2f} h more for its own stage 2 "
+                             "(its model card says how it was made)")
     card = f"""# Model card: `{a.name}`
 
-The model `TerrainPipeline.from_pretrained()` loads: kind `{kind.name}`, {kind.label}.
+{"The model `TerrainPipeline.from_pretrained()` loads" if a.name == SHIPPED else
+ f"A model shipped beside the default (`src/terrasketch/weights/{a.name}`)"}: kind `{kind.name}`, {kind.label}.
 Trained at {cfg['image_size']} px; it runs on maps of any size at their own scale.
 Folder size {size_mb:.1f} MB.
 
@@ -279,7 +300,7 @@ Config `{cfg['name']}` (`src/terrasketch/configs/{cfg['name']}.json`), seed {cfg
 
 {stages}
 {texture_line}
-Total {sum(hours.values()):.2f} h on a 2-core CPU (sum of epoch times, validation included).
+Total {sum(hours.values()):.2f} h on a 2-core CPU (sum of epoch times, validation included){teacher_hours}.
 
 ## The exported epochs (per pixel; `val_` on {val_note})
 | stage | quantity | value |
@@ -294,7 +315,7 @@ Every epoch's losses are in `{'`, `'.join(f'{s}_log.csv' for s in kind.stages)}`
 ## Reproduce
 ```bash
 terrasketch data build
-terrasketch train {cfg['name']} -o runs/{cfg['name']}          # --resume after an interruption
+terrasketch train {cfg['name']}{seed_step} -o runs/{cfg['name']}          # --resume after an interruption
 python scripts/ship_model.py runs/{cfg['name']} --name {a.name}{keep_step}
 terrasketch evaluate --model src/terrasketch/weights/{a.name} -o {a.results or 'results/rows/' + a.name} --handdrawn
 ```

@@ -14,8 +14,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1] / "results"
 #: The rows of the main table, in order, with labels.
 ROWS = [("spatial", "the default model (`spatial-128`)"),
+        ("spatial-teacher", "its teacher, the previous default (`spatial-128-teacher`)"),
         ("tsynthnet", "TSynthNet, pix2pix straight from the map"),
-        ("paper", "the paper's VAE + cGAN (`cpu-128`, the previous default)"),
+        ("paper", "the paper's VAE + cGAN (`cpu-128`, the first default)"),
         ("contour_strokes", "contour interpolation + strokes burnt in (no training)"),
         ("contour", "contour interpolation (no training)"),
         ("band_blur", "band midpoints, blurred (no training)")]

@@ -691,3 +691,33 @@ def _inside(n: int, box) -> torch.Tensor:
     m = torch.zeros(1, 1, n, n, dtype=torch.bool)
     m[..., box[0]:box[1], box[2]:box[3]] = True
     return m
+
+
+def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shipped_pipeline):
+    """The default model's stage 2 was distilled (``gan.teacher``) from the generator shipped
+    beside it: its config names that teacher, both share stage 1, the student has fewer levels
+    and parameters, the teacher's guide rule, and on real held-out maps gives the teacher's
+    terrain to a few thousandths of the relief, at z = mu and for a seeded variant."""
+    import numpy as np
+    from safetensors.torch import load_file
+
+    from terrasketch import TerrainPipeline
+    from terrasketch.app.context import SAMPLES
+    from terrasketch.kinds.spatial import GuideRule
+    from terrasketch.pipeline import shipped_model_dir
+    from terrasketch.train import load_config
+    student_dir, teacher_dir = shipped_model_dir(), shipped_model_dir("spatial-128-teacher")
+    cfg = load_config(shipped_pipeline.info["training"]["config"])
+    assert cfg.gan.teacher == "spatial-128-teacher"
+    a, b = (load_file(d / "vae" / "model.safetensors") for d in (student_dir, teacher_dir))
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    teacher = TerrainPipeline.from_pretrained(teacher_dir)
+    s, t = load_model(student_dir / "generator"), load_model(teacher_dir / "generator")
+    assert s.config.levels < t.config.levels
+    assert sum(p.numel() for p in s.parameters()) < 0.5 * sum(p.numel() for p in t.parameters())
+    assert GuideRule.of(s.config) == GuideRule.of(t.config)
+    for m in np.load(SAMPLES)["maps"][:3]:
+        gap = np.abs(shipped_pipeline.generate(m).height - teacher.generate(m).height)
+        assert gap.mean() < 0.006 and gap.max() < 0.1
+        gap = np.abs(shipped_pipeline.generate(m, seed=3).height - teacher.generate(m, seed=3).height)
+        assert gap.mean() < 0.008

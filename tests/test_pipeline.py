@@ -160,11 +160,13 @@ def test_generate_cli_errors(tmp_path):
 def test_interpolation_frames_change_evenly(shipped_pipeline, monkeypatch):
     """Frames between the endpoints are normalised min-max, not by the band rule, whose top
     band stretch switches on and off along the way: the frames change more evenly, and the
-    endpoints are the same."""
+    endpoints are the same. Over a dozen random pairs: on any four the two means can come within
+    a hundredth either way (measured over 24 pairs: 1.65 against 1.92, 16 of them more even)."""
     from terrasketch.app.server import Samples
     from terrasketch.pipeline import evenness
     maps, g, p = Samples().maps, np.linspace(1, 0, 11), shipped_pipeline
-    pairs = ((0, 5), (3, 9), (12, 20), (7, 30))
+    rng = np.random.default_rng(0)
+    pairs = [tuple(rng.choice(len(maps), 2, replace=False)) for _ in range(12)]
     now = [[f.height for f in p.interpolate(maps[i], maps[j], g)] for i, j in pairs]
     assert all(f.min() == 0 and f.max() == 1 for fr in now for f in fr)
     rt = p.runtime
