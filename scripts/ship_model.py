@@ -39,7 +39,7 @@ from pathlib import Path
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
 from terrasketch.models.band_generator import TextureByPixelSize
-from terrasketch.pipeline import SHIPPED
+from terrasketch.pipeline import SHIPPED, model_folder
 from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
@@ -265,9 +265,7 @@ def main() -> None:
     seed_step = f" --stage1-from {seeded}" if seeded else ""
     teacher_hours = ""
     if teacher:
-        from terrasketch.pipeline import shipped_model_dir
-        t_dir = Path(teacher) if Path(teacher).is_dir() else shipped_model_dir(teacher)
-        t_log = t_dir / f"{last}_log.csv"
+        t_log = model_folder(teacher) / f"{last}_log.csv"
         if t_log.exists():
             t_h = sum(float(r["seconds"]) for r in csv.DictReader(open(t_log))) / 3600
             teacher_hours = (f"; stage 2's teacher, `{teacher}`, took {t_h:.2f} h more for its own stage 2 "

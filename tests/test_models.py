@@ -704,11 +704,12 @@ def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shi
     from terrasketch import TerrainPipeline
     from terrasketch.app.context import SAMPLES
     from terrasketch.kinds.spatial import GuideRule
-    from terrasketch.pipeline import shipped_model_dir
+    from terrasketch.pipeline import model_folder, shipped_model_dir
     from terrasketch.train import load_config
     student_dir, teacher_dir = shipped_model_dir(), shipped_model_dir("spatial-128-teacher")
     cfg = load_config(shipped_pipeline.info["training"]["config"])
-    assert cfg.gan.teacher == "spatial-128-teacher"
+    assert cfg.gan.teacher == "spatial-128-teacher" and model_folder(cfg.gan.teacher) == teacher_dir
+    assert model_folder(student_dir) == student_dir          # a path is taken as it is
     a, b = (load_file(d / "vae" / "model.safetensors") for d in (student_dir, teacher_dir))
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
     teacher = TerrainPipeline.from_pretrained(teacher_dir)

@@ -483,12 +483,9 @@ def cmd_train(a) -> None:
     if a.stage1_from:
         if a.resume:
             raise TerrasketchError("--stage1-from starts a new run; leave out --resume (resume it later with --resume)")
-        from terrasketch.pipeline import shipped_model_dir
+        from terrasketch.pipeline import model_folder
         from terrasketch.train.loop import seed_from_model
-        folder = Path(a.stage1_from)
-        if not folder.exists() and shipped_model_dir(a.stage1_from).is_dir():
-            folder = shipped_model_dir(a.stage1_from)   # a shipped model by name
-        seed_from_model(out, cfg, folder, label=a.stage1_from)
+        seed_from_model(out, cfg, model_folder(a.stage1_from), label=a.stage1_from)
         resume = True
     history = run(cfg, out, resume=resume, progress=not a.quiet, device=a.device)
     import os

@@ -59,6 +59,15 @@ def shipped_model_dir(name: str = SHIPPED) -> Path:
     return Path(str(resources.files("terrasketch").joinpath("weights", name)))
 
 
+def model_folder(spec: str | Path) -> Path:
+    """A model folder given as a path, or by the name of a model that ships with the package
+    (a path that exists wins)."""
+    folder = Path(spec)
+    if not folder.exists() and shipped_model_dir(str(spec)).is_dir():
+        return shipped_model_dir(str(spec))
+    return folder
+
+
 @dataclass
 class TerrainResult:
     """One generated terrain."""

@@ -38,8 +38,9 @@ import torch.nn.functional as F
 
 from terrasketch.arrays import box_of, gaussian_blur
 from terrasketch.data.augment import AugmentParams, SketchDataset
+from terrasketch.errors import TerrasketchError
 from terrasketch.kinds.base import Kind, Runtime, StageConfig, TrainConfig, autocast, mean_rows
-from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss
+from terrasketch.models import PatchConfig, PatchDiscriminator, adversarial_loss, load_model
 from terrasketch.models.band_generator import (
     BandGenerator,
     BandGeneratorConfig,
@@ -47,6 +48,7 @@ from terrasketch.models.band_generator import (
     DemEncoderConfig,
     TextureByPixelSize,
     band_argmax,
+    decoded_band,
     local_roughness,
     roughness_l1,
     texture_noise,
@@ -542,29 +544,22 @@ class SpatialKind(Kind):
         for maps, target, weight in self._batches(loader, c.max_steps_per_epoch):
             soft, frac = self.condition(vae, maps)
             pixel_weight = weight[:, None, None, None] * stroke_weights(soft, 4, c.stroke_weight)
-            if self.teacher is not None:
-                with autocast(self.cfg, self.device):
-                    losses = distil_step(g, self.teacher, opts["g"], soft, frac, target, pixel_weight,
-                                         l1_weight=c.l1_weight, z_factor=c.z_factor)
-                ema_update(ema, unwrap(g), c.ema)
-                rows.append(losses)
-                if bar is not None:
-                    bar.update(1)
-                    bar.set_postfix(teacher_l1=f"{losses['g_teacher_l1']:.4f}", l1=f"{losses['g_l1']:.4f}")
-                continue
             with autocast(self.cfg, self.device):
-                losses = cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target, pixel_weight,
-                                       l1_weight=c.l1_weight, adv_weight=c.adv_weight,
-                                       kl_weight=c.kl_weight, grad_weight=c.grad_weight,
-                                       rough_weight=c.rough_weight, grad_scale=c.grad_scale, use_latent=c.z_channels > 0,
-                                       latent_weight=c.latent_weight, inband_weight=c.inband_weight,
-                                       l2_weight=c.l2_weight)
+                losses = (distil_step(g, self.teacher, opts["g"], soft, frac, target, pixel_weight,
+                                      l1_weight=c.l1_weight, z_factor=c.z_factor) if self.teacher is not None else
+                          cvae_gan_step(g, e, d, opts["g"], opts["d"], soft, frac, target, pixel_weight,
+                                        l1_weight=c.l1_weight, adv_weight=c.adv_weight,
+                                        kl_weight=c.kl_weight, grad_weight=c.grad_weight,
+                                        rough_weight=c.rough_weight, grad_scale=c.grad_scale,
+                                        use_latent=c.z_channels > 0, latent_weight=c.latent_weight,
+                                        inband_weight=c.inband_weight, l2_weight=c.l2_weight))
             ema_update(ema, unwrap(g), c.ema)
             rows.append(losses)
             if bar is not None:
                 bar.update(1)
-                bar.set_postfix(l1=f"{losses['g_l1']:.4f}", adv=f"{losses['g_adv']:.3f}",
-                                d=f"{losses['d_loss']:.3f}", rough=f"{losses['g_rough_ratio']:.2f}")
+                shown = {"teacher_l1": "g_teacher_l1", "l1": "g_l1", "adv": "g_adv", "d": "d_loss",
+                         "rough": "g_rough_ratio"}
+                bar.set_postfix({k: f"{losses[v]:.4f}" for k, v in shown.items() if v in losses})
         return mean_rows(rows)
 
     # ------------------------------------------------------------------ validation
@@ -749,14 +744,8 @@ DISTIL_V_SCALE = 1.5
 def load_teacher(name: str, device="cpu") -> BandGenerator:
     """The generator of a model folder or of a shipped model (by name), frozen, in eval mode,
     its inference-only texture (``detail``) off: what ``gan.teacher`` names."""
-    from pathlib import Path
-
-    from terrasketch.errors import TerrasketchError
-    from terrasketch.models import load_model
-    from terrasketch.pipeline import shipped_model_dir
-    folder = Path(name)
-    if not folder.is_dir() and shipped_model_dir(name).is_dir():
-        folder = shipped_model_dir(name)
+    from terrasketch.pipeline import model_folder  # here: the pipeline imports the kinds
+    folder = model_folder(name)
     if not (folder / "generator").is_dir():
         raise TerrasketchError(f"gan.teacher: {name} is neither a model folder with a generator/ nor a "
                                "shipped model's name")
@@ -801,12 +790,11 @@ def distil_step(g, teacher, opt, soft, frac, target, pixel_weight, *, l1_weight:
     Named losses, ``g_l1`` against the truth."""
     n, (h, w) = soft.shape[0], soft.shape[-2:]
     c = teacher.config
-    f = z_factor
     scale = torch.rand(n, 1, 1, 1, device=soft.device) * DISTIL_V_SCALE
     scale = torch.where(torch.rand(n, 1, 1, 1, device=soft.device) < 0.5, torch.zeros_like(scale), scale)
-    v = torch.randn(n, max(1, c.z_channels), h // f, w // f, device=soft.device) * scale
+    v = torch.randn(n, max(1, c.z_channels), h // z_factor, w // z_factor, device=soft.device) * scale
     noise = torch.randn(n, c.noise_channels, h, w, device=soft.device) if c.noise_channels else None
-    band = band_argmax(soft, 4)[:, None].to(soft.dtype)
+    band = decoded_band(soft, c.bands)
     with torch.no_grad():
         want = teacher(soft, frac, v, band, noise)
     fake = g(soft, frac, v, band, noise)
