@@ -699,7 +699,6 @@ def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shi
     and parameters, the teacher's guide rule, and on real held-out maps gives the teacher's
     terrain to a few thousandths of the relief, at z = mu and for a seeded variant."""
     import numpy as np
-    from safetensors.torch import load_file
 
     from terrasketch import TerrainPipeline
     from terrasketch.app.context import SAMPLES
