@@ -449,6 +449,39 @@ def test_small_maps_are_made_whole_and_not_kept_by_the_edit_cache(shipped_pipeli
     assert len(cache.made) == 1 and cache.whole == 1
 
 
+def test_the_padded_map_and_the_box_of_an_edit_hold_what_the_networks_see(shipped_pipeline):
+    """Maps are padded as bytes (mirrored context, then edge pixels up to the multiple of 16):
+    the same tensor as padding the floats, for maps of every shape, small ones (edge
+    padding) too. The box the edit cache redoes holds every pixel of the padded map that an
+    edit changed, also where the change is mirrored into the margin or repeated into the
+    padding."""
+    import torch
+    import torch.nn.functional as F
+
+    from terrasketch.kinds.spatial import MULTIPLE
+    rt = shipped_pipeline.runtime
+    cache = shipped_pipeline.edit_cache()
+    rng = np.random.default_rng(3)
+    m = rt.margin
+    for h, w in ((330, 301), (128, 128), (40, 200), (9, 12)):
+        a = rng.integers(0, 256, (h, w, 3), dtype=np.uint8)
+        x = torch.from_numpy(a[None].astype(np.float32) / 255.0).permute(0, 3, 1, 2)
+        x = F.pad(x, (m, m, m, m), mode="reflect" if min(h, w) > m else "replicate")
+        x = F.pad(x, (0, -x.shape[-1] % MULTIPLE, 0, -x.shape[-2] % MULTIPLE), mode="replicate")
+        assert torch.equal(rt._padded([a]), x)
+        padded = rt._padded_maps([a])
+        for _ in range(40):
+            r, c = int(rng.integers(h)), int(rng.integers(w))
+            e = a.copy()
+            e[r:r + int(rng.integers(1, 4)), c:c + int(rng.integers(1, 4)), int(rng.integers(3))] ^= 1
+            changed = (rt._padded_maps([e]) != padded).any(-1)[0]
+            r0, r1, c0, c1 = cache._changed_box(a, e, padded.shape[1:3])
+            inside = np.zeros_like(changed)
+            inside[r0:r1, c0:c1] = True
+            assert changed.any() and not (changed & ~inside).any()
+        assert cache._changed_box(a, a.copy(), padded.shape[1:3]) is None
+
+
 def test_edits_give_the_whole_terrain_with_the_contour_made_on_a_coarser_grid():
     """The same with the guide's contour interpolation made on every other pixel, as it is for
     maps over ``COARSE_SIDE`` px (here from 160 px, so that the test's 256 and 384 px maps take
@@ -475,7 +508,9 @@ def _edits_give_the_whole_terrain(shipped_pipeline, pixel_size=None):
                                       (slice(size // 3, size // 3 + 3), slice(size // 2, size - 20), 2, 255),  # valley
                                       (slice(size // 2, size // 2 + 3), slice(size // 4, size // 3), 0, 0),    # erased
                                       (slice(10, 50), slice(10, 50), 1, 255),                                 # top band
-                                      (slice(size - 6, size), slice(0, 40), 1, 63)):                          # at the edge
+                                      (slice(size - 6, size), slice(0, 40), 1, 63),                           # at the edge
+                                      (slice(3, 7), slice(size - 9, size - 2), 0, 255),                        # in the top right
+                                      (slice(size // 2, size // 2 + 9), slice(1, 4), 2, 255)):                 # mirrored margin
             e = e.copy()
             e[rows, cols, ch] = value
             edits.append(e)

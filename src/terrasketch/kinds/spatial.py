@@ -868,11 +868,16 @@ class SpatialRuntime(Runtime):
         """Maps as a tensor with ``margin`` px of mirrored context on every side (the networks
         see no border inside the map: without it the generator drew a frame along the edges),
         then edge pixels repeated up to a multiple of 16 px."""
-        x = self.tensor(maps)
+        return self.tensor(self._padded_maps(maps))
+
+    def _padded_maps(self, maps: Sequence[np.ndarray]) -> np.ndarray:
+        """:meth:`_padded` before the conversion to a float tensor: ``N x H x W x 3`` uint8
+        (padding the bytes is 2.5x quicker than padding the floats at 2048 px)."""
+        a = np.stack([np.asarray(m) for m in maps])
         m = self.margin
-        x = F.pad(x, (m, m, m, m), mode="reflect" if min(x.shape[-2:]) > m else "replicate")
-        ph, pw = (-x.shape[-2]) % MULTIPLE, (-x.shape[-1]) % MULTIPLE
-        return F.pad(x, (0, pw, 0, ph), mode="replicate") if ph or pw else x
+        a = np.pad(a, ((0, 0), (m, m), (m, m), (0, 0)), mode="reflect" if min(a.shape[1:3]) > m else "edge")
+        ph, pw = (-a.shape[1]) % MULTIPLE, (-a.shape[2]) % MULTIPLE
+        return np.pad(a, ((0, 0), (0, ph), (0, pw), (0, 0)), mode="edge") if ph or pw else a
 
     @torch.inference_mode()
     def encode(self, maps):
@@ -1111,9 +1116,10 @@ def _reach(fn, inputs: list[torch.Tensor], size: int) -> int:
 
 @dataclass(eq=False)   # found by identity: comparing tensors field by field is meaningless
 class _Made:
-    """What a map's terrain was made of, at the padded size: the map, the stage-1 latent and
-    soft map, the generator's guide, and the raw (band-space) heights."""
-    x: torch.Tensor
+    """What a map's terrain was made of, at the padded size: the map (``prepared``, as
+    :meth:`SpatialRuntime.prepare` made it, not padded), the stage-1 latent and soft map, the
+    generator's guide, and the raw (band-space) heights."""
+    prepared: np.ndarray            # H x W x 3 uint8 (a copy: the caller's may change)
     mu: torch.Tensor
     soft: torch.Tensor
     guide: torch.Tensor | None
@@ -1129,12 +1135,13 @@ class _Made:
 
     @property
     def nbytes(self) -> int:
-        arrays = [self.idx, self.base, self.recon, *(self.contour.arrays if self.contour is not None else ())]
+        arrays = [self.prepared, self.idx, self.base, self.recon,
+                  *(self.contour.arrays if self.contour is not None else ())]
         for kinds in self.dist or ():
             for mask, d, raw in (kinds or {}).values():
                 arrays += [mask, d, raw]
         arrays = sum(a.nbytes for a in {id(a): a for a in arrays if a is not None}.values())
-        return arrays + sum(t.element_size() * t.nelement() for t in (self.x, self.mu, self.soft, self.guide, self.h)
+        return arrays + sum(t.element_size() * t.nelement() for t in (self.mu, self.soft, self.guide, self.h)
                             if t is not None)
 
 
@@ -1210,6 +1217,21 @@ class EditCache:
         kc0, kc1 = max(cc0, c0 - reach), min(cc1, c1 + reach)
         return slice(cr0, cr1), slice(cc0, cc1), slice(kr0, kr1), slice(kc0, kc1)
 
+    def _changed_box(self, old: np.ndarray, new: np.ndarray, padded: tuple[int, int]) -> tuple | None:
+        """The box (r0, r1, c0, c1) of the padded map (``padded``: its shape) holding every
+        pixel that differs between two prepared maps of one shape, or None when they are
+        equal. A change within the margin of an edge is mirrored into the padding, and the
+        last rows and columns are repeated up to the multiple of 16: the box then reaches the
+        padded map's edge (a larger box only costs time)."""
+        d = old != new
+        b = box_of(d[..., 0] | d[..., 1] | d[..., 2])
+        if b is None:
+            return None
+        (h, w), m = old.shape[:2], self.rt.margin
+        r0, r1, c0, c1 = b
+        return (0 if r0 <= m else r0 + m, padded[0] if r1 >= h - m else r1 + m,
+                0 if c0 <= m else c0 + m, padded[1] if c1 >= w - m else c1 + m)
+
     @staticmethod
     def _box(changed: torch.Tensor) -> tuple[int, int, int, int] | None:
         ys, xs = torch.nonzero(changed, as_tuple=True)
@@ -1270,8 +1292,10 @@ class EditCache:
         guide[0, :, kr, kc] = keep
         return guide, prev.base, prev.contour, dist, changed
 
-    def _whole(self, x: torch.Tensor, texture: float = 1.0, ranges: torch.Tensor | None = None) -> _Made:
+    def _whole(self, prepared: np.ndarray, xp: np.ndarray, texture: float = 1.0,
+               ranges: torch.Tensor | None = None) -> _Made:
         rt = self.rt
+        x = rt.tensor(xp)
         mu, _ = rt.vae.encode(rt.vae.features(*split_map(x, rt.bands)))
         soft = keep_drawn_bands(rt.vae.decode_map(mu), rt.bands, ranges)
         idx = band_argmax(soft, rt.bands)
@@ -1284,7 +1308,8 @@ class EditCache:
         else:
             h = rt.generator(soft, guide, self._zero_v(soft), band, rt.noise(soft, texture))
         self.whole += 1
-        return _Made(x, mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist, self._recon(soft, idx), acts,
+        return _Made(prepared.copy(), mu, soft, guide, h, idx[0].cpu().numpy(), base, contour, dist,
+                     self._recon(soft, idx), acts,
                      texture, ranges)
 
     def _recon(self, soft: torch.Tensor, idx: torch.Tensor) -> np.ndarray:
@@ -1292,14 +1317,15 @@ class EditCache:
         m = soft_to_map(soft, self.rt.bands, idx)[0].permute(1, 2, 0).cpu().numpy()
         return (m * 255).round().astype(np.uint8)
 
-    def _edit(self, prev: _Made, x: torch.Tensor, box) -> _Made:
+    def _edit(self, prev: _Made, prepared: np.ndarray, xp: np.ndarray, box) -> _Made:
         """``prev`` (out of the cache: its arrays are updated in place) edited to the map
-        ``x``, which differs from ``prev.x`` within ``box``."""
+        ``prepared`` (padded: ``xp``, :meth:`SpatialRuntime._padded_maps`), which differs from
+        ``prev.prepared`` within ``box`` (of the padded map)."""
         rt = self.rt
-        shape = x.shape[-2:]
-        # stage 1 on a crop around the changed pixels
+        shape = xp.shape[1:3]
+        # stage 1 on a crop around the changed pixels (only the crop made a float tensor)
         cr, cc, kr, kc = self._crop(box, self.vae_reach, shape)
-        mu_c, _ = rt.vae.encode(rt.vae.features(*split_map(x[..., cr, cc], rt.bands)))
+        mu_c, _ = rt.vae.encode(rt.vae.features(*split_map(rt.tensor(xp[:, cr, cc]), rt.bands)))
         soft_c = keep_drawn_bands(rt.vae.decode_map(mu_c), rt.bands, prev.ranges)   # the same drawn bands
         new_part = soft_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         soft = prev.soft
@@ -1343,8 +1369,8 @@ class EditCache:
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
         self.regions += 1
-        return _Made(x, mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts, prev.texture,
-                     prev.ranges)
+        return _Made(prepared.copy(), mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts,
+                     prev.texture, prev.ranges)
 
     @torch.inference_mode()
     def decode_mu(self, prepared: np.ndarray, texture: float = 1.0) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
@@ -1352,32 +1378,34 @@ class EditCache:
         (heights at the padded size, the reconstructed map), and mu; ``texture``: the texture's
         strength (:meth:`SpatialRuntime.texture`; a terrain made at another is not edited). The
         heights and the map are copies: the cache edits its own in place."""
-        x = self.rt._padded([prepared])
-        ranges = drawn_ranges(x, self.rt.bands)
-        if x.shape[-2] * x.shape[-1] < self.min_pixels:
-            z = self.rt.encode_padded(x)[0]
-            h, recon = self.rt.decode(z, texture=texture, ranges=ranges)
+        rt = self.rt
+        xp = rt._padded_maps([prepared])
+        ranges = rt.band_ranges([prepared])     # as drawn_ranges reads the padded map, from the bytes
+        if xp.shape[1] * xp.shape[2] < self.min_pixels:
+            z = rt.encode_padded(rt.tensor(xp))[0]
+            h, recon = rt.decode(z, texture=texture, ranges=ranges)
             return h, recon, z
         best, box = None, None
         for made in self.made:
-            if made.x.shape != x.shape or made.texture != texture or not torch.equal(made.ranges, ranges):
+            if made.prepared.shape != prepared.shape or made.texture != texture or not torch.equal(made.ranges, ranges):
                 continue
-            b = self._box((made.x != x).any(1)[0])
+            b = self._changed_box(made.prepared, prepared, xp.shape[1:3])
             if b is None:
                 best, box = made, None
                 break
             if best is None or (b[1] - b[0]) * (b[3] - b[2]) < (box[1] - box[0]) * (box[3] - box[2]):
                 best, box = made, b
+        n_pixels = xp.shape[1] * xp.shape[2]
         if best is not None and box is None:
             out = best
             self.made.remove(best)
-        elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * x.shape[-1] * x.shape[-2]:
+        elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * n_pixels:
             self.made.remove(best)   # edited in place: out of the cache until it is made
-            out = self._edit(best, x, box)
+            out = self._edit(best, prepared, xp, box)
         else:
             if best is not None:
                 self.made.remove(best)
-            out = self._whole(x, texture, ranges)
+            out = self._whole(prepared, xp, texture, ranges)
         self.made = [out, *self.made][:self.size]
         for older in self.made[1:]:
             older.acts = None    # the layers are kept for the newest terrain only (137 MB at 1024 px)
