@@ -39,7 +39,7 @@ from pathlib import Path
 from terrasketch.data.store import DatasetStore
 from terrasketch.kinds import get_kind
 from terrasketch.models.band_generator import TextureByPixelSize
-from terrasketch.pipeline import SHIPPED, model_folder
+from terrasketch.shipped import SHIPPED, model_folder
 from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"

@@ -15,7 +15,7 @@ from PIL import Image
 from terrasketch.app.schemas import GenerateAnswer, VariantsAnswer
 from terrasketch.app.server import Samples, create_app
 from terrasketch.geo import read_dem, read_dem_bytes
-from terrasketch.pipeline import SHIPPED
+from terrasketch.shipped import SHIPPED
 from tests.conftest import serving
 
 

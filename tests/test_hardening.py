@@ -144,7 +144,8 @@ def test_export_options_are_checked(srtm_path_module, tmp_path, capsys, args, wo
 
 @pytest.mark.parametrize("model,words", [("empty", "no pipeline.json"), ("garbage", "not valid JSON"),
                                          ("corrupt", "checksum"), ("mismatch", "do not match"),
-                                         ("missing", "no pipeline.json")])
+                                         ("missing", "no such model folder; the models that ship with "
+                                                     "terrasketch are cpu-128, spatial-128, spatial-128-teacher")])
 def test_bad_model_folders(bad, tmp_path, capsys, model, words):
     m = bad / "models" / model
     _fails_cleanly(capsys, ["generate", bad / "good.png", "-o", tmp_path / "t.tif", "--model", m],

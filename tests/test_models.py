@@ -711,7 +711,8 @@ def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shi
     assert model_folder(student_dir) == student_dir          # a path is taken as it is
     a, b = (load_file(d / "vae" / "model.safetensors") for d in (student_dir, teacher_dir))
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
-    teacher = TerrainPipeline.from_pretrained(teacher_dir)
+    teacher = TerrainPipeline.from_pretrained("spatial-128-teacher")   # a shipped model, by its name
+    assert teacher.folder == teacher_dir
     s, t = load_model(student_dir / "generator"), load_model(teacher_dir / "generator")
     assert s.config.levels < t.config.levels
     assert sum(p.numel() for p in s.parameters()) < 0.5 * sum(p.numel() for p in t.parameters())

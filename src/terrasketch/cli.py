@@ -14,6 +14,7 @@ from terrasketch import __version__
 from terrasketch.configs import shipped_configs
 from terrasketch.errors import TerrasketchError
 from terrasketch.heap import keep_freed_memory
+from terrasketch.shipped import shipped_models
 
 
 def _crop(text: str) -> tuple[int, int, int]:
@@ -39,6 +40,7 @@ def _add_device(p: argparse.ArgumentParser) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
+    SHIPPED_NAMES = ", ".join(shipped_models())
     from terrasketch.data.build import BuildParams
     d = BuildParams()
     ap = argparse.ArgumentParser(prog="terrasketch", description=(
@@ -159,8 +161,9 @@ def _parser() -> argparse.ArgumentParser:
     _add_device(tr)
 
     def model_options(p):
-        p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), "
-                       "or a classical surface: contour, contour_strokes, band_blur")
+        p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), the name "
+                       f"of a model that ships with terrasketch ({SHIPPED_NAMES}), or a classical surface: "
+                       "contour, contour_strokes, band_blur")
         _add_device(p)
         p.add_argument("--min-elevation", type=float, default=0.0, metavar="M",
                        help="elevation of the lowest point, metres (default 0)")
@@ -222,7 +225,8 @@ def _parser() -> argparse.ArgumentParser:
                         "GeoTIFF/PNG/RAW/glb/OBJ. Binds to 127.0.0.1 unless --host says otherwise.")
     se.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     se.add_argument("--port", type=int, default=8000, help="port (default 8000)")
-    se.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model)")
+    se.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), or the name of a "
+                    f"model that ships with terrasketch ({SHIPPED_NAMES})")
     se.add_argument("--open", action="store_true", help="open the app in the default web browser")
     _add_device(se)
     ev = sub.add_parser("evaluate", help="score a model on held-out real terrain, or run the comparison",
@@ -230,8 +234,9 @@ def _parser() -> argparse.ArgumentParser:
                         "(MSE 0..255, paper-protocol MSE, RMSE/MAE in metres, slope error, SSIM, sketch F1, "
                         "band agreement). --compare trains and evaluates every row of the paper's table.")
     ev.add_argument("-o", "--output", required=True, metavar="DIR", help="folder for the per-patch CSV, summary and pictures")
-    ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), or a "
-                    "classical surface scored like a model: contour, contour_strokes, band_blur")
+    ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), the name of a "
+                    f"model that ships with terrasketch ({SHIPPED_NAMES}), or a classical surface scored like "
+                    "a model: contour, contour_strokes, band_blur")
     _add_device(ev)
     ev.add_argument("--dataset", metavar="DIR", help="dataset (default: the model's training dataset)")
     ev.add_argument("--split", default="test", choices=["train", "val", "test"],

@@ -27,7 +27,6 @@ import math
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Sequence
 
@@ -44,28 +43,14 @@ from terrasketch.kinds.classical import builtin_info
 from terrasketch.models import load_model
 from terrasketch.models.io import read_pipeline_info
 from terrasketch.mosaic import TileParams, band_anchor, blend_anchor, generate_tiled
+from terrasketch.shipped import model_folder, shipped_model_dir, shipped_models
 from terrasketch.sketch.drawing import load_map, resize_map
 
-SHIPPED = "spatial-128"
 #: the side (px) at most that ``even_gammas`` probes an interpolation at, and the least
 PROBE_SIZE, PROBE_MIN = 128, 16
 #: interpolation endpoints whose normalisation is kept: at most this many maps, and fewer
 #: when they would take more memory (two 4096 px maps fill it)
 OFFSETS_KEPT, OFFSETS_MAX_BYTES = 8, 128 * 2 ** 20
-
-
-def shipped_model_dir(name: str = SHIPPED) -> Path:
-    """The folder of a model that ships with the package (default: the default model)."""
-    return Path(str(resources.files("terrasketch").joinpath("weights", name)))
-
-
-def model_folder(spec: str | Path) -> Path:
-    """A model folder given as a path, or by the name of a model that ships with the package
-    (a path that exists wins)."""
-    folder = Path(spec)
-    if not folder.exists() and shipped_model_dir(str(spec)).is_dir():
-        return shipped_model_dir(str(spec))
-    return folder
 
 
 @dataclass
@@ -160,13 +145,17 @@ class TerrainPipeline:
 
     @classmethod
     def from_pretrained(cls, folder: str | Path | None = None, device: str = "cpu") -> "TerrainPipeline":
-        """Load the shipped model (``folder=None``), a model folder written by training, or a
-        built-in classical kind by name (``"contour"``, ``"band_blur"``)."""
+        """Load the shipped model (``folder=None``), a model folder written by training, a
+        model that ships with the package by name (``"spatial-128-teacher"``), or a built-in
+        classical kind by name (``"contour"``, ``"band_blur"``)."""
         from terrasketch.train.loop import resolve_device
         dev = resolve_device(device)
         if isinstance(folder, str) and folder in BUILTIN and not Path(folder).exists():
             return cls.classical(folder)
-        folder = shipped_model_dir() if folder is None else Path(folder)
+        folder = shipped_model_dir() if folder is None else model_folder(folder)
+        if not folder.exists():
+            raise TerrasketchError(f"{folder}: no such model folder; the models that ship with terrasketch are "
+                                   f"{', '.join(shipped_models())}, and the classical surfaces {', '.join(BUILTIN)}")
         info = read_pipeline_info(folder)
         kind = get_kind(info["kind"])
         missing = [p for p in kind.parts if p not in info.get("stages", [])]
