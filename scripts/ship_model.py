@@ -1,7 +1,8 @@
 """Copy a finished training run's model folder into the package and write its model card.
 
     python scripts/ship_model.py runs/spatial-128 [--name spatial-128] [--results results/rows/spatial]
-                                 [--generator-from FOLDER] [--far-end map|region] [--far-reach PX] [--ground-reach PX]
+                                 [--generator-from FOLDER] [--far-end map|region] [--far-reach PX] [--far-step Q]
+                                 [--ground-reach PX]
                                  [--carve-smooth SIGMA] [--carve-depth D] [--ridge-carve-depth D]
                                  [--lock-smooth SIGMA] [--lock-hold PX] [--detail A] [--detail-slope S]
                                  [--texture-pixel-sizes NONE_AT FULL_AT [--texture-smooth SIGMA]] [--wall-smooth SIGMA]
@@ -11,7 +12,8 @@
 that was kept; the card says where each part came from. ``--far-end`` sets the rule by which
 the generator's guide reaches the top and bottom bands' edges (``contour.contour_fraction``)
 when it is not the one the generator was trained with, ``--far-reach`` the least distance over
-which a region of those bands does, and ``--ground-reach`` how far from the
+which a region of those bands does, ``--far-step`` the power its far end is rounded up to
+(``contour.far_distance``), and ``--ground-reach`` how far from the
 band edges the ground between the strokes takes over in that guide (``contour.ground_fraction``;
 0: not at all); ``--carve-smooth`` and ``--lock-smooth`` how the stroke distances of its carving and
 of its lock weight are smoothed, ``--carve-depth`` how far the carving pulls a stroke
@@ -45,7 +47,7 @@ from terrasketch.sketch.contour import CARVE_DEPTH, FAR_ENDS, GROUND_CAP
 PKG = Path(__file__).resolve().parents[1] / "src" / "terrasketch" / "weights"
 #: the generator config's keys that make its guide (``kinds.spatial.GuideRule.of``)
 GUIDE_KEYS = ("carve_width", "carve_smooth", "carve_depth", "ridge_carve_depth", "lock_smooth", "lock_hold",
-              "far_end", "far_reach", "ground_reach", "ground_cap")
+              "far_end", "far_reach", "far_step", "ground_reach", "ground_cap")
 
 #: Metrics of the evaluation summary shown on the card, with their labels.
 CARD_METRICS = [("rmse_255", "RMSE, 0..255 scale"), ("rmse_m", "RMSE, metres"),
@@ -91,6 +93,9 @@ def main() -> None:
     ap.add_argument("--far-reach", type=float, metavar="PX",
                     help="under the region rule, the least distance (px per 128 px of the map's side) over which a "
                          "region of the top or bottom band reaches its edge at inference (0: every region all the way)")
+    ap.add_argument("--far-step", type=float, metavar="Q",
+                    help="round each far end of the guide's top and bottom band regions up to a power of Q at "
+                         "inference (1: none), so that a live edit moving a region's farthest pixel stays local")
     ap.add_argument("--ground-reach", type=float, metavar="PX",
                     help="the guide's ground reach at inference (px; 0: off), when not the one stage 2 was trained with")
     ap.add_argument("--carve-smooth", type=float, metavar="SIGMA",
@@ -164,6 +169,7 @@ def main() -> None:
     (dest / "pipeline.json").write_text(json.dumps(info, indent=1) + "\n")
     # the guide's and the texture's settings set at ship time: {key: (value asked, the default, option)}
     asked = {"far_end": (a.far_end, "region", "--far-end"), "far_reach": (a.far_reach, 0.0, "--far-reach"),
+             "far_step": (a.far_step, 1.0, "--far-step"),
              "ground_reach": (a.ground_reach, 0.0, "--ground-reach"),
              "carve_smooth": (a.carve_smooth, 0.0, "--carve-smooth"),
              "carve_depth": (a.carve_depth, CARVE_DEPTH, "--carve-depth"),

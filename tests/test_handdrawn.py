@@ -88,6 +88,52 @@ def test_the_top_and_bottom_bands_reach_their_edge_at_the_far_end(real, far_end)
         contour_fraction(plain, 4, far_end="nowhere")
 
 
+@pytest.mark.parametrize("far_end", ["map", "region"])
+def test_a_far_step_rounds_each_far_end_up_and_keeps_it_where_an_edit_moves_the_farthest_pixel(real, far_end):
+    # as without it, each far end at the power of the step at or above the farthest pixel's
+    # distance: a region peaks at most that factor short of its band's top, the middle bands
+    # as before
+    from terrasketch.sketch.contour import far_distance
+    topo, _ = real
+    b = decode_bands(topo[..., BAND])
+    q = 1.1
+    f0, f = contour_fraction(b, 4, far_end=far_end), contour_fraction(b, 4, far_end=far_end, far_step=q)
+    for band, other in ((3, b < 3), (0, b > 0)):
+        region = b == band
+        d = distance_to(other)
+        labels, n = ndimage.label(region)
+        top = (np.full(n + 1, d[region].max()) if far_end == "map"
+               else ndimage.maximum(d, labels, np.arange(n + 1)))
+        far = far_distance(top, q)
+        assert np.all((far >= top) & (far <= q * top + 1e-9))
+        t = d[region] / far[labels[region]]
+        np.testing.assert_allclose(f[region], t if band == 3 else 1 - t, atol=1e-6)
+        peak = f[region].max() if band == 3 else 1 - f[region].min()
+        assert 1 / q - 1e-6 <= peak <= 1 + 1e-6
+    middle = (b == 1) | (b == 2)
+    np.testing.assert_array_equal(f[middle], f0[middle])
+    assert np.array_equal(contour_fraction(b, 4, far_end=far_end, far_step=1.0), f0)
+    # a hill of the top band; a few pixels of its foot repainted: the farthest pixel moves a
+    # fraction of a pixel, which, exact, moves the whole hill's fraction; rounded up, the far
+    # end stays, and only the pixels whose own distance to the foot changed move
+    plain = np.ones((160, 160), np.int8)
+    plain[20:140, 20:140] = 3
+    edited = plain.copy()
+    edited[20:24, 76:84] = 1                      # a notch in the middle of one side
+    hill = (plain == 3) & (edited == 3)
+    nearer = distance_to(edited < 3) != distance_to(plain < 3)
+    for step in (1.0, q):
+        a = contour_fraction(plain, 4, far_end=far_end, far_step=step)
+        e = contour_fraction(edited, 4, far_end=far_end, far_step=step)
+        moved = hill & (a != e)
+        if step == 1.0:
+            assert moved.sum() > 0.9 * hill.sum()
+        else:
+            assert moved.any() and not (moved & ~nearer).any() and moved.sum() < 0.25 * hill.sum()
+    with pytest.raises(ValueError, match="far_step"):
+        contour_fraction(plain, 4, far_step=0.5)
+
+
 def test_a_far_reach_stops_only_the_small_regions_of_the_top_and_bottom_bands_short(real):
     # each region reaches its edge over its own far end or far_reach px per 128 px of the
     # map's side, whichever is longer: wide regions as under "region", islands part-way

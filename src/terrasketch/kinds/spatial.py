@@ -55,7 +55,7 @@ from terrasketch.models.band_generator import (
 )
 from terrasketch.models.gan_step import frozen
 from terrasketch.models.io import unwrap
-from terrasketch.models.regions import GeneratorActivations
+from terrasketch.models.regions import GeneratorActivations, union
 from terrasketch.models.spatial_vae import SpatialVAE, SpatialVAEConfig
 from terrasketch.sketch.contour import (
     CARVE_DEPTH,
@@ -242,7 +242,8 @@ def carve_sigma(carve_width: float, image_size: int) -> float:
 class GuideRule:
     """How the generator's guide is made from a decoded map, one rule for training, inference
     and live edits: contour interpolation (its top and bottom bands reaching their edge at
-    ``far_end``, each region over at least ``far_reach`` px per 128 px of the map's side),
+    ``far_end``, each region over at least ``far_reach`` px per 128 px of the map's side, its
+    far end rounded up to a power of ``far_step``),
     blended towards the ground the strokes shape where no band edge is within
     ``ground_reach`` px (0: not at all; ``contour.ground_fraction``, stroke distances capped at
     ``ground_cap``), then the strokes burnt in, sigma ``carve`` px, to ``depth`` (the ridges
@@ -261,13 +262,15 @@ class GuideRule:
     ridge_depth: float | None = None
     coarse_side: int = COARSE_SIDE
     far_reach: float = 0.0
+    far_step: float = 1.0
 
     @classmethod
     def of(cls, config) -> "GuideRule":
         """The rule a generator (its ``BandGeneratorConfig``) was trained with."""
         return cls(carve_sigma(config.carve_width, config.image_size), config.carve_smooth, config.far_end,
                    config.ground_reach, config.ground_cap, config.lock_smooth, config.lock_hold,
-                   config.carve_depth, config.ridge_carve_depth, far_reach=config.far_reach)
+                   config.carve_depth, config.ridge_carve_depth, far_reach=config.far_reach,
+                   far_step=config.far_step)
 
     def distances(self, ridges: np.ndarray, valleys: np.ndarray, reuse: tuple | None = None,
                   cap: float | None = None) -> tuple[dict, dict | None]:
@@ -312,7 +315,7 @@ class GuideRule:
         """The contour interpolation of a band map by this rule (``reuse``: one made before,
         of bands that differ from these in places: what did not move is kept)."""
         return ContourBase(bands, k, self.far_end, coarse_step(bands.shape, self.coarse_side), reuse,
-                           self.far_reach)
+                           self.far_reach, self.far_step)
 
     def surface(self, bands: np.ndarray, ridges: np.ndarray, valleys: np.ndarray, k: int,
                 contour: ContourBase | None = None, distances: tuple | None = None):
@@ -1262,6 +1265,11 @@ class EditCache:
             # redoes them around the stroke only
             dist = rule.distances(strokes[0], strokes[1], prev.dist if prev is not None else None,
                                   cap=rule.distance_cap)
+            if prev is not None:
+                made = self._surface_where_moved(prev, bands, strokes, contour, dist, stroke_box)
+                if made is not None:
+                    guide, base, changed = made
+                    return guide, base, contour, dist, changed
             guide, base, _, _ = rule.surface(bands, strokes[0], strokes[1], rt.bands, contour, dist)
             guide = torch.from_numpy(guide[None]).to(soft.device, soft.dtype)
             changed = None if prev is None else (guide != prev.guide).any(1)[0]
@@ -1291,6 +1299,48 @@ class EditCache:
         changed[kr, kc] = (keep != guide[0, :, kr, kc]).any(0)
         guide[0, :, kr, kc] = keep
         return guide, prev.base, prev.contour, dist, changed
+
+    def _surface_where_moved(self, prev: _Made, bands: np.ndarray, strokes: np.ndarray, contour: ContourBase,
+                             dist: tuple, stroke_box) -> tuple | None:
+        """The guide of moved bands made again only where its inputs moved: ``prev``'s guide
+        (updated in place), the new contour fraction and where the guide changed; None when
+        that is most of the map (the whole surface is then made instead).
+
+        The surface is made pixel by pixel from the contour fraction, the distance to the
+        nearest other band (which the ground reads), the strokes and their distances
+        (:meth:`GuideRule.surface`). The first two are compared with ``prev``'s; the strokes'
+        can have moved only within the rule's ``stroke_reach`` of ``stroke_box``. An edit
+        whose bands move in one place keeps the guide everywhere the contour interpolation
+        did not move with them."""
+        rule = self.rt.guide
+        base = contour.fraction(bands)
+        moved = base != prev.base
+        if rule.ground_reach:
+            edge, old = contour.edge, prev.contour.edge
+            if (edge is None) != (old is None):
+                return None
+            if edge is not None:
+                moved |= edge != old
+        box = box_of(moved)
+        if stroke_box is not None:
+            _, _, kr, kc = self._crop(stroke_box, rule.stroke_reach, bands.shape)
+            box = union(box, (kr.start, kr.stop, kc.start, kc.stop))
+        guide = prev.guide
+        changed = torch.zeros(bands.shape, dtype=torch.bool, device=guide.device)
+        if box is None:
+            return guide, base, changed
+        r, c = slice(box[0], box[1]), slice(box[2], box[3])
+        if (r.stop - r.start) * (c.stop - c.start) > self.max_share * bands.size:
+            return None
+        sub, lock = ({k: (m[r, c], None if d is None else d[r, c], None) for k, (m, d, _) in kinds.items()}
+                     if kinds is not None else None for kinds in dist)
+        edge = contour.edge if rule.ground_reach else None
+        t = rule.grounded(base[r, c], None if edge is None else edge[r, c], sub)
+        keep = rule.carved(t, strokes[0][r, c], strokes[1][r, c], sub, lock)
+        keep = torch.from_numpy(np.ascontiguousarray(keep)).to(guide.device, guide.dtype)
+        changed[r, c] = (keep != guide[0, :, r, c]).any(0)
+        guide[0, :, r, c] = keep
+        return guide, base, changed
 
     def _whole(self, prepared: np.ndarray, xp: np.ndarray, texture: float = 1.0,
                ranges: torch.Tensor | None = None) -> _Made:

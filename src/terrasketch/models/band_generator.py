@@ -108,6 +108,11 @@ class BandGeneratorConfig:
     #: part of its band (``contour.contour_fraction``; 0: every region all the way, as every
     #: folder before the option)
     far_reach: float = 0.0
+    #: each such region's far end rounded up to a power of this (``contour.far_distance``): a
+    #: live edit that moves a region's farthest pixel a little then leaves the rest of the
+    #: region's guide as it was (1: the far end at the farthest pixel, as every folder before
+    #: the option)
+    far_step: float = 1.0
     #: how far (px) from the nearest band edge the ground between the strokes takes over from
     #: contour interpolation in that surface (``contour.ground_fraction``; 0: not at all, as
     #: every folder before the option), and the cap (px) of the stroke distances it reads
@@ -141,6 +146,7 @@ class BandGeneratorConfig:
         require(self.detail >= 0, f"detail must be >= 0, not {self.detail}")
         require(self.detail_slope > 0, f"detail_slope must be > 0, not {self.detail_slope}")
         require(self.far_reach >= 0, f"far_reach must be >= 0, not {self.far_reach}")
+        require(self.far_step >= 1, f"far_step must be >= 1, not {self.far_step}")
         require(self.far_end in FAR_ENDS, f"far_end must be one of {', '.join(FAR_ENDS)}, not {self.far_end!r}")
         require(0.0 <= self.stroke_lock <= 1.0, f"stroke_lock must be in 0..1, not {self.stroke_lock}")
         require(self.upsample in UPSAMPLING,

@@ -99,22 +99,38 @@ FAR_ENDS = ("map", "region")
 REACH_SIDE = 128
 
 
+def far_distance(largest: np.ndarray, step: float = 1.0) -> np.ndarray:
+    """Where a region's far end lies (px from its edge), given its farthest pixel's distance
+    ``largest``: there (``step`` 1), or that distance rounded up to a power of ``step``
+    (``step`` > 1: the far end at most that factor beyond the farthest pixel). Rounded, a
+    region's far end stays put while an edit moves its farthest pixel a little, and with it
+    the whole region's contour fraction (:func:`contour_fraction`): the edit stays local."""
+    largest = np.asarray(largest, np.float64)
+    if step == 1.0:
+        return largest
+    out = largest.copy()
+    pos = largest > 0
+    out[pos] = step ** np.ceil(np.log(largest[pos]) / math.log(step))
+    return out
+
+
 def _set_far_end(out: np.ndarray, d: np.ndarray, region: np.ndarray, far_end: str,
-                 least: float = 0.0) -> None:
+                 least: float = 0.0, step: float = 1.0) -> None:
     """Set ``out`` at each pixel of ``region`` to the distance still to go to the largest
     ``d`` of the whole region (``"map"``) or of its connected component (``"region"``; a
-    component whose largest ``d`` is under ``least`` goes on to ``least``): the far end.
-    Computed at the region's pixels only (a band is a part of the map)."""
+    component whose largest ``d`` is under ``least`` goes on to ``least``), rounded up to a
+    power of ``step`` (:func:`far_distance`): the far end. Computed at the region's pixels
+    only (a band is a part of the map)."""
     at = np.flatnonzero(region)
     vals = d.ravel()[at]
     if far_end == "map":
-        out.ravel()[at] = np.maximum(vals.max() - vals, 0.0)
+        out.ravel()[at] = np.maximum(far_distance(vals.max(), step) - vals, 0.0)
         return
     labels, n = ndimage.label(region)
     lab = labels.ravel()[at]
     top = np.full(n + 1, least, np.float64)        # each component's largest d, at least ``least``
     np.maximum.at(top, lab, vals)
-    out.ravel()[at] = np.maximum(top[lab] - vals, 0.0)
+    out.ravel()[at] = np.maximum(far_distance(top, step)[lab] - vals, 0.0)
 
 
 def _across(above: np.ndarray) -> np.ndarray:
@@ -216,7 +232,7 @@ def band_boundaries(bands: np.ndarray, reuse: dict | None = None,
 
 
 def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
-                     far_end: str = "region", far_reach: float = 0.0) -> np.ndarray:
+                     far_end: str = "region", far_reach: float = 0.0, far_step: float = 1.0) -> np.ndarray:
     """Each pixel's position 0..1 inside its band (see the module docstring), float32.
 
     One distance transform per boundary between present bands gives both sides' distances:
@@ -227,11 +243,14 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
     :data:`REACH_SIDE` px of the map's side, over which a region of the top or bottom band
     reaches its edge: a smaller region (an island a few pixels wide) rises or falls only part
     of its band, as such an island of real terrain barely crosses its contour; 0: every
-    region reaches its edge."""
+    region reaches its edge. ``far_step``: each far end rounded up to a power of it
+    (:func:`far_distance`; 1: where the farthest pixel is)."""
     if far_end not in FAR_ENDS:
         raise ValueError(f"far_end must be one of {FAR_ENDS}, not {far_end!r}")
     if not far_reach >= 0:
         raise ValueError(f"far_reach must be >= 0, not {far_reach}")
+    if not far_step >= 1:
+        raise ValueError(f"far_step must be >= 1, not {far_step}")
     b = fill_unset(np.asarray(bands))
     present = _present(b)
     out = np.full(b.shape, 0.5, np.float32)
@@ -247,8 +266,8 @@ def contour_fraction(bands: np.ndarray, k: int, boundaries: dict | None = None,
         np.copyto(lo, d, where=inside[i + 1])
         np.copyto(hi, d, where=inside[i])
     least = far_reach * math.sqrt(b.size) / REACH_SIDE
-    _set_far_end(lo, hi, inside[0], far_end, least)    # no lower band: down to the far end
-    _set_far_end(hi, lo, inside[-1], far_end, least)   # no higher band: up to the far end
+    _set_far_end(lo, hi, inside[0], far_end, least, far_step)    # no lower band: down to the far end
+    _set_far_end(hi, lo, inside[-1], far_end, least, far_step)   # no higher band: up to the far end
     tot = lo + hi
     return np.where(tot > 0, lo / np.maximum(tot, 1e-9), 0.5).astype(np.float32)
 
@@ -320,7 +339,7 @@ class ContourBase:
     stays inside its band wherever the coarse grid put the band's edge."""
 
     def __init__(self, bands: np.ndarray, k: int, far_end: str = "region", step: int = 1,
-                 reuse: "ContourBase | None" = None, far_reach: float = 0.0):
+                 reuse: "ContourBase | None" = None, far_reach: float = 0.0, far_step: float = 1.0):
         b = fill_unset(np.asarray(bands))
         self.step, self.shape = step, b.shape
         grid = np.array(b) if step == 1 else _subsample(b, step)   # a copy: the caller's bands may change
@@ -331,7 +350,7 @@ class ContourBase:
             return
         self.bands = grid
         self.bounds = band_boundaries(grid, *((reuse.bounds, reuse.bands) if like else ()))
-        f = contour_fraction(grid, k, self.bounds, far_end, far_reach)
+        f = contour_fraction(grid, k, self.bounds, far_end, far_reach, far_step)
         edge = band_edge_distance(self.bounds)
         if step == 1:
             self._f, self.surface, self.edge = f, None, edge
