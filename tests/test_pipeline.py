@@ -413,6 +413,31 @@ def test_a_far_reach_makes_a_small_island_of_the_top_band_a_low_bump(shipped_pip
     assert h[summit].max() == h.max() > h[90:92, 64:66].max()
 
 
+def test_a_notch_in_a_hill_redoes_the_guide_only_near_it_when_far_ends_are_rounded(shipped_pipeline, tmp_path):
+    """The shipped model rounds its guide's far ends up to a power of 1.1 (``far_step``). A
+    notch cut into a hill of the top band moves the hill's farthest pixel a little; with the
+    far end exactly there that moves the whole hill's guide, and with it stage 2 everywhere.
+    Rounded, the edit cache changes the guide near the notch only. Both ways the edit gives
+    a full regeneration's terrain."""
+    from terrasketch.sketch.encoding import encode_map
+    n = 384
+    band = np.full((n, n), 1, np.int8)
+    band[60:330, 60:330] = 3
+    notch = band.copy()
+    notch[60:68, 180:200] = 1
+    none = np.zeros((n, n), bool)
+    for pipe, step in ((shipped_pipeline, 1.1), (_shipped_with(tmp_path, far_step=1.0), 1.0)):
+        assert pipe.runtime.guide.far_step == step
+        cache = pipe.edit_cache()
+        pipe.generate(encode_map(band, none, none, 4), edits=cache)
+        before = cache.made[0].guide.clone()
+        got = pipe.generate(encode_map(notch, none, none, 4), edits=cache)
+        assert cache.regions == 1
+        moved = float((cache.made[0].guide != before).any(1)[0].float().mean())
+        assert moved < 0.1 if step > 1 else moved > 0.3, (step, moved)
+        assert np.abs(got.height - pipe.generate(encode_map(notch, none, none, 4)).height).max() < 1e-5
+
+
 def test_edits_give_the_whole_terrain_with_the_strokes_ground_switched(shipped_pipeline, tmp_path):
     """The same with the ground between the strokes switched from the shipped setting
     (``ground_reach``): with it, a stroke moves the guide as far as the ground's cap, and a
