@@ -1,7 +1,7 @@
 """Live edits without the browser: the app's edit cache on strokes like the browser bench's.
 
     python bench/edits.py [--sizes 1024 2048] [--strokes 12] [--rounds 1] [--model FOLDER] [--compare]
-                          [--exact-contour] [--system-malloc]
+                          [--exact-contour] [--exact-far-end] [--system-malloc]
 
 For each size: a real held-out 128 px patch (the app's shipped samples), enlarged to the
 canvas size as the page enlarges it (nearest), made once, then ``--strokes`` edits drawn the
@@ -15,7 +15,10 @@ noise: no browser, no HTTP. ``--compare`` times the edit cache's one-crop stage 
 layer-by-layer one, alternated stroke by stroke, and prints the two paths' largest height
 difference. ``--exact-contour`` likewise times the guide's contour interpolation made pixel for
 pixel on maps over ``contour.COARSE_SIDE`` px (as before it was made on every other pixel
-there), and prints how far its terrain is from the shipped path's.
+there), and prints how far its terrain is from the shipped path's. ``--exact-far-end`` likewise
+times the guide with its top and bottom bands' far ends exactly at their farthest pixels
+(``far_step`` 1, as before the twenty-ninth session; the shipped model rounds them up), and
+prints the share of the map stage 2 was redone over per edit, for both.
 Runs with malloc set as the `terrasketch` command sets it (`terrasketch.heap`); `--system-malloc`
 leaves it as a plain Python process has it.
 """
@@ -57,6 +60,14 @@ def with_stroke(m: np.ndarray, tool: str, line, width: int) -> np.ndarray:
     return np.stack([np.asarray(a) for a in layers], -1)
 
 
+def _recording(update, shares: list[float]):
+    """``GeneratorActivations.update`` that also records the share of the map its box covers."""
+    def wrapped(acts, soft, guide, band, box, texture=1.0):
+        shares.append((box[1] - box[0]) * (box[3] - box[2]) / (soft.shape[-2] * soft.shape[-1]))
+        return update(acts, soft, guide, band, box, texture)
+    return wrapped
+
+
 def _median(xs: list[float]) -> str:
     return f"{np.median(xs):.1f} ms" if xs else "none drawn"
 
@@ -73,6 +84,9 @@ def main() -> None:
     ap.add_argument("--exact-contour", action="store_true",
                     help="also time the guide's contour interpolation made pixel for pixel at every size, "
                          "alternated stroke by stroke with the shipped path in the same process")
+    ap.add_argument("--exact-far-end", action="store_true",
+                    help="also time the guide with its far ends exactly at the farthest pixels (far_step 1), "
+                         "alternated stroke by stroke with the shipped path in the same process")
     ap.add_argument("--system-malloc", action="store_true",
                     help="leave malloc as it is (the figures of a plain Python process, not the app's)")
     a = ap.parse_args()
@@ -80,17 +94,23 @@ def main() -> None:
     patch = np.load(SAMPLES)["maps"][0]
     rule = pipe.runtime.guide
     exact = dataclasses.replace(rule, coarse_side=10 ** 9)
+    far = dataclasses.replace(rule, far_step=1.0)
     # each path: (stage 2 layer by layer, the guide's rule)
     paths = {"layer by layer": (True, rule), **({"one crop": (False, rule)} if a.compare else {}),
-             **({"exact contour": (True, exact)} if a.exact_contour else {})}
+             **({"exact contour": (True, exact)} if a.exact_contour else {}),
+             **({"exact far end": (True, far)} if a.exact_far_end else {})}
     for size in a.sizes:
         k = size / patch.shape[0]
         start = np.asarray(Image.fromarray(patch).resize((size, size), Image.NEAREST))
         times = {p: {"band": [], "stroke": []} for p in paths}
+        shares = {p: [] for p in paths}      # the share of the map stage 2 was redone over, per edit
         regions = whole = 0
         gap = off = 0.0
         for _ in range(a.rounds):
             caches = {p: EditCache(pipe.runtime, 8, layerwise=lw) for p, (lw, _) in paths.items()}
+            for p, cache in caches.items():
+                if cache.layers is not None:
+                    cache.layers.update = _recording(cache.layers.update, shares[p])
             for p, cache in caches.items():
                 pipe.runtime.guide = paths[p][1]
                 pipe.generate(start, edits=cache)
@@ -102,14 +122,18 @@ def main() -> None:
                 width = round((16 if tool in "1234" else 2) * k)
                 m = with_stroke(m, tool, [(x0, y0), (x1, y1)], width)
                 got = {}
-                for p, cache in caches.items():
+                # the paths take turns going first: the second finds what the first left in the
+                # module-level memories (the thinned strokes, the texture noise)
+                order = list(caches.items())
+                for p, cache in (order if i % 2 == 0 else order[::-1]):
                     pipe.runtime.guide = paths[p][1]
                     t0 = time.perf_counter()
                     got[p] = pipe.generate(m, edits=cache).height
                     times[p]["band" if tool in "1234" else "stroke"].append((time.perf_counter() - t0) * 1e3)
                 pipe.runtime.guide = rule
                 shipped = got["layer by layer"]
-                gap = max([gap] + [float(np.abs(h - shipped).max()) for p, h in got.items() if p != "exact contour"])
+                gap = max([gap] + [float(np.abs(h - shipped).max()) for p, h in got.items()
+                                   if p not in ("exact contour", "exact far end")])
                 if "exact contour" in got:
                     off = max(off, float(np.sqrt(np.mean((got["exact contour"] - shipped) ** 2))) * 255)
             regions += caches["layer by layer"].regions
@@ -119,6 +143,13 @@ def main() -> None:
             print(f"{size:5d} px, {p}: per edit median {np.median(every):7.1f} ms   p90 {np.percentile(every, 90):7.1f} ms"
                   f"   (n={len(every)}; band strokes {_median(times[p]['band'])}, ridges and valleys "
                   f"{_median(times[p]['stroke'])})")
+            if p != "layer by layer":
+                paired = np.array(every) - np.array(times["layer by layer"]["band"] + times["layer by layer"]["stroke"])
+                print(f"{size:5d} px, {p} minus the shipped path, paired per edit: median {np.median(paired):+.1f} ms, "
+                      f"mean {np.mean(paired):+.1f} ms")
+            if a.exact_far_end and shares[p]:
+                print(f"{size:5d} px, {p}: stage 2 redone over {np.mean(shares[p]):.3f} of the map per edit (mean), "
+                      f"all of it in {sum(x >= 0.999 for x in shares[p])} of {len(shares[p])}")
         print(f"{size:5d} px: {regions} edits by region, {whole} whole"
               + (f"; the two paths' largest height difference {gap:.1e}" if a.compare else "")
               + (f"; the exact contour's terrain, RMSE (0..255) from the shipped one's: at most {off:.2f}"
