@@ -696,8 +696,11 @@ def _inside(n: int, box) -> torch.Tensor:
 def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shipped_pipeline):
     """The default model's stage 2 was distilled (``gan.teacher``) from the generator shipped
     beside it: its config names that teacher, both share stage 1, the student has fewer levels
-    and parameters, the teacher's guide rule, and on real held-out maps gives the teacher's
-    terrain to a few thousandths of the relief, at z = mu and for a seeded variant."""
+    and parameters, the teacher's guide rule (its far ends rounded up at inference), and on
+    real held-out maps, on one guide, gives the teacher's terrain to a few thousandths of the
+    relief, at z = mu and for a seeded variant."""
+    import dataclasses
+
     import numpy as np
 
     from terrasketch import TerrainPipeline
@@ -716,7 +719,10 @@ def test_the_shipped_generator_is_a_distilled_student_of_the_shipped_teacher(shi
     s, t = load_model(student_dir / "generator"), load_model(teacher_dir / "generator")
     assert s.config.levels < t.config.levels
     assert sum(p.numel() for p in s.parameters()) < 0.5 * sum(p.numel() for p in t.parameters())
-    assert GuideRule.of(s.config) == GuideRule.of(t.config)
+    # the teacher's guide rule, but for the far ends rounded up at inference (set when shipped)
+    assert s.config.far_step == 1.1 and t.config.far_step == 1.0
+    assert dataclasses.replace(GuideRule.of(s.config), far_step=1.0) == GuideRule.of(t.config)
+    teacher.runtime.guide = shipped_pipeline.runtime.guide     # the networks compared on one guide
     for m in np.load(SAMPLES)["maps"][:3]:
         gap = np.abs(shipped_pipeline.generate(m).height - teacher.generate(m).height)
         assert gap.mean() < 0.006 and gap.max() < 0.1
