@@ -386,13 +386,13 @@ def test_decoded_maps_keep_to_the_bands_their_map_drew():
     torch.manual_seed(0)
     soft = torch.softmax(torch.randn(2, 4, 6, 7), 1)
     soft = torch.cat([soft, torch.rand(2, 2, 6, 7)], 1)          # the band and stroke channels
-    maps = torch.zeros(2, 3, 6, 7)
-    levels = torch.as_tensor(band_levels(4), dtype=torch.float32) / 255
-    maps[0, BAND] = levels[1]
-    maps[0, BAND, :, 4:] = levels[2]                              # map 0 drew bands 1 and 2
-    maps[1, BAND] = levels[0]
-    maps[1, BAND, 3:] = levels[3]                                 # map 1 drew bands 0 to 3
-    ranges = drawn_ranges(maps, 4)
+    maps = np.zeros((2, 6, 7, 3), np.uint8)
+    levels = band_levels(4)
+    maps[0, ..., BAND] = levels[1]
+    maps[0, :, 4:, BAND] = levels[2]                              # map 0 drew bands 1 and 2
+    maps[1, ..., BAND] = levels[0]
+    maps[1, 3:, :, BAND] = levels[3]                              # map 1 drew bands 0 to 3
+    ranges = drawn_ranges(list(maps), 4)
     assert ranges.tolist() == [[1, 2], [0, 3]]
     out = keep_drawn_bands(soft, 4, ranges)
     before, after = band_argmax(soft, 4), band_argmax(out, 4)

@@ -40,7 +40,7 @@ def _add_device(p: argparse.ArgumentParser) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
-    SHIPPED_NAMES = ", ".join(shipped_models())
+    shipped_names = ", ".join(shipped_models())
     from terrasketch.data.build import BuildParams
     d = BuildParams()
     ap = argparse.ArgumentParser(prog="terrasketch", description=(
@@ -162,7 +162,7 @@ def _parser() -> argparse.ArgumentParser:
 
     def model_options(p):
         p.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), the name "
-                       f"of a model that ships with terrasketch ({SHIPPED_NAMES}), or a classical surface: "
+                       f"of a model that ships with terrasketch ({shipped_names}), or a classical surface: "
                        "contour, contour_strokes, band_blur")
         _add_device(p)
         p.add_argument("--min-elevation", type=float, default=0.0, metavar="M",
@@ -226,7 +226,7 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1: this machine only)")
     se.add_argument("--port", type=int, default=8000, help="port (default 8000)")
     se.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), or the name of a "
-                    f"model that ships with terrasketch ({SHIPPED_NAMES})")
+                    f"model that ships with terrasketch ({shipped_names})")
     se.add_argument("--open", action="store_true", help="open the app in the default web browser")
     _add_device(se)
     ev = sub.add_parser("evaluate", help="score a model on held-out real terrain, or run the comparison",
@@ -235,7 +235,7 @@ def _parser() -> argparse.ArgumentParser:
                         "band agreement). --compare trains and evaluates every row of the paper's table.")
     ev.add_argument("-o", "--output", required=True, metavar="DIR", help="folder for the per-patch CSV, summary and pictures")
     ev.add_argument("--model", metavar="DIR", help="model folder (default: the shipped model), the name of a "
-                    f"model that ships with terrasketch ({SHIPPED_NAMES}), or a classical surface scored like "
+                    f"model that ships with terrasketch ({shipped_names}), or a classical surface scored like "
                     "a model: contour, contour_strokes, band_blur")
     _add_device(ev)
     ev.add_argument("--dataset", metavar="DIR", help="dataset (default: the model's training dataset)")

@@ -194,11 +194,13 @@ def split_map(maps: torch.Tensor, bands: int) -> tuple[torch.Tensor, torch.Tenso
             (maps[:, VALLEY] > 0.5).to(maps.dtype))
 
 
-def drawn_ranges(maps: torch.Tensor, bands: int) -> torch.Tensor:
-    """``N x 2`` (long): each ``B x 3 x H x W`` map's lowest and highest drawn band, as
-    :func:`split_map` reads its bands (the nearest level is monotone in the value: the levels
-    of the lowest and highest green, not of every pixel)."""
-    return nearest_band(torch.stack(torch.aminmax(maps[:, BAND].flatten(1), dim=1), 1), bands)
+def drawn_ranges(maps: Sequence[np.ndarray], bands: int) -> torch.Tensor:
+    """``N x 2`` (long): each ``H x W x 3`` uint8 map's lowest and highest drawn band, as
+    :func:`split_map` reads the bands of its tensor (the nearest level is monotone in the
+    value: the levels of the lowest and highest green, not of every pixel; read from the
+    bytes, not a float copy of every map)."""
+    ends = [(g.min(), g.max()) for g in (np.asarray(m)[..., BAND] for m in maps)]
+    return nearest_band(torch.tensor(ends, dtype=torch.float32) / 255.0, bands)
 
 
 def keep_drawn_bands(soft: torch.Tensor, bands: int, ranges: torch.Tensor | None) -> torch.Tensor:
@@ -894,10 +896,8 @@ class SpatialRuntime(Runtime):
         return torch.cat([mu, zeros], 1), torch.cat([torch.exp(0.5 * logvar), torch.ones_like(zeros)], 1)
 
     def band_ranges(self, maps: Sequence[np.ndarray]) -> torch.Tensor:
-        """Each prepared map's lowest and highest drawn band, as :func:`drawn_ranges` reads
-        them from its tensor (here from the uint8 green's ends, not a copy of every map)."""
-        ends = [(g.min(), g.max()) for g in (np.asarray(m)[..., BAND] for m in maps)]
-        return nearest_band(torch.tensor(ends, dtype=torch.float32) / 255.0, self.bands)
+        """Each prepared map's lowest and highest drawn band (:func:`drawn_ranges`)."""
+        return drawn_ranges(maps, self.bands)
 
     @torch.inference_mode()
     def decode(self, z, fraction: torch.Tensor | None = None, band: torch.Tensor | None = None,
@@ -1430,7 +1430,7 @@ class EditCache:
         heights and the map are copies: the cache edits its own in place."""
         rt = self.rt
         xp = rt._padded_maps([prepared])
-        ranges = rt.band_ranges([prepared])     # as drawn_ranges reads the padded map, from the bytes
+        ranges = rt.band_ranges([prepared])
         if xp.shape[1] * xp.shape[2] < self.min_pixels:
             z = rt.encode_padded(rt.tensor(xp))[0]
             h, recon = rt.decode(z, texture=texture, ranges=ranges)
