@@ -13,7 +13,9 @@
   interpolation, ``"map"`` scores RMSE 15.67 / 15.46 / 15.20 against 16.32 / 16.14 / 15.77
   for ``"region"`` on the default dataset's train / val / test splits (``docs/results.md``).
   ``far_reach`` keeps ``"region"`` for every region but the small ones: a region whose
-  farthest pixel is nearer its edge than that reaches only part of the band.
+  farthest pixel is nearer its edge than that reaches only part of the band. ``far_step``
+  rounds each far end up to a power of itself (:func:`far_distance`), so that an edit moving a
+  region's farthest pixel a little leaves the rest of the region as it was.
   A map of one band gets 0.5 everywhere.
 * :func:`contour_surface`: ``(k + fraction) / K``, heights 0..1: classical contour
   interpolation, a floor any learned model must beat (``evaluate`` scores it as the model
