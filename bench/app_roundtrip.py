@@ -6,8 +6,9 @@ Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then m
 
 * HTTP: POST /api/generate with a real held-out map at 128 px and one fresh random stroke per
   request, from Python (server + transport);
-* browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws strokes
-  with the mouse; the page records the time from pointerup to the new terrain drawn (2D
+* browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws
+  ``--strokes`` strokes with the mouse (on canvases over 256 px a quarter of them, at least 6:
+  each takes seconds there); the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
   takes to paint and redraw the canvas (the pen's lag); the round trip split into the map's
   encoding (the box of it the stroke changed, where that is under half the canvas), the
