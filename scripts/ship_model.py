@@ -61,7 +61,7 @@ CARD_METRICS = [("rmse_255", "RMSE, 0..255 scale"), ("rmse_m", "RMSE, metres"),
 #: what a distilled stage 2 (``gan.teacher``) reads of its section: the rest is the teacher's
 #: (its guide rule and inputs) or unused (no discriminator, no DEM encoder)
 DISTIL_KEYS = ("teacher", "width", "levels", "upsample", "lr", "beta1", "beta2", "lr_decay", "batch_size",
-               "epochs", "l1_weight", "stroke_weight", "z_factor", "ema", "augment")
+               "epochs", "l1_weight", "stroke_weight", "z_factor", "ema", "ema_warmup", "augment")
 
 
 def _section(cfg: dict, stage: str) -> str:

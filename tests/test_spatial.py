@@ -446,6 +446,27 @@ def test_distilling_brings_the_student_to_the_teachers_heights():
     assert {"g_teacher_l1", "g_l1", "g_loss", "g_rough_ratio"} <= set(losses[0])
 
 
+def test_the_emas_decay_warms_up_over_the_first_steps_when_asked():
+    """``gan.ema_warmup``: the EMA's decay rises from 0.1 to ``ema`` over the optimiser's first
+    steps (counted by Adam's own state, which a resumed run restores), so that after 2,000
+    steps nothing of a distant start is left; without it the decay is ``ema`` from the first
+    step, and 13.5 % of the start is left."""
+    from terrasketch.kinds.spatial import _steps, ema_decay
+    assert ema_decay(0.999, 0, False) == ema_decay(0.999, 5000, False) == 0.999
+    assert ema_decay(0.999, 0, True) == pytest.approx(0.1)
+    decays = [ema_decay(0.999, n, True) for n in range(0, 20000, 50)]
+    assert all(a <= b for a, b in zip(decays, decays[1:])) and decays[-1] == 0.999
+    assert np.prod([ema_decay(0.999, n, True) for n in range(2000)]) < 1e-6 < 0.13 < 0.999 ** 2000
+    net = torch.nn.Linear(3, 1)
+    opt = torch.optim.Adam(net.parameters())
+    assert _steps(opt) == 0
+    for _ in range(3):
+        opt.zero_grad()
+        net(torch.ones(1, 3)).sum().backward()
+        opt.step()
+    assert _steps(opt) == 3
+
+
 def test_a_distilled_run_exports_the_students_shape_with_the_teachers_guide(tiny_spatial, tiny_dataset, tmp_path):
     import csv
 
@@ -456,6 +477,7 @@ def test_a_distilled_run_exports_the_students_shape_with_the_teachers_guide(tiny
     cfg.dataset = str(tiny_dataset)
     cfg.vae.epochs, cfg.gan.epochs = 1, 1
     cfg.gan.teacher, cfg.gan.levels, cfg.gan.ground_reach = str(teacher_dir / "model"), 3, 0.0
+    cfg.gan.ema_warmup = True
     run(cfg, tmp_path / "run", progress=False)
     g = load_model(tmp_path / "run" / "model" / "generator")
     t = teacher_pipe.runtime.generator.config

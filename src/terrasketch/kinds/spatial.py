@@ -177,6 +177,12 @@ class SpatialGANStage(StageConfig):
     #: their shapes allow (:func:`init_from_teacher`)
     teacher: str = ""
     ema: float = 0.999
+    #: the EMA's decay warmed up over the generator's first optimiser steps n, as
+    #: ``min(ema, (1 + n) / (10 + n))`` (:func:`ema_decay`; False: ``ema`` from the first step,
+    #: as every run before the option). A generator that starts far from where it ends (a
+    #: student of another width than its teacher) is otherwise still 14 % its start after
+    #: 2,000 steps at 0.999, and the exported (EMA) generator and the validation read that
+    ema_warmup: bool = False
     augment: bool = True
 
 
@@ -558,7 +564,7 @@ class SpatialKind(Kind):
                                         rough_weight=c.rough_weight, grad_scale=c.grad_scale,
                                         use_latent=c.z_channels > 0, latent_weight=c.latent_weight,
                                         inband_weight=c.inband_weight, l2_weight=c.l2_weight))
-            ema_update(ema, unwrap(g), c.ema)
+            ema_update(ema, unwrap(g), ema_decay(c.ema, _steps(opts["g"]), c.ema_warmup))
             rows.append(losses)
             if bar is not None:
                 bar.update(1)
@@ -631,6 +637,21 @@ def soft_to_map(soft: torch.Tensor, bands: int, idx: torch.Tensor | None = None)
     out[:, RIDGE] = (soft[:, bands] > 0.5).to(soft.dtype)
     out[:, VALLEY] = (soft[:, bands + 1] > 0.5).to(soft.dtype)
     return out
+
+
+def ema_decay(decay: float, steps: int, warmup: bool) -> float:
+    """The EMA's decay after ``steps`` optimiser steps: ``decay``, or with ``warmup``
+    ``min(decay, (1 + steps) / (10 + steps))`` (0.18 after the first step, 0.9 after 81,
+    and 0.999 from about 9,000 on)."""
+    return min(decay, (1 + steps) / (10 + steps)) if warmup else decay
+
+
+def _steps(opt: torch.optim.Optimizer) -> int:
+    """How many steps ``opt`` (Adam) has taken: its state's count, saved and resumed with it."""
+    for state in opt.state.values():
+        if "step" in state:
+            return int(state["step"])
+    return 0
 
 
 @torch.no_grad()
