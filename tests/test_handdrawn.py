@@ -60,6 +60,19 @@ def test_contour_fraction_matches_its_definition(real):
         np.testing.assert_allclose(f[region], lo / np.maximum(lo + hi, 1e-9), atol=1e-6)
 
 
+def _top_and_bottom(b, far_end):
+    """Per end band (the top, 3, and the bottom, 0): its pixels, their distance to the other
+    bands, their region's label, and each region's farthest distance (the whole band's under
+    "map"), computed directly."""
+    for band, other in ((3, b < 3), (0, b > 0)):
+        region = b == band
+        d = distance_to(other)
+        labels, n = ndimage.label(region)
+        top = (np.full(n + 1, d[region].max()) if far_end == "map"
+               else ndimage.maximum(d, labels, np.arange(n + 1)))
+        yield band, region, d, labels, top
+
+
 @pytest.mark.parametrize("far_end", ["map", "region"])
 def test_the_top_and_bottom_bands_reach_their_edge_at_the_far_end(real, far_end):
     # the top band: d_lo over the distance from the band below to the far end, the farthest
@@ -68,12 +81,7 @@ def test_the_top_and_bottom_bands_reach_their_edge_at_the_far_end(real, far_end)
     topo, _ = real
     b = decode_bands(topo[..., BAND])
     f = contour_fraction(b, 4, far_end=far_end)
-    for band, other in ((3, b < 3), (0, b > 0)):
-        region = b == band
-        d = distance_to(other)
-        labels, n = ndimage.label(region)
-        far = (np.full(n + 1, d[region].max()) if far_end == "map"
-               else ndimage.maximum(d, labels, np.arange(n + 1)))
+    for band, region, d, labels, far in _top_and_bottom(b, far_end):
         t = d[region] / far[labels[region]]
         np.testing.assert_allclose(f[region], t if band == 3 else 1 - t, atol=1e-6)
     # a wide hill and a one-pixel island of the top band: under "map" the island barely rises
@@ -98,12 +106,7 @@ def test_a_far_step_rounds_each_far_end_up_and_keeps_it_where_an_edit_moves_the_
     b = decode_bands(topo[..., BAND])
     q = 1.1
     f0, f = contour_fraction(b, 4, far_end=far_end), contour_fraction(b, 4, far_end=far_end, far_step=q)
-    for band, other in ((3, b < 3), (0, b > 0)):
-        region = b == band
-        d = distance_to(other)
-        labels, n = ndimage.label(region)
-        top = (np.full(n + 1, d[region].max()) if far_end == "map"
-               else ndimage.maximum(d, labels, np.arange(n + 1)))
+    for band, region, d, labels, top in _top_and_bottom(b, far_end):
         far = far_distance(top, q)
         assert np.all((far >= top) & (far <= q * top + 1e-9))
         t = d[region] / far[labels[region]]
