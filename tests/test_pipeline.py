@@ -652,6 +652,47 @@ def test_an_interpolation_keeps_each_endpoint_at_its_own_pixel_size(shipped_pipe
 
 
 @pytest.mark.slow
+def test_an_edit_is_finished_again_where_it_changed_unless_the_terrains_range_moves(shipped_pipeline):
+    """The edit cache finishes an edited terrain (smoothing at fine pixels, the walls where a
+    band is skipped, band space to 0..1) only around where its raw heights changed, while the
+    whole terrain's lowest and highest height and the bands present stay; an edit that moves
+    them (a valley carved below the lowest point) is finished whole. Either way the terrain is a full regeneration's,
+    here with strokes inside a band and a band patch across a wall (band 1 drawn against band
+    3), at the typical pixel size and at 30 m, where the terrain is smoothed."""
+    from terrasketch.sketch.encoding import encode_map
+    assert shipped_pipeline.runtime.wall_sigma > 0 and shipped_pipeline.smoothing(30) > 0
+    n = 384
+    yy, xx = np.mgrid[:n, :n]
+    band = np.where(xx < 150, 0, 2).astype(np.int8)            # band 1 against band 3: a wall
+    band[np.hypot(yy - 250, xx - 280) < 50] = 1
+    none = np.zeros((n, n), bool)
+    ridge, valley = none.copy(), none.copy()
+    ridge[240:243, 250:310] = True                                           # inside the band-2 disc,
+    valley[262:265, 250:300] = True                                          # where no extreme lies
+    patched = band.copy()
+    patched[180:200, 140:160] = 1                                            # band 2 across the wall
+    low = valley.copy()
+    low[300:303, 20:140] = True                                              # a valley in band 1
+    maps = [encode_map(band, none, none), encode_map(band, ridge, none), encode_map(band, ridge, valley),
+            encode_map(patched, ridge, valley), encode_map(patched, ridge, low)]
+    paths = []
+    for px in (None, 30):
+        cache = shipped_pipeline.edit_cache()
+        shipped_pipeline.generate(maps[0], edits=cache, pixel_size=px)
+        for m in maps[1:]:
+            before, key = cache.finished_whole, cache.made[0].fin.key
+            got = shipped_pipeline.generate(m, edits=cache, pixel_size=px)
+            moved = cache.made[0].fin.key != key      # the range, or the bands present
+            assert cache.finished_whole == before + moved
+            paths.append(moved)
+            want = shipped_pipeline.generate(m, pixel_size=px)
+            assert np.abs(got.height - want.height).max() < 1e-5, (px, moved)
+            assert np.array_equal(got.reconstruction, want.reconstruction)
+        assert cache.regions == 4
+    assert paths[:4] == [False, False, False, True]   # as the docstring says, at the typical size
+    assert False in paths[4:]
+
+
 def test_edits_give_the_whole_terrain_at_a_finer_pixel_size(shipped_pipeline):
     """The shipped model's edits at 30 m, where its terrain is smoothed; and a model folder
     whose rule fades the noise instead, at a pixel size where it is part-strength: every

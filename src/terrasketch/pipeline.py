@@ -330,8 +330,10 @@ class TerrainPipeline:
             return TerrainResult(h, None, None, self.default_relief,
                                  self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
         if seed is None and edits is not None:
-            h, recon, z = edits.decode_mu(self.runtime.prepare(m), self.texture(pixel_size))
-            result = self._result(h[0], m.shape[:2], recon[0], z[0], pixel_size=pixel_size)
+            height, recon, z = edits.terrain(self.runtime.prepare(m), self.texture(pixel_size),
+                                             self.smoothing(pixel_size))
+            result = TerrainResult(height, recon, z, self.default_relief,
+                                   self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
         else:
             result = self._one_pass([m], [seed], [temperature], [pixel_size])[0]
         if progress:

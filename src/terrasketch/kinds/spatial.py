@@ -1004,24 +1004,45 @@ class SpatialRuntime(Runtime):
         ``smooth``: first smooth the heights by a Gaussian of this sigma (px; the texture on
         fine pixels, :meth:`smoothing`), each pixel then held inside its band."""
         bands = None if blended else decode_bands(recon[..., BAND], self.bands)
-        if smooth > 0:
-            height = gaussian_blur(height, smooth)
-            if bands is not None:   # each pixel back inside its band, [k/K, (k+1)/K]
-                lo = bands.astype(np.float32) * np.float32(1.0 / self.bands)
-                np.maximum(height, lo, out=height)
-                lo += np.float32(1.0 / self.bands)
-                np.minimum(height, lo, out=height)
+        height = self._smoothed(height, bands, smooth)
         if blended:
             return super().finish(height, recon)
+        return self._placed(height, bands, unit_mapping(height, bands, self.bands))
+
+    def _smoothed(self, height: np.ndarray, bands: np.ndarray | None, smooth: float) -> np.ndarray:
+        """:meth:`finish`'s first step: the heights smoothed by ``smooth`` px, each pixel held
+        in its band (``bands``; None: not held); the heights as they are at 0."""
+        if not smooth > 0:
+            return height
+        height = gaussian_blur(height, smooth)
+        if bands is not None:   # each pixel back inside its band, [k/K, (k+1)/K]
+            lo = bands.astype(np.float32) * np.float32(1.0 / self.bands)
+            np.maximum(height, lo, out=height)
+            lo += np.float32(1.0 / self.bands)
+            np.minimum(height, lo, out=height)
+        return height
+
+    def _placed(self, height: np.ndarray, bands: np.ndarray, mapping, extremes=None) -> np.ndarray:
+        """:meth:`finish`'s last steps on smoothed heights: the walls softened, then band space
+        to 0..1 by ``mapping`` (:func:`unit_mapping` of the whole terrain). ``extremes``: the
+        whole terrain's lowest and highest height, when ``height`` is a part of it."""
         if self.wall_sigma > 0:
-            height = soften_walls(height, bands, self.bands, self.wall_sigma)
-        return band_space_to_unit(height, bands, self.bands)
+            height = soften_walls(height, bands, self.bands, self.wall_sigma, extremes)
+        return mapping(height)
+
+    @property
+    def walls_reach(self) -> int:
+        """How far (px) a change of the smoothed heights or of the bands can move the softened
+        walls (:func:`soften_walls`: a pixel's neighbours set whether it is on a wall, and its
+        height there reads the heights 4 sigma around); 0 without walls."""
+        return int(4.0 * self.wall_sigma + 0.5) + 1 if self.wall_sigma > 0 else 0
 
 
 SpatialKind.runtime_class = SpatialRuntime
 
 
-def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: float) -> np.ndarray:
+def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: float,
+                 extremes: tuple[float, float] | None = None) -> np.ndarray:
     """The walls where a map skips a band, spread over the pixels either side.
 
     Where two neighbouring pixels (4-neighbours) are two or more bands apart (band 1 drawn
@@ -1034,7 +1055,9 @@ def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: fl
     (band k in [k/K, (k+1)/K]); pixels off a wall, pixels without a band, and the terrain's
     lowest and highest pixels keep their height (no pixel passes those two: they set where
     every pixel lands in 0..1, so the walls change nothing else). Local (a pixel reads its
-    4 sigma neighbourhood), so an edit's terrain is still a whole regeneration's."""
+    4 sigma neighbourhood), so an edit's terrain is still a whole regeneration's: a part of
+    the map softened with the whole map's lowest and highest height (``extremes``) is the
+    whole map's softened there, a reach (4 sigma + 1 px) inside the part's cut edges."""
     b = np.asarray(band_idx).astype(np.int16)
     skip0 = np.abs(np.diff(b, axis=0)) >= 2          # neighbour pairs two or more bands apart
     skip1 = np.abs(np.diff(b, axis=1)) >= 2
@@ -1063,7 +1086,7 @@ def soften_walls(height: np.ndarray, band_idx: np.ndarray, bands: int, sigma: fl
     out = np.array(height, np.float32)
     # the terrain's lowest and highest pixels keep their heights, and no pixel passes them:
     # they set where every pixel lands in 0..1 (a canyon floor raised would move them all)
-    lowest, highest = out.min(), out.max()
+    lowest, highest = (out.min(), out.max()) if extremes is None else (np.float32(e) for e in extremes)
     part = out[box]
     wall = ((up >= 2) | (down >= 2)) & (part > lowest) & (part < highest)
     if not wall.any():
@@ -1096,27 +1119,43 @@ def band_space_to_unit(height: np.ndarray, band_idx: np.ndarray, bands: int) -> 
     highest pixel and at the inner edges of the stretched bands: one ``np.interp`` pass
     (float64 inside, as the steps one by one were; half their time at 2048 px).
     """
-    h = np.asarray(height)
-    b = np.asarray(band_idx)
-    lo_b, hi_b = (int(b.min()), int(b.max())) if (b >= 0).any() else (0, bands - 1)
+    return unit_mapping(height, band_idx, bands)(height)
+
+
+def unit_mapping(height: np.ndarray, band_idx: np.ndarray, bands: int):
+    """:func:`band_space_to_unit`'s mapping of this terrain, as a function of heights: it
+    depends on the terrain only through its lowest and highest height and the bands present
+    (:func:`unit_mapping_of`), and maps each pixel alone, so a part of the terrain mapped by
+    it is the whole terrain mapped, there."""
+    h, b = np.asarray(height), np.asarray(band_idx)
+    present = (int(b.min()), int(b.max())) if (b >= 0).any() else (0, bands - 1)
+    return unit_mapping_of(float(h.min()), float(h.max()), present, bands)
+
+
+def unit_mapping_of(raw_mn: float, raw_mx: float, present: tuple[int, int], bands: int):
+    """:func:`unit_mapping` from a terrain's lowest and highest height and its lowest and
+    highest band present."""
+    lo_b, hi_b = present
     n = hi_b - lo_b + 1
     shift, scale = lo_b / bands, bands / n          # the bands present onto 0..1
-    raw_mn, raw_mx = float(h.min()), float(h.max())
     mn, mx = (raw_mn - shift) * scale, (raw_mx - shift) * scale
+
+    def zeros(h):
+        return np.zeros(np.shape(h), np.float32)
     if mx <= mn:   # flat
-        return np.zeros(h.shape, np.float32)
+        return zeros
     if n == 1:   # one band: the band is the whole range
-        return (((np.asarray(h, np.float64) - shift) * scale - mn) / (mx - mn)).astype(np.float32)
+        return lambda h: (((np.asarray(h, np.float64) - shift) * scale - mn) / (mx - mn)).astype(np.float32)
     lo_edge, hi_edge = 1.0 / n, 1.0 - 1.0 / n
     knots = [mn] + [e for e in (lo_edge, hi_edge) if mn < e < mx] + [mx]
     # where each knot goes: the lowest pixel to 0 when it lies in the stretched lowest band,
     # the highest to 1 likewise; the band edges stay
     to = [0.0 if mn < lo_edge else mn, *knots[1:-1], 1.0 if mx > hi_edge else mx]
     if to[-1] <= to[0]:
-        return np.zeros(h.shape, np.float32)
+        return zeros
     fp = [(v - to[0]) / (to[-1] - to[0]) for v in to]   # exact ends (terrains that stay off an end)
     xp = [raw_mn, *(k / scale + shift for k in knots[1:-1]), raw_mx]
-    return np.interp(h, xp, fp).astype(np.float32)
+    return lambda h: np.interp(h, xp, fp).astype(np.float32)
 
 
 # ---------------------------------------------------------------------- editing
@@ -1138,6 +1177,30 @@ def _reach(fn, inputs: list[torch.Tensor], size: int) -> int:
     return reach
 
 
+class _Finished:
+    """A made terrain as :meth:`SpatialRuntime.finish` finished it, at one smoothing, cropped
+    to the map, with what its steps were made of, so that an edit finishes again only where
+    its raw heights changed."""
+
+    def __init__(self, smooth: float, bands: np.ndarray, smoothed: np.ndarray, height: np.ndarray, key: tuple):
+        self.smooth = smooth
+        self.bands = bands          # H x W: the decoded map's bands
+        self.smoothed = smoothed    # H x W float32: the raw heights after finish's smoothing
+        self.height = height        # H x W float32: the finished terrain
+        self.key = key              # what the mapping to 0..1 depends on (_Finished.key_of)
+
+    @staticmethod
+    def key_of(smoothed: np.ndarray, bands: np.ndarray) -> tuple:
+        """The smoothed heights' lowest and highest value and the bands present: all that the
+        walls and the mapping to 0..1 read of the whole terrain."""
+        present = (int(bands.min()), int(bands.max())) if (bands >= 0).any() else None
+        return float(smoothed.min()), float(smoothed.max()), present
+
+    @property
+    def arrays(self) -> list[np.ndarray]:
+        return [self.bands, self.smoothed, self.height]
+
+
 @dataclass(eq=False)   # found by identity: comparing tensors field by field is meaningless
 class _Made:
     """What a map's terrain was made of, at the padded size: the map (``prepared``, as
@@ -1156,11 +1219,13 @@ class _Made:
     acts: dict | None = None        # every generator layer's output (GeneratorActivations; newest only)
     texture: float = 1.0            # the texture's strength it was made at (SpatialRuntime.texture)
     ranges: torch.Tensor | None = None  # the map's drawn bands (drawn_ranges): a map with others is made whole
+    fin: _Finished | None = None    # the terrain finished (EditCache.terrain)
 
     @property
     def nbytes(self) -> int:
         arrays = [self.prepared, self.idx, self.base, self.recon,
-                  *(self.contour.arrays if self.contour is not None else ())]
+                  *(self.contour.arrays if self.contour is not None else ()),
+                  *(self.fin.arrays if self.fin is not None else ())]
         for kinds in self.dist or ():
             for mask, d, raw in (kinds or {}).values():
                 arrays += [mask, d, raw]
@@ -1199,6 +1264,8 @@ class EditCache:
         self.made: list[_Made] = []
         self.regions = 0          # edits made by regenerating a region
         self.whole = 0            # maps made whole
+        self.finished_whole = 0   # terrains finished whole (the others: where their heights changed)
+        self.rewritten = self._last_rewritten = None
         rt = runtime
         g = rt.generator.config
         self.align = math.lcm(2 ** g.levels, rt.factor * rt.pack)
@@ -1426,8 +1493,10 @@ class EditCache:
             changed |= moved_guide
         box2 = self._box(changed)
         h = prev.h
+        self.rewritten = None    # nothing changed
         if box2 is not None and prev.acts is not None:   # stage 2 redone layer by layer where it changed
-            self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2, prev.texture)
+            self.rewritten = self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2,
+                                                prev.texture)["h"]
         elif box2 is not None:   # stage 2 on a crop around what changed in its inputs
             cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
             soft_c = soft[..., cr, cc]
@@ -1439,23 +1508,92 @@ class EditCache:
             h_c = rt.generator(soft_c, None if guide is None else guide[..., cr, cc], self._zero_v(soft_c),
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
+            self.rewritten = (kr.start, kr.stop, kc.start, kc.stop)
         self.regions += 1
         return _Made(prepared.copy(), mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts,
-                     prev.texture, prev.ranges)
+                     prev.texture, prev.ranges, prev.fin)
 
     @torch.inference_mode()
-    def decode_mu(self, prepared: np.ndarray, texture: float = 1.0) -> tuple[torch.Tensor, np.ndarray, torch.Tensor]:
-        """The terrain of one prepared map at z = mu, as :meth:`SpatialRuntime.decode` gives it
-        (heights at the padded size, the reconstructed map), and mu; ``texture``: the texture's
-        strength (:meth:`SpatialRuntime.texture`; a terrain made at another is not edited). The
-        heights and the map are copies: the cache edits its own in place."""
+    def terrain(self, prepared: np.ndarray, texture: float = 1.0,
+                smooth: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The terrain of one prepared map at z = mu, as the pipeline gives it: heights
+        finished (:meth:`SpatialRuntime.finish` at ``smooth``), the reconstructed map, both at
+        the map's size, and z (copies: the cache edits its own in place). ``texture``: the
+        texture's strength (:meth:`SpatialRuntime.texture`; a terrain made at another is not
+        edited). An edited terrain is finished again only where its raw heights changed,
+        grown by the finish's reach, while the whole terrain's lowest and highest height and
+        the bands present stay (else whole, its smoothing still kept where nothing moved)."""
+        rt, m = self.rt, self.rt.margin
+        rows, cols = prepared.shape[:2]
+        made, h, recon, z = self._made_mu(prepared, texture)
+        if made is None:   # made whole and not kept
+            recon = recon[0, m:m + rows, m:m + cols]
+            return rt.finish(h[0].cpu().numpy()[m:m + rows, m:m + cols], recon, smooth=smooth), recon, z
+        raw = made.h[0, 0, m:m + rows, m:m + cols].cpu().numpy()
+        recon = made.recon[m:m + rows, m:m + cols]
+        fin = made.fin
+        if fin is None or fin.smooth != smooth:
+            self.finished_whole += 1
+            bands = decode_bands(recon[..., BAND], rt.bands)
+            smoothed = rt._smoothed(raw.copy(), bands, smooth)
+            key = _Finished.key_of(smoothed, bands)
+            made.fin = _Finished(smooth, bands, smoothed, rt._placed(smoothed, bands, self._mapping(key)), key)
+        elif self._last_rewritten is not None:
+            self._finish_region(fin, raw, recon, self._last_rewritten, m)
+        return made.fin.height.copy(), recon.copy(), z
+
+    def _mapping(self, key: tuple):
+        lo, hi, present = key
+        return unit_mapping_of(lo, hi, present if present is not None else (0, self.rt.bands - 1), self.rt.bands)
+
+    def _finish_region(self, fin: _Finished, raw: np.ndarray, recon: np.ndarray, box, margin: int) -> None:
+        """``fin`` brought up to date, in place, with raw heights (and decoded bands) that
+        changed only within ``box`` (of the padded map): each step redone on a crop around
+        what its input changed, kept a reach inside the crop's cut edges (exact there)."""
+        rt = self.rt
+        rows, cols = raw.shape
+        r0, r1 = max(box[0] - margin, 0), min(box[1] - margin, rows)
+        c0, c1 = max(box[2] - margin, 0), min(box[3] - margin, cols)
+        if r0 >= r1 or c0 >= c1:
+            return   # the change lies in the padding only
+
+        def grown(b, k):
+            return (max(b[0] - k, 0), min(b[1] + k, rows), max(b[2] - k, 0), min(b[3] + k, cols))
+
+        def part(b, inner):   # ``inner`` as slices of the crop ``b``
+            return (slice(inner[0] - b[0], inner[1] - b[0]), slice(inner[2] - b[2], inner[3] - b[2]))
+
+        def at(b):
+            return slice(b[0], b[1]), slice(b[2], b[3])
+        changed = (r0, r1, c0, c1)
+        fin.bands[at(changed)] = decode_bands(recon[at(changed) + (BAND,)], rt.bands)
+        rs = smooth_reach(fin.smooth)     # gaussian_blur's: its kernel's half-width
+        moved, crop = grown(changed, rs), grown(changed, 2 * rs)
+        fin.smoothed[at(moved)] = rt._smoothed(raw[at(crop)].copy(), fin.bands[at(crop)],
+                                               fin.smooth)[part(crop, moved)]
+        key = _Finished.key_of(fin.smoothed, fin.bands)
+        if key != fin.key:   # the mapping to 0..1 moved: every pixel with it
+            self.finished_whole += 1
+            fin.key = key
+            fin.height = rt._placed(fin.smoothed, fin.bands, self._mapping(key))
+            return
+        rw = rt.walls_reach
+        moved, crop = grown(moved, rw), grown(moved, 2 * rw)
+        fin.height[at(moved)] = rt._placed(fin.smoothed[at(crop)], fin.bands[at(crop)], self._mapping(key),
+                                           key[:2])[part(crop, moved)]
+
+    def _made_mu(self, prepared: np.ndarray, texture: float):
+        """(the cache's made terrain of a prepared map, or None where it was made whole and not
+        kept; then its raw heights and reconstructed map at the padded size; and z).
+        ``_last_rewritten``: the box of raw heights an edit rewrote (None: none)."""
         rt = self.rt
         xp = rt._padded_maps([prepared])
         ranges = rt.band_ranges([prepared])
+        self._last_rewritten = None
         if xp.shape[1] * xp.shape[2] < self.min_pixels:
             z = rt.encode_padded(rt.tensor(xp))[0]
             h, recon = rt.decode(z, texture=texture, ranges=ranges)
-            return h, recon, z
+            return None, h, recon, z.cpu().numpy()[0].copy()
         best, box = None, None
         for made in self.made:
             if made.prepared.shape != prepared.shape or made.texture != texture or not torch.equal(made.ranges, ranges):
@@ -1473,6 +1611,7 @@ class EditCache:
         elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * n_pixels:
             self.made.remove(best)   # edited in place: out of the cache until it is made
             out = self._edit(best, prepared, xp, box)
+            self._last_rewritten = self.rewritten
         else:
             if best is not None:
                 self.made.remove(best)
@@ -1483,4 +1622,4 @@ class EditCache:
         while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
             self.made.pop()   # a 2048 px map's parts take ~425 MB: none beside it is kept
         v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)
-        return out.h[:, 0].clone(), out.recon[None].copy(), torch.cat([out.mu, v], 1)
+        return out, None, None, torch.cat([out.mu, v], 1).cpu().numpy()[0].copy()
