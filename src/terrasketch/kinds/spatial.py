@@ -1265,7 +1265,6 @@ class EditCache:
         self.regions = 0          # edits made by regenerating a region
         self.whole = 0            # maps made whole
         self.finished_whole = 0   # terrains finished whole (the others: where their heights changed)
-        self.rewritten = self._last_rewritten = None
         rt = runtime
         g = rt.generator.config
         self.align = math.lcm(2 ** g.levels, rt.factor * rt.pack)
@@ -1455,10 +1454,11 @@ class EditCache:
         m = soft_to_map(soft, self.rt.bands, idx)[0].permute(1, 2, 0).cpu().numpy()
         return (m * 255).round().astype(np.uint8)
 
-    def _edit(self, prev: _Made, prepared: np.ndarray, xp: np.ndarray, box) -> _Made:
+    def _edit(self, prev: _Made, prepared: np.ndarray, xp: np.ndarray, box) -> tuple[_Made, tuple | None]:
         """``prev`` (out of the cache: its arrays are updated in place) edited to the map
         ``prepared`` (padded: ``xp``, :meth:`SpatialRuntime._padded_maps`), which differs from
-        ``prev.prepared`` within ``box`` (of the padded map)."""
+        ``prev.prepared`` within ``box`` (of the padded map); and the box of raw heights stage 2
+        rewrote (None: none changed)."""
         rt = self.rt
         shape = xp.shape[1:3]
         # stage 1 on a crop around the changed pixels (only the crop made a float tensor)
@@ -1493,9 +1493,9 @@ class EditCache:
             changed |= moved_guide
         box2 = self._box(changed)
         h = prev.h
-        self.rewritten = None    # nothing changed
+        rewritten = None
         if box2 is not None and prev.acts is not None:   # stage 2 redone layer by layer where it changed
-            self.rewritten = self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2,
+            rewritten = self.layers.update(prev.acts, soft, guide, idx[:, None].to(soft.dtype), box2,
                                                 prev.texture)["h"]
         elif box2 is not None:   # stage 2 on a crop around what changed in its inputs
             cr, cc, kr, kc = self._crop(box2, self.gen_reach, shape)
@@ -1508,10 +1508,10 @@ class EditCache:
             h_c = rt.generator(soft_c, None if guide is None else guide[..., cr, cc], self._zero_v(soft_c),
                                idx[:, None, cr, cc].to(soft.dtype), noise)
             h[..., kr, kc] = h_c[..., kr.start - cr.start:kr.stop - cr.start, kc.start - cc.start:kc.stop - cc.start]
-            self.rewritten = (kr.start, kr.stop, kc.start, kc.stop)
+            rewritten = (kr.start, kr.stop, kc.start, kc.stop)
         self.regions += 1
         return _Made(prepared.copy(), mu, soft, guide, h, prev.idx, base, contour, dist, prev.recon, prev.acts,
-                     prev.texture, prev.ranges, prev.fin)
+                     prev.texture, prev.ranges, prev.fin), rewritten
 
     @torch.inference_mode()
     def terrain(self, prepared: np.ndarray, texture: float = 1.0,
@@ -1525,7 +1525,7 @@ class EditCache:
         the bands present stay (else whole, its smoothing still kept where nothing moved)."""
         rt, m = self.rt, self.rt.margin
         rows, cols = prepared.shape[:2]
-        made, h, recon, z = self._made_mu(prepared, texture)
+        made, h, recon, z, rewritten = self._made_mu(prepared, texture)
         if made is None:   # made whole and not kept
             recon = recon[0, m:m + rows, m:m + cols]
             return rt.finish(h[0].cpu().numpy()[m:m + rows, m:m + cols], recon, smooth=smooth), recon, z
@@ -1538,8 +1538,8 @@ class EditCache:
             smoothed = rt._smoothed(raw.copy(), bands, smooth)
             key = _Finished.key_of(smoothed, bands)
             made.fin = _Finished(smooth, bands, smoothed, rt._placed(smoothed, bands, self._mapping(key)), key)
-        elif self._last_rewritten is not None:
-            self._finish_region(fin, raw, recon, self._last_rewritten, m)
+        elif rewritten is not None:
+            self._finish_region(fin, raw, recon, rewritten, m)
         return made.fin.height.copy(), recon.copy(), z
 
     def _mapping(self, key: tuple):
@@ -1584,16 +1584,15 @@ class EditCache:
 
     def _made_mu(self, prepared: np.ndarray, texture: float):
         """(the cache's made terrain of a prepared map, or None where it was made whole and not
-        kept; then its raw heights and reconstructed map at the padded size; and z).
-        ``_last_rewritten``: the box of raw heights an edit rewrote (None: none)."""
+        kept, with its raw heights and reconstructed map at the padded size; z; and the box of
+        raw heights an edit rewrote, None where none was rewritten or the map made whole)."""
         rt = self.rt
         xp = rt._padded_maps([prepared])
         ranges = rt.band_ranges([prepared])
-        self._last_rewritten = None
         if xp.shape[1] * xp.shape[2] < self.min_pixels:
             z = rt.encode_padded(rt.tensor(xp))[0]
             h, recon = rt.decode(z, texture=texture, ranges=ranges)
-            return None, h, recon, z.cpu().numpy()[0].copy()
+            return None, h, recon, z.cpu().numpy()[0].copy(), None
         best, box = None, None
         for made in self.made:
             if made.prepared.shape != prepared.shape or made.texture != texture or not torch.equal(made.ranges, ranges):
@@ -1605,13 +1604,13 @@ class EditCache:
             if best is None or (b[1] - b[0]) * (b[3] - b[2]) < (box[1] - box[0]) * (box[3] - box[2]):
                 best, box = made, b
         n_pixels = xp.shape[1] * xp.shape[2]
+        rewritten = None
         if best is not None and box is None:
             out = best
             self.made.remove(best)
         elif best is not None and (box[1] - box[0]) * (box[3] - box[2]) <= self.max_share * n_pixels:
             self.made.remove(best)   # edited in place: out of the cache until it is made
-            out = self._edit(best, prepared, xp, box)
-            self._last_rewritten = self.rewritten
+            out, rewritten = self._edit(best, prepared, xp, box)
         else:
             if best is not None:
                 self.made.remove(best)
@@ -1622,4 +1621,4 @@ class EditCache:
         while len(self.made) > 1 and sum(m.nbytes for m in self.made) > self.max_bytes:
             self.made.pop()   # a 2048 px map's parts take ~425 MB: none beside it is kept
         v = torch.zeros(1, self.rt.v_packed, *out.mu.shape[-2:], dtype=out.mu.dtype, device=out.mu.device)
-        return out, None, None, torch.cat([out.mu, v], 1).cpu().numpy()[0].copy()
+        return out, None, None, torch.cat([out.mu, v], 1).cpu().numpy()[0].copy(), rewritten
