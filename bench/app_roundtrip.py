@@ -7,7 +7,7 @@ Starts ``terrasketch serve`` (the shipped model) on a free loopback port, then m
 * HTTP: POST /api/generate with a real held-out map at 128 px and one fresh random stroke per
   request, from Python (server + transport);
 * browser, per canvas size: Debian's chromium (headless, Playwright, 1280x800) draws
-  ``--strokes`` strokes with the mouse (on canvases over 256 px a quarter of them, at least 6:
+  ``--strokes`` strokes with the mouse (on canvases over 256 px a third of them, at least 12:
   each takes seconds there); the page records the time from pointerup to the new terrain drawn (2D
   hillshade and 3D mesh updated), the request's round trip, and the time each pointer move
   takes to paint and redraw the canvas (the pen's lag); the round trip split into the map's
@@ -79,7 +79,7 @@ def main() -> None:
                               "s.moveMs.length = 0; for (const k in s.steps) s.steps[k].length = 0")
                 box = page.locator("#map").bounding_box()
                 rng = np.random.default_rng(0)
-                strokes = a.strokes if size <= 256 else max(6, a.strokes // 4)
+                strokes = a.strokes if size <= 256 else max(12, a.strokes // 3)
                 boxes, maps = page.evaluate("[window.terrasketch.boxAnswers || 0, window.terrasketch.boxMaps || 0]")
                 for k in range(strokes):
                     page.keyboard.press(["1", "2", "3", "4", "r", "v"][k % 6])
