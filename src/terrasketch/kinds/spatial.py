@@ -1127,9 +1127,14 @@ def unit_mapping(height: np.ndarray, band_idx: np.ndarray, bands: int):
     depends on the terrain only through its lowest and highest height and the bands present
     (:func:`unit_mapping_of`), and maps each pixel alone, so a part of the terrain mapped by
     it is the whole terrain mapped, there."""
-    h, b = np.asarray(height), np.asarray(band_idx)
-    present = (int(b.min()), int(b.max())) if (b >= 0).any() else (0, bands - 1)
-    return unit_mapping_of(float(h.min()), float(h.max()), present, bands)
+    h = np.asarray(height)
+    return unit_mapping_of(float(h.min()), float(h.max()), bands_present(band_idx, bands), bands)
+
+
+def bands_present(band_idx: np.ndarray, bands: int) -> tuple[int, int]:
+    """The lowest and highest band of a band map (all ``bands`` when it has none set)."""
+    b = np.asarray(band_idx)
+    return (int(b.min()), int(b.max())) if (b >= 0).any() else (0, bands - 1)
 
 
 def unit_mapping_of(raw_mn: float, raw_mx: float, present: tuple[int, int], bands: int):
@@ -1190,11 +1195,11 @@ class _Finished:
         self.key = key              # what the mapping to 0..1 depends on (_Finished.key_of)
 
     @staticmethod
-    def key_of(smoothed: np.ndarray, bands: np.ndarray) -> tuple:
-        """The smoothed heights' lowest and highest value and the bands present: all that the
-        walls and the mapping to 0..1 read of the whole terrain."""
-        present = (int(bands.min()), int(bands.max())) if (bands >= 0).any() else None
-        return float(smoothed.min()), float(smoothed.max()), present
+    def key_of(smoothed: np.ndarray, bands: np.ndarray, k: int) -> tuple:
+        """The smoothed heights' lowest and highest value and the bands present (of ``k``): all
+        that the walls and the mapping to 0..1 read of the whole terrain
+        (:func:`unit_mapping_of` takes them as they are)."""
+        return float(smoothed.min()), float(smoothed.max()), bands_present(bands, k)
 
     @property
     def arrays(self) -> list[np.ndarray]:
@@ -1535,16 +1540,15 @@ class EditCache:
         if fin is None or fin.smooth != smooth:
             self.finished_whole += 1
             bands = decode_bands(recon[..., BAND], rt.bands)
-            smoothed = rt._smoothed(raw.copy(), bands, smooth)
-            key = _Finished.key_of(smoothed, bands)
-            made.fin = _Finished(smooth, bands, smoothed, rt._placed(smoothed, bands, self._mapping(key)), key)
+            smoothed = rt._smoothed(raw, bands, smooth)
+            if smoothed is raw:   # not smoothed: a copy, as the cache edits its heights in place
+                smoothed = raw.copy()
+            key = _Finished.key_of(smoothed, bands, rt.bands)
+            made.fin = _Finished(smooth, bands, smoothed, rt._placed(smoothed, bands, unit_mapping_of(*key, rt.bands)),
+                                 key)
         elif rewritten is not None:
             self._finish_region(fin, raw, recon, rewritten, m)
         return made.fin.height.copy(), recon.copy(), z
-
-    def _mapping(self, key: tuple):
-        lo, hi, present = key
-        return unit_mapping_of(lo, hi, present if present is not None else (0, self.rt.bands - 1), self.rt.bands)
 
     def _finish_region(self, fin: _Finished, raw: np.ndarray, recon: np.ndarray, box, margin: int) -> None:
         """``fin`` brought up to date, in place, with raw heights (and decoded bands) that
@@ -1569,17 +1573,16 @@ class EditCache:
         fin.bands[at(changed)] = decode_bands(recon[at(changed) + (BAND,)], rt.bands)
         rs = smooth_reach(fin.smooth)     # gaussian_blur's: its kernel's half-width
         moved, crop = grown(changed, rs), grown(changed, 2 * rs)
-        fin.smoothed[at(moved)] = rt._smoothed(raw[at(crop)].copy(), fin.bands[at(crop)],
-                                               fin.smooth)[part(crop, moved)]
-        key = _Finished.key_of(fin.smoothed, fin.bands)
+        fin.smoothed[at(moved)] = rt._smoothed(raw[at(crop)], fin.bands[at(crop)], fin.smooth)[part(crop, moved)]
+        key = _Finished.key_of(fin.smoothed, fin.bands, rt.bands)
         if key != fin.key:   # the mapping to 0..1 moved: every pixel with it
             self.finished_whole += 1
             fin.key = key
-            fin.height = rt._placed(fin.smoothed, fin.bands, self._mapping(key))
+            fin.height = rt._placed(fin.smoothed, fin.bands, unit_mapping_of(*key, rt.bands))
             return
         rw = rt.walls_reach
         moved, crop = grown(moved, rw), grown(moved, 2 * rw)
-        fin.height[at(moved)] = rt._placed(fin.smoothed[at(crop)], fin.bands[at(crop)], self._mapping(key),
+        fin.height[at(moved)] = rt._placed(fin.smoothed[at(crop)], fin.bands[at(crop)], unit_mapping_of(*key, rt.bands),
                                            key[:2])[part(crop, moved)]
 
     def _made_mu(self, prepared: np.ndarray, texture: float):
