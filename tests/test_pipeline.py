@@ -656,9 +656,9 @@ def test_an_edit_is_finished_again_where_it_changed_unless_the_terrains_range_mo
     """The edit cache finishes an edited terrain (smoothing at fine pixels, the walls where a
     band is skipped, band space to 0..1) only around where its raw heights changed, while the
     whole terrain's lowest and highest height and the bands present stay; an edit that moves
-    them (a valley carved below the lowest point) is finished whole. Either way the terrain is a full regeneration's,
-    here with strokes inside a band and a band patch across a wall (band 1 drawn against band
-    3), at the typical pixel size and at 30 m, where the terrain is smoothed."""
+    them (a valley carved below the lowest point) is finished whole. Either way the terrain is
+    a full regeneration's, here with strokes inside a band and a band patch across a wall (band
+    1 drawn against band 3), at the typical pixel size and at 30 m, where it is smoothed."""
     from terrasketch.sketch.encoding import encode_map
     assert shipped_pipeline.runtime.wall_sigma > 0 and shipped_pipeline.smoothing(30) > 0
     n = 384

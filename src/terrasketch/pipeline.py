@@ -203,7 +203,11 @@ class TerrainPipeline:
         zz = None if z is None else np.asarray(z.cpu()).copy()
         return TerrainResult(self.runtime.finish(h, recon, blended, **self._finish_kw(pixel_size)), recon, zz,
                              self.default_relief,
-                             self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
+                             self._pixel_size_or_typical(pixel_size))
+
+    def _pixel_size_or_typical(self, pixel_size) -> float:
+        """A pixel size as given (checked), or the model's typical one for None."""
+        return self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
 
     def texture(self, pixel_size: float | None = None) -> float:
         """How strong the noise the model's generator reads is on a map of this ground pixel
@@ -212,7 +216,7 @@ class TerrainPipeline:
         ``pipeline.json``) are always at 1, and so is the default model, which smooths its
         terrain on fine pixels instead (:meth:`smoothing`; docs/results.md); a rule without
         smoothing fades the noise out from its ``full_at_m`` to its ``none_at_m``."""
-        px = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        px = self._pixel_size_or_typical(pixel_size)
         rule = getattr(self.runtime, "texture", None)
         return 1.0 if rule is None else float(rule(px))
 
@@ -221,7 +225,7 @@ class TerrainPipeline:
         the model's typical size) instead of fading its noise: 0 for models whose folder says
         nothing of it. The default model keeps its noise as trained and smooths terrains
         finer than 500 m pixels, by 0.55 px at 100 m and finer (docs/results.md)."""
-        px = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        px = self._pixel_size_or_typical(pixel_size)
         rule = getattr(self.runtime, "smoothing", None)
         return 0.0 if rule is None else float(rule(px))
 
@@ -328,12 +332,12 @@ class TerrainPipeline:
             h, _ = generate_tiled(m, self.size, self.bands, self._tile_heights(seed, temperature),
                                   tile_params, progress)
             return TerrainResult(h, None, None, self.default_relief,
-                                 self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
+                                 self._pixel_size_or_typical(pixel_size))
         if seed is None and edits is not None:
             height, recon, z = edits.terrain(self.runtime.prepare(m), self.texture(pixel_size),
                                              self.smoothing(pixel_size))
             result = TerrainResult(height, recon, z, self.default_relief,
-                                   self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size))
+                                   self._pixel_size_or_typical(pixel_size))
         else:
             result = self._one_pass([m], [seed], [temperature], [pixel_size])[0]
         if progress:
@@ -428,7 +432,7 @@ class TerrainPipeline:
         (None: the model's typical size) and B's ``pixel_size_b`` (None: A's) mixed
         geometrically, ``a**g * b**(1-g)`` (a pixel size is a scale: half-way between 30 m and
         900 m is 164 m), so g = 1 is exactly A's and g = 0 exactly B's."""
-        a = self.default_pixel_size if pixel_size is None else _pixel_size(pixel_size)
+        a = self._pixel_size_or_typical(pixel_size)
         if pixel_size_b is None:
             return a
         b = _pixel_size(pixel_size_b)
